@@ -1,0 +1,6 @@
+//! The one integration-test binary (one link step). One module per oracle or concern.
+
+mod util;
+
+mod degas_tables;
+mod layering;
