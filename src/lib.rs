@@ -12,11 +12,15 @@
 //! | [`rng`] | random streams keyed by (seed, encounter id, purpose) |
 //! | [`io`] | located errors, atomic writes |
 //! | [`tables`] | projected-area tables: grid, DEGAS CSV, packed `areas.bin` |
+//! | [`look`] | two aircraft states → body-frame view angles, bearing, bilinear area lookup |
+//! | [`acquisition`] | Andrews hazard with R and RLIM, FOV and seats, scan, per-step draw, latch |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
+pub mod acquisition;
 pub mod io;
+pub mod look;
 pub mod math;
 pub mod rng;
 pub mod tables;

@@ -2,5 +2,7 @@
 
 mod util;
 
+mod acquisition_cli;
+mod acquisition_vectors;
 mod degas_tables;
 mod layering;

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod acquire;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -18,6 +19,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// P(visual acquisition) on a straight head-on approach (exact Andrews hazard integral).
+    Acquire(acquire::Args),
     /// Check and summarise projected-area tables (DEGAS CSV or areas.bin).
     Tables(tables::Args),
 }
@@ -26,6 +29,7 @@ enum Command {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Acquire(args) => acquire::run(args),
         Command::Tables(args) => tables::run(args),
     };
     match result {

@@ -1,0 +1,138 @@
+//! `seebeseen acquire`: P(visual acquisition) on a straight, constant-speed head-on approach,
+//! by exact hazard integration (closed form with E₁, spec `visual-acquisition.md` §1.5).
+
+use std::io::Write as _;
+use std::path::PathBuf;
+
+use anyhow::{Context, bail};
+use seebeseen::acquisition::closed_form::head_on_hazard;
+use seebeseen::acquisition::{Hazard, HazardParams};
+use seebeseen::io::AtomicFile;
+use seebeseen::tables::AirframeLibrary;
+use seebeseen::units::visual::{FT_PER_NMI, FTPS_PER_KT};
+
+/// Searching pilots.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Pilots {
+    /// One pilot searching: β_eff = β.
+    Left,
+    /// Both seats searching (PL = PR = 1): β_eff = 2β. A head-on target is in both FOVs.
+    Both,
+}
+
+/// Arguments of `seebeseen acquire`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Target projected area A, ft² (> 0). Alternative to --target.
+    #[arg(long, value_name = "A", required_unless_present = "target", conflicts_with = "target")]
+    area_ft2: Option<f64>,
+    /// Target type (ICAO designator, e.g. c172): uses its head-on table value A(0°, 0°).
+    #[arg(long, value_name = "TYPE")]
+    target: Option<String>,
+    /// Directory of DEGAS-format tables (<icao>.csv) for --target; default: the built-in tables.
+    #[arg(long, value_name = "DIR", requires = "target")]
+    area_tables: Option<PathBuf>,
+    /// Closing speed v, kt (> 0).
+    #[arg(long, value_name = "V")]
+    closing_kt: f64,
+    /// Time to collision τ at which P is evaluated, s (> 0): range v·τ.
+    #[arg(long, value_name = "T")]
+    tau_s: f64,
+    /// Meteorological visual range R, nmi (> 0; `inf` = no attenuation and no R cap).
+    #[arg(long, value_name = "R", default_value_t = 20.0)]
+    visual_range_nmi: f64,
+    /// Search effectiveness β per pilot, sr⁻¹·s⁻¹ (≥ 0).
+    #[arg(long, value_name = "B", default_value_t = 17000.0)]
+    beta: f64,
+    /// Resolution limit DLIM, arc-minutes (≥ 0; 0 = no resolution cutoff).
+    #[arg(long, value_name = "D", default_value_t = 1.0)]
+    dlim_arcmin: f64,
+    /// Initial range, nmi (> 0). Default: beyond RLIM (the hazard is 0 there).
+    #[arg(long, value_name = "S")]
+    start_nmi: Option<f64>,
+    /// Searching pilots.
+    #[arg(long, value_enum, default_value_t = Pilots::Left)]
+    pilots: Pilots,
+    /// Write P versus time to go to this CSV file (columns tau_s,range_ft,cumulative_hazard,p_acq).
+    #[arg(long, value_name = "FILE.csv")]
+    curve: Option<PathBuf>,
+}
+
+fn positive(name: &str, v: f64) -> anyhow::Result<f64> {
+    if v.is_finite() && v > 0.0 { Ok(v) } else { bail!("--{name} {v}: expected a finite number > 0") }
+}
+
+/// Runs `seebeseen acquire`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let a_ft2 = match (&args.target, args.area_ft2) {
+        (Some(name), _) => {
+            let lib = match &args.area_tables {
+                Some(dir) => AirframeLibrary::from_dir(dir)?,
+                None => AirframeLibrary::builtin()?,
+            };
+            let table = lib.get(name)?;
+            for w in lib.warnings().iter().filter(|w| w.icao.eq_ignore_ascii_case(name)) {
+                eprintln!("seebeseen: warning: {w}");
+            }
+            let g = table.grid();
+            table.at(0, g.n_el() / 2)
+        }
+        (None, Some(a)) => positive("area-ft2", a)?,
+        (None, None) => bail!("give --area-ft2 A or --target TYPE"),
+    };
+    let v_ftps = positive("closing-kt", args.closing_kt)? * FTPS_PER_KT;
+    let tau_s = positive("tau-s", args.tau_s)?;
+    let start_ft = match args.start_nmi {
+        Some(s) => positive("start-nmi", s)? * FT_PER_NMI,
+        None => f64::INFINITY,
+    };
+    let hazard = Hazard::new(HazardParams {
+        beta_per_sr_s: args.beta,
+        visual_range_nmi: args.visual_range_nmi,
+        dlim_arcmin: args.dlim_arcmin,
+        ..HazardParams::default()
+    })
+    .context("invalid acquisition parameters")?;
+    let beta_eff = args.beta * if args.pilots == Pilots::Both { 2.0 } else { 1.0 };
+    let rlim_ft = hazard.rlim_ft(a_ft2);
+    let r_start = start_ft.min(rlim_ft);
+    let lambda_at = |tau: f64| head_on_hazard(&hazard, beta_eff, a_ft2, v_ftps, start_ft, v_ftps * tau);
+    let lam = lambda_at(tau_s);
+    let p = -(-lam).exp_m1();
+    if let Some(path) = &args.curve {
+        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
+            bail!("--curve {}: only CSV output is built in (expected a file name ending in .csv)", path.display());
+        }
+        write_curve(path, r_start, v_ftps, tau_s, &lambda_at).with_context(|| format!("writing {}", path.display()))?;
+    }
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "a_ft2 {a_ft2:.3}")?;
+    writeln!(out, "rlim_ft {rlim_ft:.1} ({:.4} nmi)", rlim_ft / FT_PER_NMI)?;
+    writeln!(out, "start_range_ft {r_start:.1}")?;
+    writeln!(out, "end_range_ft {:.1} ({:.4} nmi)", v_ftps * tau_s, v_ftps * tau_s / FT_PER_NMI)?;
+    writeln!(out, "cumulative_hazard {lam:.6}")?;
+    writeln!(out, "p_acq {p:.6}")?;
+    Ok(())
+}
+
+/// P versus time to go from the start (or 10·τ when the start is unbounded) down to τ.
+fn write_curve(
+    path: &std::path::Path,
+    r_start_ft: f64,
+    v_ftps: f64,
+    tau_s: f64,
+    lambda_at: &dyn Fn(f64) -> f64,
+) -> anyhow::Result<()> {
+    let tau_start = if r_start_ft.is_finite() { (r_start_ft / v_ftps).max(tau_s) } else { 10.0 * tau_s };
+    let dt = ((tau_start - tau_s) / 100_000.0).max(0.1);
+    let n = ((tau_start - tau_s) / dt).ceil() as usize;
+    let mut f = AtomicFile::create(path)?;
+    writeln!(f, "tau_s,range_ft,cumulative_hazard,p_acq")?;
+    for k in 0..=n {
+        let tau = (tau_start - k as f64 * dt).max(tau_s);
+        let lam = lambda_at(tau);
+        writeln!(f, "{tau:.3},{:.3},{lam:.9},{:.9}", v_ftps * tau, -(-lam).exp_m1())?;
+    }
+    f.commit()?;
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! An aircraft's position, velocity and attitude as the look geometry needs them.
+
+use crate::math::{Attitude, Mat3, Real, Vec3, ned_from_neh};
+
+/// A non-finite aircraft state component (spec: never a silent NaN).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("non-finite aircraft state: {field} = {value} (expected a finite number)")]
+pub struct StateError {
+    /// The component (`pos_ned_ft.x`, `psi_rad`, …).
+    pub field: &'static str,
+    /// Its value.
+    pub value: Real,
+}
+
+/// One aircraft at one instant: NED position (ft), NED velocity (ft/s) and 3-2-1 attitude
+/// (rad), with the NED → body direction-cosine matrix computed once on construction.
+///
+/// Build one per aircraft per step and use it both as observer and as target.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    pos_ned_ft: Vec3,
+    vel_ned_ftps: Vec3,
+    att: Attitude,
+    ned_to_body: Mat3,
+}
+
+impl Pose {
+    /// A pose from NED position (ft), NED velocity (ft/s) and attitude (ψ, θ, φ in rad).
+    /// Errors on any non-finite component.
+    pub fn ned(pos_ned_ft: Vec3, vel_ned_ftps: Vec3, att: Attitude) -> Result<Self, StateError> {
+        let fields: [(&'static str, Real); 9] = [
+            ("pos_ned_ft.n", pos_ned_ft.x),
+            ("pos_ned_ft.e", pos_ned_ft.y),
+            ("pos_ned_ft.d", pos_ned_ft.z),
+            ("vel_ned_ftps.n", vel_ned_ftps.x),
+            ("vel_ned_ftps.e", vel_ned_ftps.y),
+            ("vel_ned_ftps.d", vel_ned_ftps.z),
+            ("psi_rad", att.psi_rad),
+            ("theta_rad", att.theta_rad),
+            ("phi_rad", att.phi_rad),
+        ];
+        for (field, value) in fields {
+            if !value.is_finite() {
+                return Err(StateError { field, value });
+            }
+        }
+        Ok(Self { pos_ned_ft, vel_ned_ftps, att, ned_to_body: att.ned_to_body() })
+    }
+
+    /// A pose from a DEGAS `AircraftState` (`n_ft, e_ft, h_ft`, h up) and `AircraftStateRate`
+    /// (`Ndot_ftps, Edot_ftps, hdot_ftps`): NED = (n, e, −h), velocity (Ṅ, Ė, −ḣ).
+    #[allow(clippy::too_many_arguments)]
+    pub fn degas_enu(
+        n_ft: Real,
+        e_ft: Real,
+        h_ft: Real,
+        n_dot_ftps: Real,
+        e_dot_ftps: Real,
+        h_dot_ftps: Real,
+        att: Attitude,
+    ) -> Result<Self, StateError> {
+        Self::ned(ned_from_neh(n_ft, e_ft, h_ft), ned_from_neh(n_dot_ftps, e_dot_ftps, h_dot_ftps), att)
+    }
+
+    /// A stationary pose (zero velocity).
+    pub fn at(pos_ned_ft: Vec3, att: Attitude) -> Result<Self, StateError> {
+        Self::ned(pos_ned_ft, Vec3::zeros(), att)
+    }
+
+    /// Position, NED ft.
+    pub fn pos_ned_ft(&self) -> Vec3 {
+        self.pos_ned_ft
+    }
+
+    /// Velocity, NED ft/s.
+    pub fn vel_ned_ftps(&self) -> Vec3 {
+        self.vel_ned_ftps
+    }
+
+    /// Attitude, rad.
+    pub fn attitude(&self) -> Attitude {
+        self.att
+    }
+
+    /// NED → body direction-cosine matrix `R1(φ)·R2(θ)·R3(ψ)`.
+    pub fn ned_to_body(&self) -> &Mat3 {
+        &self.ned_to_body
+    }
+
+    /// The pose halfway between `a` and `b` (for the midpoint rule): positions and velocities
+    /// averaged, angles averaged along the shorter arc (heading and bank wrap at ±π).
+    pub fn midpoint(a: &Pose, b: &Pose) -> Pose {
+        let mid_angle = |x: Real, y: Real| x + 0.5 * crate::math::wrap_rad_pi(y - x);
+        let att = Attitude::new(
+            mid_angle(a.att.psi_rad, b.att.psi_rad),
+            0.5 * (a.att.theta_rad + b.att.theta_rad),
+            mid_angle(a.att.phi_rad, b.att.phi_rad),
+        );
+        Pose {
+            pos_ned_ft: 0.5 * (a.pos_ned_ft + b.pos_ned_ft),
+            vel_ned_ftps: 0.5 * (a.vel_ned_ftps + b.vel_ned_ftps),
+            att,
+            ned_to_body: att.ned_to_body(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_non_finite() {
+        let e = Pose::ned(Vec3::new(0.0, f64::NAN, 0.0), Vec3::zeros(), Attitude::default()).unwrap_err();
+        assert_eq!(e.to_string(), "non-finite aircraft state: pos_ned_ft.e = NaN (expected a finite number)");
+        let e = Pose::at(Vec3::zeros(), Attitude::new(0.0, 0.0, f64::INFINITY)).unwrap_err();
+        assert_eq!(e.field, "phi_rad");
+    }
+
+    #[test]
+    fn degas_enu_flips_vertical() {
+        let p = Pose::degas_enu(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, Attitude::default()).unwrap();
+        assert_eq!(p.pos_ned_ft(), Vec3::new(1.0, 2.0, -3.0));
+        assert_eq!(p.vel_ned_ftps(), Vec3::new(4.0, 5.0, -6.0));
+    }
+
+    #[test]
+    fn midpoint_wraps_heading() {
+        let a = Pose::at(Vec3::zeros(), Attitude::new(3.1, 0.0, 0.0)).unwrap();
+        let b = Pose::at(Vec3::new(2.0, 0.0, 0.0), Attitude::new(-3.1, 0.2, 0.0)).unwrap();
+        let m = Pose::midpoint(&a, &b);
+        assert!((m.attitude().psi_rad.cos() + 1.0).abs() < 1e-12);
+        assert_eq!(m.pos_ned_ft(), Vec3::new(1.0, 0.0, 0.0));
+        assert!((m.attitude().theta_rad - 0.1).abs() < 1e-15);
+    }
+}

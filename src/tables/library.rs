@@ -1,0 +1,303 @@
+//! The airframe library: ICAO type designator → projected-area table, at run time.
+//!
+//! Sources:
+//! * a packed `areas.bin` ([`AirframeLibrary::from_pack_bytes`]; the built-in pack is
+//!   embedded in the binary, [`AirframeLibrary::builtin`]);
+//! * a directory of DEGAS-format CSV tables, one `<designator>.csv` per type
+//!   ([`AirframeLibrary::from_dir`], `--area-tables DIR`), e.g. the DEGAS `target_area/` folder.
+//!
+//! Every table passes the V7 checks on load (`visual-acquisition.md` §5 V7: layout, az = 360
+//! equal to az = 0, finite positive values; enforced by [`AreaTable::new`]). The antipodal
+//! symmetry deviation is computed for each table and reported as a [`TableWarning`] above 1 %
+//! (the worst DEGAS table is 0.97 %); it never rejects a table.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use super::{AreaPack, AreaTable, TableError, degas_csv};
+use crate::io::Located;
+
+/// Antipodal deviation above which a loaded table is reported (spec V7: 1 %).
+pub const ANTIPODAL_WARN_FRACTION: f64 = 0.01;
+
+/// A non-fatal finding about a loaded table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableWarning {
+    /// Type designator.
+    pub icao: String,
+    /// Where the table came from (file or pack label).
+    pub source: String,
+    /// Mean antipodal deviation |A(az, el) − A(az+180, −el)| / max, as a fraction.
+    pub antipodal_deviation: f64,
+}
+
+impl fmt::Display for TableWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}: table {}: antipodal deviation {:.2}% exceeds {:.0}% (spec V7; orthographic silhouettes give 0)",
+            self.source,
+            self.icao,
+            100.0 * self.antipodal_deviation,
+            100.0 * ANTIPODAL_WARN_FRACTION
+        )
+    }
+}
+
+/// Why a library could not be loaded or a type not found.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum LibraryError {
+    /// The designator is not in the library.
+    #[error("unknown aircraft type {name:?} in {source_label}{}", suggestion_text(.suggestions))]
+    UnknownType {
+        /// The designator asked for.
+        name: String,
+        /// Where the library came from.
+        source_label: String,
+        /// Close matches (edit distance ≤ 2 or common prefix), best first.
+        suggestions: Vec<String>,
+    },
+    /// A directory or file could not be read.
+    #[error("{path}: {message}")]
+    Io {
+        /// The path.
+        path: PathBuf,
+        /// The I/O error text.
+        message: String,
+    },
+    /// A CSV table is malformed (located: file, line, field).
+    #[error(transparent)]
+    Table(#[from] Located<TableError>),
+    /// A pack is malformed.
+    #[error("{source_label}: {kind}")]
+    Pack {
+        /// Pack label (path or `<embedded areas.bin>`).
+        source_label: String,
+        /// What is wrong.
+        kind: TableError,
+    },
+    /// The directory holds no `<designator>.csv` table.
+    #[error("{0}: no area tables found (expected files named <icao>.csv in the DEGAS format)")]
+    Empty(PathBuf),
+    /// This build has no embedded pack.
+    #[error("this build has no built-in area tables; pass --area-tables DIR (a directory of DEGAS-format CSVs)")]
+    NoBuiltin,
+}
+
+fn suggestion_text(s: &[String]) -> String {
+    if s.is_empty() {
+        " (no close match; designators are ICAO codes such as c172, b738, p28a)".to_string()
+    } else {
+        format!(" (did you mean {}?)", s.join(", "))
+    }
+}
+
+/// Projected-area tables keyed by lower-case ICAO designator.
+#[derive(Debug, Clone)]
+pub struct AirframeLibrary {
+    source_label: String,
+    tables: BTreeMap<String, AreaTable>,
+    warnings: Vec<TableWarning>,
+}
+
+impl AirframeLibrary {
+    /// A library from tables already in memory (e.g. built by a test or a tool).
+    pub fn from_tables(source_label: impl Into<String>, tables: BTreeMap<String, AreaTable>) -> Self {
+        let source_label = source_label.into();
+        let warnings = tables.iter().filter_map(|(k, t)| warning_for(k, t, &source_label)).collect();
+        Self { source_label, tables, warnings }
+    }
+
+    /// The tables embedded in this build (`area_tables/areas.bin`).
+    pub fn builtin() -> Result<Self, LibraryError> {
+        Err(LibraryError::NoBuiltin)
+    }
+
+    /// Decodes a packed `areas.bin` (format and version checked, every table V7-checked).
+    pub fn from_pack_bytes(bytes: &[u8], source_label: impl Into<String>) -> Result<Self, LibraryError> {
+        let source_label = source_label.into();
+        let pack = AreaPack::from_bytes(bytes)
+            .map_err(|kind| LibraryError::Pack { source_label: source_label.clone(), kind })?;
+        let tables = pack.tables.into_iter().map(|(k, (t, _))| (k, t)).collect();
+        Ok(Self::from_tables(source_label, tables))
+    }
+
+    /// Loads every `<designator>.csv` in `dir` (DEGAS format). Files whose stem is not a
+    /// designator (1–8 letters or digits, e.g. `3ds_encmdl.csv`) are ignored; stems are
+    /// lower-cased. Any malformed table is an error naming its file, line and field.
+    pub fn from_dir(dir: &Path) -> Result<Self, LibraryError> {
+        let io_err = |e: std::io::Error| LibraryError::Io { path: dir.to_path_buf(), message: e.to_string() };
+        let mut paths: Vec<(String, PathBuf)> = Vec::new();
+        for entry in std::fs::read_dir(dir).map_err(io_err)? {
+            let p = entry.map_err(io_err)?.path();
+            let is_csv = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+            let stem = p.file_stem().map(|s| s.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+            if is_csv && is_designator(&stem) && p.is_file() {
+                paths.push((stem, p));
+            }
+        }
+        if paths.is_empty() {
+            return Err(LibraryError::Empty(dir.to_path_buf()));
+        }
+        paths.sort();
+        let mut tables = BTreeMap::new();
+        for (icao, p) in paths {
+            let text = std::fs::read_to_string(&p)
+                .map_err(|e| LibraryError::Io { path: p.clone(), message: e.to_string() })?;
+            tables.insert(icao, degas_csv::parse(&text, &p)?);
+        }
+        Ok(Self::from_tables(dir.display().to_string(), tables))
+    }
+
+    /// The table of a type; the designator is matched case-insensitively. Unknown types give
+    /// an error listing close matches.
+    pub fn get(&self, icao: &str) -> Result<&AreaTable, LibraryError> {
+        let key = icao.trim().to_ascii_lowercase();
+        self.tables.get(&key).ok_or_else(|| LibraryError::UnknownType {
+            name: icao.to_string(),
+            source_label: self.source_label.clone(),
+            suggestions: self.close_matches(&key),
+        })
+    }
+
+    /// Designators in the library, sorted.
+    pub fn designators(&self) -> impl Iterator<Item = &str> {
+        self.tables.keys().map(String::as_str)
+    }
+
+    /// Number of types.
+    pub fn len(&self) -> usize {
+        self.tables.len()
+    }
+
+    /// True when the library holds no table.
+    pub fn is_empty(&self) -> bool {
+        self.tables.is_empty()
+    }
+
+    /// Where the tables came from.
+    pub fn source_label(&self) -> &str {
+        &self.source_label
+    }
+
+    /// Tables whose antipodal deviation exceeds [`ANTIPODAL_WARN_FRACTION`].
+    pub fn warnings(&self) -> &[TableWarning] {
+        &self.warnings
+    }
+
+    /// Up to 5 designators within edit distance 2 of `key` or sharing its first 3 characters.
+    fn close_matches(&self, key: &str) -> Vec<String> {
+        let mut scored: Vec<(usize, &String)> = self
+            .tables
+            .keys()
+            .filter_map(|k| {
+                let d = edit_distance(key, k);
+                let prefix = key.len() >= 3 && k.starts_with(&key[..3]);
+                (d <= 2 || prefix).then_some((d, k))
+            })
+            .collect();
+        scored.sort();
+        scored.into_iter().take(5).map(|(_, k)| k.clone()).collect()
+    }
+}
+
+fn warning_for(icao: &str, t: &AreaTable, source: &str) -> Option<TableWarning> {
+    let dev = t.antipodal_deviation();
+    (dev > ANTIPODAL_WARN_FRACTION).then(|| TableWarning {
+        icao: icao.to_string(),
+        source: source.to_string(),
+        antipodal_deviation: dev,
+    })
+}
+
+fn is_designator(s: &str) -> bool {
+    !s.is_empty() && s.len() <= 8 && s.bytes().all(|b| b.is_ascii_lowercase() || b.is_ascii_digit())
+}
+
+/// Levenshtein distance on bytes (designators are ASCII).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    let mut cur = vec![0; b.len() + 1];
+    for (i, &ca) in a.iter().enumerate() {
+        cur[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tables::{AzElGrid, PackedTable};
+
+    fn lib() -> AirframeLibrary {
+        let g = AzElGrid::default();
+        let mut m = BTreeMap::new();
+        for (k, name) in ["c172", "c152", "b738", "p28a"].iter().enumerate() {
+            m.insert(name.to_string(), AreaTable::new(g, vec![100.0 + k as f64; g.len()]).unwrap());
+        }
+        AirframeLibrary::from_tables("test", m)
+    }
+
+    #[test]
+    fn lookup_is_case_insensitive_and_unknown_lists_close_matches() {
+        let l = lib();
+        assert_eq!(l.get("C172").unwrap().at(0, 0), 100.0);
+        let e = l.get("c17").unwrap_err().to_string();
+        assert_eq!(e, "unknown aircraft type \"c17\" in test (did you mean c172, c152?)");
+        let e = l.get("zzzzzz").unwrap_err().to_string();
+        assert!(e.contains("no close match"), "{e}");
+        assert_eq!(l.designators().collect::<Vec<_>>(), ["b738", "c152", "c172", "p28a"]);
+    }
+
+    #[test]
+    fn edit_distances() {
+        assert_eq!(edit_distance("c172", "c172"), 0);
+        assert_eq!(edit_distance("c172", "c152"), 1);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("b738", "b37"), 2);
+    }
+
+    #[test]
+    fn pack_round_trip_and_warning_on_asymmetric_table() {
+        let g = AzElGrid::default();
+        let mut p = AreaPack::new("test", g);
+        // Area grows with el: A(az, el) vs A(az+180, −el) differ strongly.
+        let v: Vec<f64> = g.cells().map(|(_, el)| 200.0 + el).collect();
+        p.insert(PackedTable {
+            icao: "c172".into(),
+            source_mesh_sha256: String::new(),
+            method: "exact".into(),
+            a_ft2: v,
+        })
+        .unwrap();
+        let l = AirframeLibrary::from_pack_bytes(&p.to_bytes(), "<test pack>").unwrap();
+        assert_eq!(l.len(), 1);
+        assert_eq!(l.warnings().len(), 1);
+        assert!(l.warnings()[0].to_string().starts_with("<test pack>: table c172: antipodal deviation"));
+        let e = AirframeLibrary::from_pack_bytes(b"junk", "x.bin").unwrap_err().to_string();
+        assert!(e.starts_with("x.bin: not a seebeseen area pack"), "{e}");
+    }
+
+    #[test]
+    fn directory_errors_are_located() {
+        let dir = tempfile::tempdir().unwrap();
+        assert!(matches!(AirframeLibrary::from_dir(dir.path()), Err(LibraryError::Empty(_))));
+        let g = AzElGrid::default();
+        let good = degas_csv::to_string(&AreaTable::new(g, vec![50.0; g.len()]).unwrap());
+        std::fs::write(dir.path().join("c172.csv"), &good).unwrap();
+        std::fs::write(dir.path().join("3ds_encmdl.csv"), "3ds,encmdl\n").unwrap();
+        let l = AirframeLibrary::from_dir(dir.path()).unwrap();
+        assert_eq!(l.len(), 1);
+        std::fs::write(dir.path().join("bad1.csv"), good.replacen("50.000", "-1", 3)).unwrap();
+        let e = AirframeLibrary::from_dir(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("bad1.csv: line 2: field a_ft: non-positive area -1"), "{e}");
+    }
+}
