@@ -320,3 +320,112 @@ impl AcquisitionProcess {
         &self.hazard
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::acquisition::ScanPattern;
+
+    fn at(range_ft: Real, bearing_deg: Real) -> Look {
+        Look { range_ft, closure_ftps: 500.0, bearing_deg, elevation_deg: 0.0, ..Look::default() }
+    }
+
+    fn process(cfg: &ObserverConfig) -> AcquisitionProcess {
+        AcquisitionProcess::new(cfg, 0.0, ObserverStreams::keyed(5, 6, 0)).unwrap()
+    }
+
+    fn sure() -> HazardParams {
+        HazardParams { beta_per_sr_s: 1e12, ..HazardParams::default() }
+    }
+
+    #[test]
+    fn latch_and_track_while_in_fov() {
+        for post in [PostAcquisition::Latch, PostAcquisition::TrackWhileInFov] {
+            let cfg = ObserverConfig { hazard: sure(), post, ..ObserverConfig::default() };
+            let mut p = process(&cfg);
+            let s = p.step(&at(5000.0, -30.0), 110.0).unwrap();
+            assert!(s.acquired && s.tracking && s.in_view);
+            let ev = *p.first_acquisition().unwrap();
+            assert_eq!((ev.range_ft, ev.bearing_deg, ev.a_ft2, ev.closure_ftps), (5000.0, -30.0, 110.0, 500.0));
+            assert!((ev.t_s - 0.1).abs() < 1e-12 && (ev.in_view_s - 0.1).abs() < 1e-12);
+            // Out of the study FOV (right limit 80°).
+            let s = p.step(&at(5000.0, 100.0), 110.0).unwrap();
+            assert!(!s.in_view && !s.acquired);
+            assert_eq!(s.tracking, post == PostAcquisition::Latch);
+            let s = p.step(&at(5000.0, 10.0), 110.0).unwrap();
+            assert_eq!(s.acquired, post == PostAcquisition::TrackWhileInFov);
+            assert_eq!(p.events().len(), if post == PostAcquisition::Latch { 1 } else { 2 });
+        }
+    }
+
+    #[test]
+    fn alert_switches_beta() {
+        let hazard = HazardParams { beta_per_sr_s: 0.0, beta_alerted_per_sr_s: Some(1e12), ..HazardParams::default() };
+        let mut p = process(&ObserverConfig { hazard, ..ObserverConfig::default() });
+        for _ in 0..10 {
+            assert!(!p.step(&at(3000.0, 0.0), 110.0).unwrap().acquired);
+        }
+        assert_eq!(p.cumulative_hazard(), 0.0);
+        p.alert();
+        assert!(p.step(&at(3000.0, 0.0), 110.0).unwrap().acquired);
+        assert!((p.first_acquisition().unwrap().t_s - 1.1).abs() < 1e-9);
+        assert!((p.first_acquisition().unwrap().visible_s - 1.1).abs() < 1e-9);
+    }
+
+    #[test]
+    fn crew_intensities_scale_the_rate() {
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let integral = |crew: Crew, bearing: Real| {
+            let mut p = process(&ObserverConfig { hazard, crew, ..ObserverConfig::default() });
+            p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
+        };
+        let one = integral(Crew::default(), 0.0);
+        let want = 110.0 / 4000f64.powi(2) * (-2.996f64 * 4000.0 / (20.0 * 6076.115486)).exp() * 0.1;
+        assert!((one - want).abs() < 1e-15);
+        assert!((integral(Crew { pl: 0.5, pr: 0.0 }, 0.0) - 0.5 * one).abs() < 1e-18);
+        assert!((integral(Crew::BOTH, 0.0) - 2.0 * one).abs() < 1e-18);
+        // Bearing −100: left seat sees (limit 120), right seat (mirrored: −80..120) does not.
+        assert!((integral(Crew::BOTH, -100.0) - one).abs() < 1e-18);
+        assert!((integral(Crew { pl: 0.0, pr: 1.0 }, 100.0) - one).abs() < 1e-18);
+        assert_eq!(integral(Crew { pl: 1.0, pr: 0.0 }, 100.0), 0.0);
+    }
+
+    #[test]
+    fn expected_scan_uses_partition_fractions_and_gaze_matches_on_average() {
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let run = |scan: Scan, crew: Crew, bearing: Real, steps: usize| {
+            let mut p = process(&ObserverConfig { hazard, crew, scan, ..ObserverConfig::default() });
+            (0..steps).map(|_| p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral).sum::<Real>()
+        };
+        let none = run(Scan::None, Crew::default(), -90.0, 1);
+        let w = ScanPattern::study_weighted();
+        let exp = |crew, b| run(Scan::Pattern(w.clone(), ScanMode::Expected), crew, b, 1);
+        assert!((exp(Crew::default(), -90.0) - none * 3.5 / 18.5).abs() < 1e-18);
+        assert!((exp(Crew::default(), 30.0) - none * 5.75 / 18.5).abs() < 1e-18);
+        // Right seat mirrored: its Left partition is at bearings 60..120.
+        assert!((exp(Crew { pl: 0.0, pr: 1.0 }, 70.0) - none * 3.5 / 18.5).abs() < 1e-18);
+        let uniform = run(Scan::Pattern(ScanPattern::study_uniform(), ScanMode::Expected), Crew::default(), -90.0, 1);
+        assert!((uniform - none * 0.25).abs() < 1e-18);
+        // Gaze: 20,000 s of 2 s fixations; time on the Left partition ≈ 3.5/18.5 (σ ≈ 0.004).
+        let n = 200_000;
+        let gaze = run(Scan::Pattern(w.clone(), ScanMode::Gaze { dwell_s: 2.0 }), Crew::default(), -90.0, n);
+        let frac = gaze / (none * n as Real);
+        assert!((frac - 3.5 / 18.5).abs() < 0.015, "{frac}");
+    }
+
+    #[test]
+    fn invalid_input_is_an_error() {
+        let e = |cfg: ObserverConfig| AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(0, 0, 0)).unwrap_err();
+        let d = ObserverConfig::default();
+        assert!(e(ObserverConfig { dt_s: 0.0, ..d.clone() }).to_string().starts_with("dt_s = 0"));
+        let bad_fov = FieldOfView { right_deg: 200.0, ..FieldOfView::default() };
+        assert!(e(ObserverConfig { fov: bad_fov, ..d.clone() }).to_string().starts_with("fov.right_deg = 200"));
+        assert!(
+            e(ObserverConfig { crew: Crew { pl: f64::NAN, pr: 0.0 }, ..d.clone() }).to_string().starts_with("crew.pl")
+        );
+        let mut p = process(&d);
+        assert!(p.step(&at(1000.0, 0.0), f64::NAN).is_err());
+        assert!(p.step(&at(f64::NAN, 0.0), 100.0).is_err());
+        assert!(p.step(&at(1000.0, f64::INFINITY), 100.0).is_err());
+    }
+}

@@ -3,8 +3,8 @@
 //! the field of view and the scan). Spec `visual-acquisition.md` §1.3, §3.2.
 
 use super::Pose;
+use super::angles::{az_el_deg, bearing_el_deg};
 use crate::math::Real;
-use crate::units::DEG_PER_RAD;
 
 /// What an observer sees of a target at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -43,16 +43,8 @@ impl Look {
         let b_o = observer.ned_to_body() * d;
         let closure_ftps =
             if range_ft > 0.0 { -d.dot(&(target.vel_ned_ftps() - observer.vel_ned_ftps())) / range_ft } else { 0.0 };
-        let mut view_az_deg = b_t.y.atan2(b_t.x) * DEG_PER_RAD;
-        if view_az_deg < 0.0 {
-            view_az_deg += 360.0;
-            if view_az_deg >= 360.0 {
-                view_az_deg = 0.0;
-            }
-        }
-        let view_el_deg = (-b_t.z).atan2((b_t.x * b_t.x + b_t.y * b_t.y).sqrt()) * DEG_PER_RAD;
-        let bearing_deg = b_o.y.atan2(b_o.x) * DEG_PER_RAD;
-        let elevation_deg = (-b_o.z).atan2((b_o.x * b_o.x + b_o.y * b_o.y).sqrt()) * DEG_PER_RAD;
+        let (view_az_deg, view_el_deg) = az_el_deg(&b_t);
+        let (bearing_deg, elevation_deg) = bearing_el_deg(&b_o);
         Self { range_ft, closure_ftps, view_az_deg, view_el_deg, bearing_deg, elevation_deg }
     }
 

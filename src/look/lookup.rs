@@ -1,7 +1,7 @@
 //! Bilinear area lookup on an az/el table: periodic azimuth, clamped elevation, pole rows
 //! (spec `visual-acquisition.md` §3.2 "Interpolation (Reference)").
 
-use crate::math::Real;
+use crate::math::{Real, Vec3};
 use crate::tables::AreaTable;
 
 /// How the degenerate el = ±90° rows are used.
@@ -79,6 +79,14 @@ impl AreaLookup {
         let a_lo = lo[0] + fu * (lo[1] - lo[0]);
         let a_hi = hi[0] + fu * (hi[1] - hi[0]);
         a_lo + fv * (a_hi - a_lo)
+    }
+
+    /// Area seen along `los_body`, the direction from the target to the viewer in the
+    /// target's body frame (any length), ft².
+    #[inline]
+    pub fn area_ft2_body(&self, los_body: &Vec3) -> Real {
+        let (az, el) = super::angles::az_el_deg(los_body);
+        self.area_ft2(az, el)
     }
 
     /// The head-on value A(0, 0) as tabulated, ft² (CLI `--target`).

@@ -10,7 +10,9 @@
 //!   target in the **observer's** body frame for the FOV and the scan.
 //! * [`AreaLookup`] — bilinear interpolation on the table grid, azimuth periodic (the az = 360
 //!   column closes the seam), elevation clamped to [−90, 90], pole rows by [`PoleRows`]
-//!   (row mean by default).
+//!   (row mean by default). [`AreaLookup::area_ft2_body`] looks up straight from a body-frame
+//!   line of sight.
+//! * [`angles`] — a fast atan2 (error ≈ 3e-15 rad) and the az/el and bearing/elevation forms.
 //!
 //! Departure from DEGAS (§2.2–2.3, Q4/Q5/Q8/Q9): DEGAS looks the area up at the compass
 //! bearing ownship → intruder in local-level axes, nearest-neighbour without azimuth wrap,
@@ -31,6 +33,7 @@
 //! assert!((look.view_el_deg - 9.346).abs() < 1e-3 && (a_ft2 - 109.346).abs() < 1e-3);
 //! ```
 
+pub mod angles;
 mod geometry;
 mod lookup;
 mod pose;

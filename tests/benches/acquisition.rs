@@ -1,0 +1,93 @@
+//! Acquisition steps per second (issue 3 target: ≥ 10 M/s/core).
+//!
+//! `cargo bench -p seebeseen --bench acquisition`
+
+use divan::counter::ItemsCount;
+use seebeseen::acquisition::{
+    AcquisitionProcess, HazardParams, ObserverConfig, ObserverStreams, Scan, ScanMode, ScanPattern,
+};
+use seebeseen::look::{AreaLookup, Look, PoleRows, Pose};
+use seebeseen::math::{Attitude, Vec3};
+use seebeseen::tables::{AreaTable, AzElGrid};
+use seebeseen::units::visual::FTPS_PER_KT;
+
+const N: usize = 4096;
+
+fn main() {
+    divan::main();
+}
+
+/// β so small that no acquisition happens: every step computes λ > 0 and draws a uniform.
+fn config(scan: Scan) -> ObserverConfig {
+    ObserverConfig { hazard: HazardParams { beta_per_sr_s: 1e-9, ..Default::default() }, scan, ..Default::default() }
+}
+
+/// A slightly off-axis approach inside RLIM (λ > 0 on every step).
+fn looks() -> Vec<Look> {
+    let v = 300.0 * FTPS_PER_KT;
+    (0..N)
+        .map(|k| Look {
+            range_ft: 20_000.0 - k as f64 * 4.0,
+            closure_ftps: v,
+            bearing_deg: -100.0 + 0.04 * k as f64,
+            elevation_deg: 2.0,
+            ..Look::default()
+        })
+        .collect()
+}
+
+fn run_steps(b: divan::Bencher, scan: Scan) {
+    let cfg = config(scan);
+    let ls = looks();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut p = AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(1, 2, 0)).unwrap();
+        for l in &ls {
+            divan::black_box(p.step(l, 110.0).unwrap());
+        }
+        p.cumulative_hazard()
+    });
+}
+
+/// One step from a precomputed look and area: FOV, crew, RLIM, rate, draw.
+#[divan::bench]
+fn step_scan_none(b: divan::Bencher) {
+    run_steps(b, Scan::None);
+}
+
+/// Same with the study's weighted DOV pattern, `expected` mode.
+#[divan::bench]
+fn step_scan_expected(b: divan::Bencher) {
+    run_steps(b, Scan::Pattern(ScanPattern::study_weighted(), ScanMode::Expected));
+}
+
+/// Same with the stochastic gaze (dwell 2 s).
+#[divan::bench]
+fn step_scan_gaze(b: divan::Bencher) {
+    run_steps(b, Scan::Pattern(ScanPattern::study_weighted(), ScanMode::Gaze { dwell_s: 2.0 }));
+}
+
+/// The whole per-aircraft step of the closed loop: both poses built from attitudes, the look,
+/// the target-table lookup and the acquisition step.
+#[divan::bench]
+fn step_from_poses(b: divan::Bencher) {
+    let g = AzElGrid::default();
+    let t = AreaTable::new(g, g.cells().map(|(az, el)| 100.0 + (az % 360.0) * 0.1 + el.abs()).collect()).unwrap();
+    let lookup = AreaLookup::new(&t, PoleRows::RowMean);
+    let cfg = config(Scan::None);
+    let v = 150.0 * FTPS_PER_KT;
+    let states: Vec<(Vec3, Vec3)> = (0..N)
+        .map(|k| {
+            let x = 20_000.0 - k as f64 * 4.0;
+            (Vec3::new(0.0, 0.0, -1000.0), Vec3::new(x, 0.02 * x, -1200.0))
+        })
+        .collect();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut p = AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(1, 2, 0)).unwrap();
+        for (o, t) in &states {
+            let own = Pose::ned(*o, Vec3::new(v, 0.0, 0.0), Attitude::new(0.01, 0.02, 0.1)).unwrap();
+            let tgt = Pose::ned(*t, Vec3::new(-v, 0.0, 0.0), Attitude::new(3.13, 0.01, -0.05)).unwrap();
+            divan::black_box(p.step_poses(&own, &tgt, &lookup).unwrap());
+        }
+        p.cumulative_hazard()
+    });
+}
