@@ -3,36 +3,42 @@
 use crate::math::{Real, Vec3};
 use crate::units::DEG_PER_RAD;
 
-/// atan2(y, x) in rad, (−π, π], max error ≈ 3e-15 rad against `f64::atan2` for finite input
-/// (−0 treated as +0). The ratio min/max ∈ [0, 1] is reduced to |t| ≤ tan 15° with
-/// atan t = π/6 + atan((t − 1/√3)/(1 + t/√3)), then the Taylor series to t²¹ (truncation
-/// < 7e-15). About twice as fast as libm's atan2.
+/// Coefficients c_k of atan t ≈ t·Σ c_k t^{2k} on [0, 1], fitted for minimal maximum error
+/// (|error| ≤ 2.3e-11 rad).
+const ATAN_COEFFS: [Real; 12] = [
+    0.999_999_999_430_218,
+    -0.333_333_270_406_666_5,
+    0.199_997_935_383_431_47,
+    -0.142_825_513_687_298_23,
+    0.110_836_709_440_477_67,
+    -0.089_411_177_435_647_89,
+    0.071_430_726_772_492_24,
+    -0.052_514_521_042_010_924,
+    0.032_232_523_629_784_92,
+    -0.014_721_183_944_867_905,
+    0.004_293_632_647_028_154,
+    -0.000_587_697_411_603_116_9,
+];
+
+/// atan2(y, x) in rad, (−π, π], max error 2.3e-11 rad (1.3e-9°) against `f64::atan2` for
+/// finite input (−0 treated as +0). atan of min/max ∈ [0, 1] by a degree-23 odd polynomial
+/// evaluated in Estrin form (short dependency chains), then octant symmetry. About twice as
+/// fast as libm's atan2; the error is far below anything the 15° area grid or the FOV limits
+/// resolve.
 #[inline]
 pub fn atan2(y: Real, x: Real) -> Real {
-    const TAN_15: Real = 0.267_949_192_431_122_7;
-    const INV_SQRT3: Real = 0.577_350_269_189_625_8;
     let (ax, ay) = (x.abs(), y.abs());
     let (mn, mx) = if ax < ay { (ax, ay) } else { (ay, ax) };
     let t = if mx == 0.0 { 0.0 } else { mn / mx };
-    let (t, offset) =
-        if t > TAN_15 { ((t - INV_SQRT3) / (1.0 + t * INV_SQRT3), std::f64::consts::FRAC_PI_6) } else { (t, 0.0) };
-    let t2 = t * t;
-    let mut p = 1.0 / 21.0;
-    for c in [
-        -1.0 / 19.0,
-        1.0 / 17.0,
-        -1.0 / 15.0,
-        1.0 / 13.0,
-        -1.0 / 11.0,
-        1.0 / 9.0,
-        -1.0 / 7.0,
-        1.0 / 5.0,
-        -1.0 / 3.0,
-        1.0,
-    ] {
-        p = c + t2 * p;
-    }
-    let mut a = offset + t * p;
+    let c = &ATAN_COEFFS;
+    let x1 = t * t;
+    let x2 = x1 * x1;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let q0 = (c[0] + c[1] * x1) + (c[2] + c[3] * x1) * x2;
+    let q1 = (c[4] + c[5] * x1) + (c[6] + c[7] * x1) * x2;
+    let q2 = (c[8] + c[9] * x1) + (c[10] + c[11] * x1) * x2;
+    let mut a = t * ((q0 + q1 * x4) + q2 * x8);
     if ay > ax {
         a = std::f64::consts::FRAC_PI_2 - a;
     }
@@ -75,11 +81,11 @@ mod tests {
             let (y, x) = (a.sin() * (1.0 + (i % 7) as f64), a.cos() * (0.5 + (i % 5) as f64));
             worst = worst.max((atan2(y, x) - y.atan2(x)).abs());
         }
-        assert!(worst < 1e-14, "{worst:e}");
+        assert!(worst < 2.5e-11, "{worst:e}");
         for (y, x) in [(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (1.0, 1.0), (-1.0, -1.0), (0.0, 0.0)] {
-            assert!((atan2(y, x) - f64::atan2(y, x)).abs() < 1e-14, "({y}, {x})");
+            assert!((atan2(y, x) - f64::atan2(y, x)).abs() < 2.5e-11, "({y}, {x})");
         }
         let (az, el) = az_el_deg(&Vec3::new(0.0, -1.0, -1.0));
-        assert!((az - 270.0).abs() < 1e-12 && (el - 45.0).abs() < 1e-12);
+        assert!((az - 270.0).abs() < 2e-9 && (el - 45.0).abs() < 2e-9);
     }
 }

@@ -70,16 +70,16 @@ mod tests {
         let tgt = Pose::at(Vec3::zeros(), Attitude::new(deg(90.0), 0.0, 0.0)).unwrap();
         let obs = Pose::at(Vec3::new(6076.0, 0.0, -1000.0), Attitude::default()).unwrap();
         let l = Look::between(&obs, &tgt);
-        assert!((l.view_az_deg - 270.0).abs() < 1e-9);
+        assert!((l.view_az_deg - 270.0).abs() < 1e-8);
         assert!((l.view_el_deg - 9.346).abs() < 5e-4, "{}", l.view_el_deg);
         // Observer heading north sees the target dead astern and below.
-        assert!((l.bearing_deg.abs() - 180.0).abs() < 1e-9);
+        assert!((l.bearing_deg.abs() - 180.0).abs() < 1e-8);
         assert!((l.elevation_deg + 9.346).abs() < 5e-4);
-        assert!((l.range_ft - (6076f64.powi(2) + 1e6).sqrt()).abs() < 1e-9);
+        assert!((l.range_ft - (6076f64.powi(2) + 1e6).sqrt()).abs() < 1e-8);
         // Same, target rolled +30° (right wing down): the viewer on the left is now below.
         let tgt = Pose::at(Vec3::zeros(), Attitude::new(deg(90.0), 0.0, deg(30.0))).unwrap();
         let l = Look::between(&obs, &tgt);
-        assert!((l.view_az_deg - 270.0).abs() < 1e-9);
+        assert!((l.view_az_deg - 270.0).abs() < 1e-8);
         assert!((l.view_el_deg + 20.654).abs() < 5e-4, "{}", l.view_el_deg);
         // ℓ = (3000, 3000, −2000) ft; target ψ 45°, θ 5°, φ −20°.
         let tgt = Pose::at(Vec3::zeros(), Attitude::new(deg(45.0), deg(5.0), deg(-20.0))).unwrap();
@@ -91,8 +91,8 @@ mod tests {
         let tgt = Pose::at(Vec3::zeros(), Attitude::new(0.0, deg(10.0), 0.0)).unwrap();
         let obs = Pose::at(Vec3::new(0.0, 6076.0, 0.0), Attitude::default()).unwrap();
         let l = Look::between(&obs, &tgt);
-        assert!((l.view_az_deg - 90.0).abs() < 1e-9 && l.view_el_deg.abs() < 1e-9);
-        assert!((l.bearing_deg + 90.0).abs() < 1e-9);
+        assert!((l.view_az_deg - 90.0).abs() < 1e-8 && l.view_el_deg.abs() < 1e-8);
+        assert!((l.bearing_deg + 90.0).abs() < 1e-8);
     }
 
     #[test]
@@ -103,16 +103,16 @@ mod tests {
             Pose::ned(Vec3::new(0.0, 6076.0, 0.0), Vec3::new(0.0, -100.0, 0.0), Attitude::new(deg(270.0), 0.0, 0.0))
                 .unwrap();
         let l = Look::between(&obs, &tgt);
-        assert!(l.bearing_deg.abs() < 1e-9 && l.elevation_deg.abs() < 1e-9);
-        assert!((l.closure_ftps - 300.0).abs() < 1e-9);
-        assert!(l.view_az_deg.abs() < 1e-9 || (l.view_az_deg - 360.0).abs() < 1e-9);
+        assert!(l.bearing_deg.abs() < 1e-8 && l.elevation_deg.abs() < 1e-8);
+        assert!((l.closure_ftps - 300.0).abs() < 1e-8);
+        assert!(l.view_az_deg.abs() < 1e-8 || (l.view_az_deg - 360.0).abs() < 1e-8);
         // Target 30° right, 10° up in the observer frame.
         let obs = Pose::at(Vec3::zeros(), Attitude::new(deg(90.0), 0.0, 0.0)).unwrap();
         let dir = Vec3::new(-deg(30.0).sin() * deg(10.0).cos(), deg(30.0).cos() * deg(10.0).cos(), -deg(10.0).sin());
         let tgt = Pose::at(dir * 5000.0, Attitude::default()).unwrap();
         let l = Look::between(&obs, &tgt);
-        assert!((l.bearing_deg - 30.0).abs() < 1e-9, "{}", l.bearing_deg);
-        assert!((l.elevation_deg - 10.0).abs() < 1e-9);
+        assert!((l.bearing_deg - 30.0).abs() < 1e-8, "{}", l.bearing_deg);
+        assert!((l.elevation_deg - 10.0).abs() < 1e-8);
         let zero = Look::between(&obs, &obs);
         assert_eq!((zero.range_ft, zero.closure_ftps), (0.0, 0.0));
     }

@@ -12,7 +12,7 @@
 //!   column closes the seam), elevation clamped to [−90, 90], pole rows by [`PoleRows`]
 //!   (row mean by default). [`AreaLookup::area_ft2_body`] looks up straight from a body-frame
 //!   line of sight.
-//! * [`angles`] — a fast atan2 (error ≈ 3e-15 rad) and the az/el and bearing/elevation forms.
+//! * [`angles`] — a fast atan2 (error ≤ 2.3e-11 rad) and the az/el and bearing/elevation forms.
 //!
 //! Departure from DEGAS (§2.2–2.3, Q4/Q5/Q8/Q9): DEGAS looks the area up at the compass
 //! bearing ownship → intruder in local-level axes, nearest-neighbour without azimuth wrap,
