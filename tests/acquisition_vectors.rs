@@ -223,3 +223,39 @@ fn v7_degas_directory_loads_with_warnings_and_suggestions() {
     assert!(e.contains("c172"), "{e}");
     assert_eq!(lib.get("B738").unwrap().at(0, 6), 1675.0);
 }
+
+#[test]
+fn v8_degas_compat_c172() {
+    use seebeseen::acquisition::degas_compat::{DegasParams, DegasState, block_step, nearest_row};
+    let Some(lib) = degas_library() else { return };
+    let c172 = lib.get("c172").unwrap();
+    // §2.3 lookup vectors: L1 nearest, no wrap, first row wins ties.
+    for (ths, thz, az, el, a) in [
+        (7.4, 0.0, 0.0, 0.0, 110.0),
+        (7.5, 7.5, 0.0, 0.0, 110.0),
+        (-30.0, 0.0, 0.0, 0.0, 110.0),
+        (-90.0, 0.0, 0.0, 0.0, 110.0),
+        (359.0, 0.0, 360.0, 0.0, 110.0),
+        (200.0, -50.0, 195.0, -45.0, 369.0),
+        (270.0, -20.66, 270.0, -15.0, 167.0),
+    ] {
+        assert_eq!(nearest_row(c172, ths, thz), (az, el, a), "({ths}, {thz})");
+    }
+    // V8: ownship 150 kt north, intruder 110 kt south, head-on (RDOT 260 kt).
+    let kt = FT_PER_NMI / 3600.0;
+    let own = DegasState { n_dot_ftps: 150.0 * kt, ..Default::default() };
+    let pacq = |rng_ft: f64, t2_s: f64| {
+        let intr = DegasState { n_ft: rng_ft, n_dot_ftps: -110.0 * kt, ..Default::default() };
+        let s = block_step(&intr, &own, c172, &DegasParams { t2_s, ..Default::default() });
+        assert!((s.rdot_kt - 260.0).abs() < 1e-9);
+        (s.pacq, s.rng2)
+    };
+    for r in [6076.0, 1000.0, 1.0] {
+        assert_eq!(pacq(r, 0.0).0, 0.0);
+    }
+    assert!((pacq(0.1, 0.0).0 - 0.998889).abs() < 1e-6, "{}", pacq(0.1, 0.0).0);
+    let (p20, rng2) = pacq(6076.0, 20.0);
+    assert!(p20 == 0.0 && (rng2 - 876.0).abs() < 1e-9);
+    let (p30, rng2) = pacq(6076.0, 30.0);
+    assert!(p30 == 1.0 && (rng2 + 1724.0).abs() < 1e-9);
+}

@@ -17,14 +17,15 @@
 //!   (default 0.1 s): midpoint hazard, p = 1 − exp(−∫λ dt) against an independent uniform
 //!   from the observer's keyed stream; [`PostAcquisition::Latch`] or `TrackWhileInFov`;
 //!   records [`AcquisitionEvent`]s.
+//! * [`degas_compat`] — the DEGAS block as built (§2), opt-in, for comparisons.
 //! * [`closed_form`] — exact Λ of a head-on approach with E₁ (the `acquire` command).
 //!
 //! Departures from DEGAS `VisualAqSurveillance` (§2): consistent units (DEGAS divides A by
 //! 6076 once, integrates in hours, uses arc-minutes as radians, drops R from the exponent),
 //! body-frame angles instead of compass bearings, PL/PR as intensities, the alerted β and
 //! the alert event actually used, and an independent per-step draw against the per-step
-//! probability instead of a fresh uniform against the cumulative probability. There is no
-//! DEGAS-compatible mode in this build.
+//! probability instead of a fresh uniform against the cumulative probability.
+//! [`degas_compat`] reproduces the DEGAS block quirk by quirk for comparison runs (V8).
 //!
 //! ```
 //! use seebeseen::acquisition::{AcquisitionProcess, ObserverConfig, ObserverStreams};
@@ -42,6 +43,7 @@
 //! ```
 
 pub mod closed_form;
+pub mod degas_compat;
 mod fov;
 mod hazard;
 mod process;
