@@ -80,6 +80,16 @@ pub enum AcquisitionError {
         /// What is wrong.
         reason: &'static str,
     },
+    /// A config name is not one of the known values.
+    #[error("{field}: unknown value {found:?} (expected {expected})")]
+    UnknownName {
+        /// Config key.
+        field: &'static str,
+        /// The value given.
+        found: String,
+        /// The accepted values.
+        expected: &'static str,
+    },
     /// A per-step input is non-finite or impossible.
     #[error("non-finite or invalid {what}: {value}")]
     NonFinite {

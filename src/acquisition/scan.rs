@@ -141,6 +141,38 @@ pub enum Scan {
 }
 
 impl Scan {
+    /// The scan from config names: pattern `none` | `weighted` (the study's weights) |
+    /// `uniform` (the study's partitions, equal weights), mode `expected` | `gaze` (with
+    /// `dwell_s`, default 2 s in the study-style runs). Custom partitions: [`ScanPattern::new`].
+    pub fn from_names(pattern: &str, mode: &str, dwell_s: Real) -> Result<Self, AcquisitionError> {
+        let pattern = match pattern {
+            "none" => return Ok(Scan::None),
+            "weighted" => ScanPattern::study_weighted(),
+            "uniform" => ScanPattern::study_uniform(),
+            _ => {
+                return Err(AcquisitionError::UnknownName {
+                    field: "scan.pattern",
+                    found: pattern.to_string(),
+                    expected: "none, weighted or uniform",
+                });
+            }
+        };
+        let mode = match mode {
+            "expected" => ScanMode::Expected,
+            "gaze" => ScanMode::Gaze { dwell_s },
+            _ => {
+                return Err(AcquisitionError::UnknownName {
+                    field: "scan.mode",
+                    found: mode.to_string(),
+                    expected: "expected or gaze",
+                });
+            }
+        };
+        let scan = Scan::Pattern(pattern, mode);
+        scan.validate()?;
+        Ok(scan)
+    }
+
     /// Checks the gaze dwell.
     pub fn validate(&self) -> Result<(), AcquisitionError> {
         if let Scan::Pattern(_, ScanMode::Gaze { dwell_s }) = self {
@@ -252,6 +284,17 @@ mod tests {
         assert!(e(vec![p(-10.0, 10.0, 1.0), p(5.0, 20.0, 1.0)]).contains("partition 1: partitions must be sorted"));
         assert!(e(vec![p(-10.0, 10.0, 0.0)]).contains("all weights are 0"));
         assert!(e(vec![p(-10.0, 10.0, f64::NAN)]).contains("weight"));
+        assert_eq!(Scan::from_names("none", "gaze", 2.0).unwrap(), Scan::None);
+        assert_eq!(
+            Scan::from_names("uniform", "gaze", 2.0).unwrap(),
+            Scan::Pattern(ScanPattern::study_uniform(), ScanMode::Gaze { dwell_s: 2.0 })
+        );
+        assert_eq!(
+            Scan::from_names("dov", "expected", 2.0).unwrap_err().to_string(),
+            "scan.pattern: unknown value \"dov\" (expected none, weighted or uniform)"
+        );
+        assert!(Scan::from_names("weighted", "stare", 2.0).is_err());
+        assert!(Scan::from_names("weighted", "gaze", -1.0).is_err());
         let bad = Scan::Pattern(ScanPattern::study_weighted(), ScanMode::Gaze { dwell_s: 0.0 });
         assert!(bad.validate().unwrap_err().to_string().starts_with("scan.dwell_s = 0"));
     }
