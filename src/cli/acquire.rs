@@ -29,7 +29,8 @@ pub struct Args {
     /// Target type (ICAO designator, e.g. c172): uses its head-on table value A(0°, 0°).
     #[arg(long, value_name = "TYPE")]
     target: Option<String>,
-    /// Directory of DEGAS-format tables (<icao>.csv) for --target; default: the built-in tables.
+    /// Area tables for --target: a directory of DEGAS-format <icao>.csv files, one such file,
+    /// or an areas.bin pack; default: the built-in tables.
     #[arg(long, value_name = "DIR", requires = "target")]
     area_tables: Option<PathBuf>,
     /// Closing speed v, kt (> 0).
@@ -67,7 +68,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let a_ft2 = match (&args.target, args.area_ft2) {
         (Some(name), _) => {
             let lib = match &args.area_tables {
-                Some(dir) => AirframeLibrary::from_dir(dir)?,
+                Some(path) => AirframeLibrary::from_path(path)?,
                 None => AirframeLibrary::builtin()?,
             };
             let table = lib.get(name)?;

@@ -151,6 +151,32 @@ impl AirframeLibrary {
         Ok(Self::from_tables(dir.display().to_string(), tables))
     }
 
+    /// A directory of CSVs ([`AirframeLibrary::from_dir`]), a packed `areas.bin` (recognised by
+    /// its magic bytes) or a single `<designator>.csv`.
+    pub fn from_path(path: &Path) -> Result<Self, LibraryError> {
+        if path.is_dir() {
+            return Self::from_dir(path);
+        }
+        let io_err = |e: std::io::Error| LibraryError::Io { path: path.to_path_buf(), message: e.to_string() };
+        let bytes = std::fs::read(path).map_err(io_err)?;
+        if bytes.starts_with(&super::PACK_MAGIC) {
+            return Self::from_pack_bytes(&bytes, path.display().to_string());
+        }
+        let stem = path.file_stem().map(|s| s.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+        if !is_designator(&stem) {
+            return Err(LibraryError::Io {
+                path: path.to_path_buf(),
+                message: "not a directory, an area pack or a <designator>.csv table".into(),
+            });
+        }
+        let text = String::from_utf8(bytes).map_err(|_| LibraryError::Io {
+            path: path.to_path_buf(),
+            message: "not UTF-8 text (expected a DEGAS-format CSV table)".into(),
+        })?;
+        let table = degas_csv::parse(&text, path)?;
+        Ok(Self::from_tables(path.display().to_string(), BTreeMap::from([(stem, table)])))
+    }
+
     /// The table of a type; the designator is matched case-insensitively. Unknown types give
     /// an error listing close matches.
     pub fn get(&self, icao: &str) -> Result<&AreaTable, LibraryError> {
@@ -299,5 +325,20 @@ mod tests {
         std::fs::write(dir.path().join("bad1.csv"), good.replacen("50.000", "-1", 3)).unwrap();
         let e = AirframeLibrary::from_dir(dir.path()).unwrap_err().to_string();
         assert!(e.contains("bad1.csv: line 2: field a_ft: non-positive area -1"), "{e}");
+        // Single file and pack through from_path.
+        let one = AirframeLibrary::from_path(&dir.path().join("c172.csv")).unwrap();
+        assert_eq!(one.designators().collect::<Vec<_>>(), ["c172"]);
+        let mut pack = AreaPack::new("test", g);
+        pack.insert(PackedTable {
+            icao: "b738".into(),
+            source_mesh_sha256: String::new(),
+            method: "exact".into(),
+            a_ft2: vec![9.0; g.len()],
+        })
+        .unwrap();
+        let bin = dir.path().join("areas.bin");
+        std::fs::write(&bin, pack.to_bytes()).unwrap();
+        assert_eq!(AirframeLibrary::from_path(&bin).unwrap().get("b738").unwrap().at(3, 3), 9.0);
+        assert!(AirframeLibrary::from_path(&dir.path().join("3ds_encmdl.csv")).is_err());
     }
 }
