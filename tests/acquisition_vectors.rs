@@ -259,3 +259,20 @@ fn v8_degas_compat_c172() {
     let (p30, rng2) = pacq(6076.0, 30.0);
     assert!(p30 == 1.0 && (rng2 + 1724.0).abs() < 1e-9);
 }
+
+#[test]
+fn builtin_tables_match_the_committed_pack() {
+    let committed = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("area_tables/areas.bin");
+    match AirframeLibrary::builtin() {
+        Ok(lib) => {
+            assert!(committed.is_file());
+            let from_file = AirframeLibrary::from_path(&committed).unwrap();
+            assert_eq!(lib.designators().collect::<Vec<_>>(), from_file.designators().collect::<Vec<_>>());
+            assert!(!lib.is_empty());
+        }
+        Err(e) => {
+            assert!(!committed.is_file(), "areas.bin exists but is not embedded: {e}");
+            assert!(e.to_string().contains("no built-in area tables"));
+        }
+    }
+}

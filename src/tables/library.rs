@@ -82,7 +82,9 @@ pub enum LibraryError {
     #[error("{0}: no area tables found (expected files named <icao>.csv in the DEGAS format)")]
     Empty(PathBuf),
     /// This build has no embedded pack.
-    #[error("this build has no built-in area tables; pass --area-tables DIR (a directory of DEGAS-format CSVs)")]
+    #[error(
+        "this build has no built-in area tables (area_tables/areas.bin was missing at build time); pass --area-tables DIR (a directory of DEGAS-format CSVs)"
+    )]
     NoBuiltin,
 }
 
@@ -110,9 +112,18 @@ impl AirframeLibrary {
         Self { source_label, tables, warnings }
     }
 
-    /// The tables embedded in this build (`area_tables/areas.bin`).
+    /// The tables embedded in this build (`area_tables/areas.bin`, included at compile time
+    /// when the file exists; see `build.rs`). Decoded and V7-checked on each call.
     pub fn builtin() -> Result<Self, LibraryError> {
-        Err(LibraryError::NoBuiltin)
+        #[cfg(seebeseen_builtin_tables)]
+        {
+            static PACK: &[u8] = include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/area_tables/areas.bin"));
+            Self::from_pack_bytes(PACK, "<embedded areas.bin>")
+        }
+        #[cfg(not(seebeseen_builtin_tables))]
+        {
+            Err(LibraryError::NoBuiltin)
+        }
     }
 
     /// Decodes a packed `areas.bin` (format and version checked, every table V7-checked).
