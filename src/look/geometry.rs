@@ -48,6 +48,50 @@ impl Look {
         Self { range_ft, closure_ftps, view_az_deg, view_el_deg, bearing_deg, elevation_deg }
     }
 
+    /// Both looks of a pair at once: (`a` watching `b`, `b` watching `a`).
+    ///
+    /// The direction of `b` in `a`'s body frame is both `a`'s bearing/elevation of `b` and
+    /// the view direction for the lookup of `a`'s table, so two rotations and two angle pairs
+    /// serve both observers (half the work of two [`Look::between`] calls; same numbers).
+    #[inline]
+    pub fn pair(a: &Pose, b: &Pose) -> (Self, Self) {
+        let d = b.pos_ned_ft() - a.pos_ned_ft(); // a → b
+        let range_ft = d.norm_squared().sqrt();
+        let in_a = a.ned_to_body() * d; // b seen from a
+        let in_b = b.ned_to_body() * (-d); // a seen from b
+        let closure_ftps = if range_ft > 0.0 { -d.dot(&(b.vel_ned_ftps() - a.vel_ned_ftps())) / range_ft } else { 0.0 };
+        let (bearing_a, el_a) = bearing_el_deg(&in_a);
+        let (bearing_b, el_b) = bearing_el_deg(&in_b);
+        // Same wrap as `az_el_deg`: [0, 360), a tiny negative bearing maps to 0, not 360.
+        let az = |bearing: Real| {
+            if bearing >= 0.0 {
+                bearing
+            } else if bearing + 360.0 < 360.0 {
+                bearing + 360.0
+            } else {
+                0.0
+            }
+        };
+        (
+            Self {
+                range_ft,
+                closure_ftps,
+                view_az_deg: az(bearing_b),
+                view_el_deg: el_b,
+                bearing_deg: bearing_a,
+                elevation_deg: el_a,
+            },
+            Self {
+                range_ft,
+                closure_ftps,
+                view_az_deg: az(bearing_a),
+                view_el_deg: el_a,
+                bearing_deg: bearing_b,
+                elevation_deg: el_b,
+            },
+        )
+    }
+
     /// A straight head-on look at range `range_ft` closing at `closure_ftps`: both aircraft
     /// level and nose to nose (view (0, 0), bearing 0, elevation 0).
     pub fn head_on(range_ft: Real, closure_ftps: Real) -> Self {
@@ -96,6 +140,31 @@ mod tests {
     }
 
     #[test]
+    fn pair_equals_two_single_looks() {
+        let a = Pose::ned(Vec3::new(10.0, -300.0, -900.0), Vec3::new(200.0, 10.0, 1.0), Attitude::new(0.3, 0.1, -0.4))
+            .unwrap();
+        let b = Pose::ned(
+            Vec3::new(5000.0, 2000.0, -1500.0),
+            Vec3::new(-150.0, 30.0, -2.0),
+            Attitude::new(-2.0, -0.05, 0.6),
+        )
+        .unwrap();
+        let (ab, ba) = Look::pair(&a, &b);
+        for (got, want) in [(ab, Look::between(&a, &b)), (ba, Look::between(&b, &a))] {
+            for (x, y) in [
+                (got.range_ft, want.range_ft),
+                (got.closure_ftps, want.closure_ftps),
+                (got.view_az_deg, want.view_az_deg),
+                (got.view_el_deg, want.view_el_deg),
+                (got.bearing_deg, want.bearing_deg),
+                (got.elevation_deg, want.elevation_deg),
+            ] {
+                assert!((x - y).abs() < 1e-9, "{got:?} vs {want:?}");
+            }
+        }
+    }
+
+    #[test]
     fn closure_and_bearing_in_observer_frame() {
         // Observer heading east, banked; target 1 nmi ahead closing head-on at 300 ft/s.
         let obs = Pose::ned(Vec3::zeros(), Vec3::new(0.0, 200.0, 0.0), Attitude::new(deg(90.0), 0.0, 0.0)).unwrap();
@@ -114,6 +183,7 @@ mod tests {
         assert!((l.bearing_deg - 30.0).abs() < 1e-8, "{}", l.bearing_deg);
         assert!((l.elevation_deg - 10.0).abs() < 1e-8);
         let zero = Look::between(&obs, &obs);
+        assert_eq!(Look::pair(&obs, &obs).0, zero);
         assert_eq!((zero.range_ft, zero.closure_ftps), (0.0, 0.0));
     }
 }

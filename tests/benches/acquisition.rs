@@ -91,3 +91,32 @@ fn step_from_poses(b: divan::Bencher) {
         p.cumulative_hazard()
     });
 }
+
+/// The closed loop's per-step work for a pair, reported per aircraft step: both poses, one
+/// `Look::pair`, two lookups, two acquisition steps.
+#[divan::bench]
+fn pair_step_from_poses(b: divan::Bencher) {
+    let g = AzElGrid::default();
+    let t = AreaTable::new(g, g.cells().map(|(az, el)| 100.0 + (az % 360.0) * 0.1 + el.abs()).collect()).unwrap();
+    let lookup = AreaLookup::new(&t, PoleRows::RowMean);
+    let cfg = config(Scan::None);
+    let v = 150.0 * FTPS_PER_KT;
+    let states: Vec<(Vec3, Vec3)> = (0..N / 2)
+        .map(|k| {
+            let x = 20_000.0 - k as f64 * 8.0;
+            (Vec3::new(0.0, 0.0, -1000.0), Vec3::new(x, 0.02 * x, -1200.0))
+        })
+        .collect();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut p = AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(1, 2, 0)).unwrap();
+        let mut q = AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(1, 2, 1)).unwrap();
+        for (o, t) in &states {
+            let own = Pose::ned(*o, Vec3::new(v, 0.0, 0.0), Attitude::new(0.01, 0.02, 0.1)).unwrap();
+            let tgt = Pose::ned(*t, Vec3::new(-v, 0.0, 0.0), Attitude::new(3.13, 0.01, -0.05)).unwrap();
+            let (ot, to) = Look::pair(&own, &tgt);
+            divan::black_box(p.step(&ot, lookup.area_ft2(ot.view_az_deg, ot.view_el_deg)).unwrap());
+            divan::black_box(q.step(&to, lookup.area_ft2(to.view_az_deg, to.view_el_deg)).unwrap());
+        }
+        p.cumulative_hazard() + q.cumulative_hazard()
+    });
+}
