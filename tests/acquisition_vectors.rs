@@ -276,3 +276,47 @@ fn builtin_tables_match_the_committed_pack() {
         }
     }
 }
+
+mod look_symmetry {
+    use proptest::prelude::*;
+    use seebeseen::look::{AreaLookup, Look, PoleRows, Pose};
+    use seebeseen::math::{Attitude, Mat3, Vec3};
+    use seebeseen::tables::{AreaTable, AzElGrid};
+
+    /// Left/right and antipodally symmetric (an orthographic silhouette of a symmetric body).
+    fn symmetric() -> AreaLookup {
+        let g = AzElGrid::default();
+        let f = |az: f64, el: f64| {
+            let (a, e) = (az.to_radians(), el.to_radians());
+            120.0 + 300.0 * e.sin().powi(2) + 40.0 * a.sin().powi(2) * e.cos().powi(2)
+        };
+        AreaLookup::new(
+            &AreaTable::new(g, g.cells().map(|(az, el)| f(az % 360.0, el)).collect()).unwrap(),
+            PoleRows::RowMean,
+        )
+    }
+
+    proptest! {
+        #[test]
+        fn mirrored_and_reversed_lines_of_sight_see_the_same_area(
+            psi in -3.2f64..3.2, theta in -1.5f64..1.5, phi in -3.2f64..3.2,
+            x in -3e4f64..3e4, y in -3e4f64..3e4, z in -5e3f64..5e3,
+        ) {
+            prop_assume!(x.hypot(y) > 100.0);
+            let table = symmetric();
+            let att = Attitude::new(psi, theta, phi);
+            let tgt = Pose::at(Vec3::zeros(), att).unwrap();
+            let c = att.ned_to_body();
+            let l = Vec3::new(x, y, z);
+            let area = |l: Vec3| {
+                let look = Look::between(&Pose::at(l, Attitude::default()).unwrap(), &tgt);
+                table.area_ft2(look.view_az_deg, look.view_el_deg)
+            };
+            // Reflection in the target's plane of symmetry (body x–z plane).
+            let mirror = c.transpose() * Mat3::from_diagonal(&Vec3::new(1.0, -1.0, 1.0)) * c * l;
+            prop_assert!((area(l) - area(mirror)).abs() < 1e-6, "{} vs {}", area(l), area(mirror));
+            // Viewing from the opposite side: (az + 180, −el).
+            prop_assert!((area(l) - area(-l)).abs() < 1e-6);
+        }
+    }
+}
