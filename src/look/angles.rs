@@ -1,6 +1,6 @@
 //! Fast, accurate atan2 for the per-step angles (the look is the hot path of the closed loop).
 
-use crate::math::{Attitude, Mat3, Real, Vec3};
+use crate::math::{Real, Vec3};
 use crate::units::DEG_PER_RAD;
 
 /// Coefficients c_k of atan t ≈ t·Σ c_k t^{2k} on [0, 1], fitted for minimal maximum error
@@ -48,58 +48,6 @@ pub fn atan2(y: Real, x: Real) -> Real {
     if y < 0.0 { -a } else { a }
 }
 
-/// (sin x, cos x) for x in rad, max error ≈ 2e-16 against libm for |x| ≤ 1e5 (libm beyond).
-///
-/// Cody–Waite reduction x = k·π/2 + r with π/2 split in a 33-bit head and a tail (exact
-/// k·head for |k| < 2²⁰), Taylor polynomials on |r| ≤ π/4 to r¹⁵ and r¹⁶ (truncation
-/// < 5e-17), and the quadrant swap. About three times faster than libm's `sin_cos`; used to
-/// build the NED → body matrix of every [`super::Pose`].
-#[inline]
-pub fn sin_cos(x: Real) -> (Real, Real) {
-    const PIO2_HI: Real = 1.570_796_326_734_125_6; // first 33 bits of π/2
-    const PIO2_LO: Real = 6.077_100_506_506_192e-11; // π/2 − PIO2_HI
-    if x.is_nan() || x.abs() > 1e5 {
-        return x.sin_cos();
-    }
-    let k = (x * std::f64::consts::FRAC_2_PI).round();
-    let r = (x - k * PIO2_HI) - k * PIO2_LO;
-    let r2 = r * r;
-    let r4 = r2 * r2;
-    // sin r = r·(1 − r²/3! + r⁴/5! − …), cos r = 1 − r²/2! + r⁴/4! − …, Estrin-paired.
-    let s_lo = (1.0 - r2 / 6.0) + r4 * (1.0 / 120.0 - r2 / 5040.0);
-    let s_hi = (1.0 / 362_880.0 - r2 / 39_916_800.0) + r4 * (1.0 / 6_227_020_800.0 - r2 / 1_307_674_368_000.0);
-    let sin_r = r * (s_lo + r4 * r4 * s_hi);
-    let c_lo = (1.0 - r2 / 2.0) + r4 * (1.0 / 24.0 - r2 / 720.0);
-    let c_hi = (1.0 / 40_320.0 - r2 / 3_628_800.0) + r4 * (1.0 / 479_001_600.0 - r2 / 87_178_291_200.0);
-    let cos_r = c_lo + r4 * r4 * (c_hi + r4 * r4 / 20_922_789_888_000.0);
-    match (k as i64).rem_euclid(4) {
-        0 => (sin_r, cos_r),
-        1 => (cos_r, -sin_r),
-        2 => (-sin_r, -cos_r),
-        _ => (-cos_r, sin_r),
-    }
-}
-
-/// NED → body direction-cosine matrix `R1(φ)·R2(θ)·R3(ψ)` built with [`sin_cos`]; equal to
-/// [`crate::math::Attitude::ned_to_body`] within 1e-15 (tested).
-#[inline]
-pub fn ned_to_body(att: &Attitude) -> Mat3 {
-    let (sps, cps) = sin_cos(att.psi_rad);
-    let (sth, cth) = sin_cos(att.theta_rad);
-    let (sph, cph) = sin_cos(att.phi_rad);
-    Mat3::new(
-        cth * cps,
-        cth * sps,
-        -sth,
-        sph * sth * cps - cph * sps,
-        sph * sth * sps + cph * cps,
-        sph * cth,
-        cph * sth * cps + sph * sps,
-        cph * sth * sps - sph * cps,
-        cph * cth,
-    )
-}
-
 /// (az, el) in degrees of a body-frame direction: az = atan2(b_y, b_x) in [0, 360) clockwise
 /// from the nose, el = atan2(−b_z, √(b_x² + b_y²)) in [−90, 90], positive up (§3.2).
 #[inline]
@@ -124,23 +72,6 @@ pub fn bearing_el_deg(b: &Vec3) -> (Real, Real) {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn sin_cos_and_dcm_match_libm() {
-        let mut worst: f64 = 0.0;
-        for i in -200_000i64..200_000 {
-            let x = i as f64 * 0.000_731_1 * (1.0 + (i.rem_euclid(13)) as f64);
-            let ((s, c), (s0, c0)) = (sin_cos(x), x.sin_cos());
-            worst = worst.max((s - s0).abs()).max((c - c0).abs());
-        }
-        assert!(worst < 1e-15, "{worst:e}");
-        assert_eq!(sin_cos(0.0), (0.0, 1.0));
-        assert_eq!(sin_cos(1e9), 1e9f64.sin_cos());
-        assert!(sin_cos(f64::NAN).0.is_nan());
-        for att in [Attitude::new(0.3, -0.2, 2.9), Attitude::new(-3.1, 1.5, -0.7), Attitude::new(100.0, 0.0, -50.0)] {
-            assert!((ned_to_body(&att) - att.ned_to_body()).abs().max() < 1e-15);
-        }
-    }
 
     #[test]
     fn matches_libm() {

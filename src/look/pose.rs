@@ -13,8 +13,7 @@ pub struct StateError {
 }
 
 /// One aircraft at one instant: NED position (ft), NED velocity (ft/s) and 3-2-1 attitude
-/// (rad), with the NED → body direction-cosine matrix computed once on construction (fast
-/// sin/cos, [`super::angles::ned_to_body`]).
+/// (rad), with the NED → body direction-cosine matrix computed once on construction.
 ///
 /// Build one per aircraft per step and use it both as observer and as target.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,7 +44,7 @@ impl Pose {
                 return Err(StateError { field, value });
             }
         }
-        Ok(Self { pos_ned_ft, vel_ned_ftps, att, ned_to_body: super::angles::ned_to_body(&att) })
+        Ok(Self { pos_ned_ft, vel_ned_ftps, att, ned_to_body: att.ned_to_body() })
     }
 
     /// A pose from a DEGAS `AircraftState` (`n_ft, e_ft, h_ft`, h up) and `AircraftStateRate`
@@ -101,7 +100,7 @@ impl Pose {
             pos_ned_ft: 0.5 * (a.pos_ned_ft + b.pos_ned_ft),
             vel_ned_ftps: 0.5 * (a.vel_ned_ftps + b.vel_ned_ftps),
             att,
-            ned_to_body: super::angles::ned_to_body(&att),
+            ned_to_body: att.ned_to_body(),
         }
     }
 }

@@ -61,7 +61,7 @@ fn attitude_transform_and_lookup(b: divan::Bencher) {
     b.counter(ItemsCount::new(N)).bench(|| {
         let mut acc = 0.0;
         for (o, t, a) in &s {
-            acc += lookup.area_ft2_body(&(seebeseen::look::angles::ned_to_body(a) * (o - t)));
+            acc += lookup.area_ft2_body(&(a.ned_to_body() * (o - t)));
         }
         divan::black_box(acc)
     });
