@@ -1,0 +1,197 @@
+//! Fast silhouette area: scan conversion into a coverage bitmap.
+//!
+//! The frame is the projected bounding box padded by one sample, with square samples of
+//! side h = max(width, height) / (resolution_px · subsamples − 2). A sample (a point at a
+//! sub-pixel centre) is covered when it lies inside any triangle (half-open spans, so shared
+//! edges are counted once); triangles are ORed into one bit per sample, so overlap is never
+//! counted twice. Area = covered fraction × frame area = covered samples × h².
+//!
+//! Error bound: each sample misjudges at most the part of its h × h cell on the wrong side of
+//! the silhouette boundary, and only cells the boundary crosses can be misjudged. The
+//! bitmap's own boundary (sample pairs that differ, horizontally n_h and vertically n_v) is a
+//! Manhattan length (n_h + n_v)·h ≥ the true boundary length L; the bound reported is
+//! (n_h + n_v) · h² / 2 ≈ L·h/2 (exact for features wider than a sample; thinner features can
+//! be missed entirely and the bound then underestimates). Errors of opposite sign cancel, so
+//! the actual error is far below the bound (docs/area-tables.md has the measured errors).
+
+use super::{AreaEstimate, RasterSettings};
+
+/// A coverage bitmap of one view: `rows` × `words_per_row` 64-bit words, bit i of a row is
+/// the sample at x = x0 + (i + ½)·h.
+#[derive(Debug, Clone)]
+pub struct Coverage {
+    /// Sample columns.
+    pub width: usize,
+    /// Sample rows (row 0 at the bottom, y increasing up).
+    pub height: usize,
+    /// Sample spacing, ft.
+    pub h_ft: f64,
+    /// Frame origin (lower-left corner), ft, image coordinates.
+    pub origin_ft: [f64; 2],
+    words_per_row: usize,
+    bits: Vec<u64>,
+}
+
+impl Coverage {
+    /// Rasterises triangles `tris` over projected points `pts` (ft).
+    pub fn rasterize(pts: &[[f64; 2]], tris: &[[u32; 3]], s: RasterSettings) -> Self {
+        let n = (s.resolution_px.max(1) as usize * s.subsamples.max(1) as usize).max(8);
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for t in tris {
+            for &i in t {
+                let p = pts[i as usize];
+                for k in 0..2 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
+        }
+        let ext = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        if ext.is_nan() || ext <= 0.0 {
+            return Self { width: 0, height: 0, h_ft: 0.0, origin_ft: [0.0; 2], words_per_row: 0, bits: Vec::new() };
+        }
+        let h = ext / (n - 2) as f64;
+        let origin = [lo[0] - h, lo[1] - h];
+        let width = (((hi[0] - lo[0]) / h).ceil() as usize + 2).min(n);
+        let height = (((hi[1] - lo[1]) / h).ceil() as usize + 2).min(n);
+        Self::rasterize_in_frame(pts, tris, origin, h, width, height)
+    }
+
+    /// Rasterises into a given frame: lower-left corner `origin_ft`, sample spacing `h_ft`,
+    /// `width` × `height` samples; geometry outside the frame is clipped.
+    pub fn rasterize_in_frame(
+        pts: &[[f64; 2]],
+        tris: &[[u32; 3]],
+        origin_ft: [f64; 2],
+        h_ft: f64,
+        width: usize,
+        height: usize,
+    ) -> Self {
+        let words_per_row = width.div_ceil(64);
+        let bits = vec![0; words_per_row * height];
+        let mut cov = Self { width, height, h_ft, origin_ft, words_per_row, bits };
+        let to_sample = |p: [f64; 2]| [(p[0] - origin_ft[0]) / h_ft, (p[1] - origin_ft[1]) / h_ft];
+        for t in tris {
+            let v = t.map(|i| to_sample(pts[i as usize]));
+            cov.fill_triangle(v);
+        }
+        cov
+    }
+
+    /// Sets the samples whose centres (i + ½, j + ½) lie in the triangle (sample units).
+    fn fill_triangle(&mut self, mut v: [[f64; 2]; 3]) {
+        v.sort_by(|a, b| a[1].total_cmp(&b[1]));
+        let [a, b, c] = v;
+        if c[1] - a[1] <= 0.0 {
+            return;
+        }
+        let j0 = (a[1] - 0.5).ceil().max(0.0) as usize;
+        let j1 = ((c[1] - 0.5).ceil().max(0.0) as usize).min(self.height);
+        let x_at = |p: [f64; 2], q: [f64; 2], y: f64| p[0] + (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]);
+        for j in j0..j1 {
+            let y = j as f64 + 0.5;
+            let xl = x_at(a, c, y);
+            let xs = if y < b[1] { x_at(a, b, y) } else { x_at(b, c, y) };
+            let (x0, x1) = if xl < xs { (xl, xs) } else { (xs, xl) };
+            let i0 = (x0 - 0.5).ceil().max(0.0) as usize;
+            let i1 = ((x1 - 0.5).ceil().max(0.0) as usize).min(self.width);
+            if i0 < i1 {
+                self.fill_span(j, i0, i1);
+            }
+        }
+    }
+
+    fn fill_span(&mut self, j: usize, i0: usize, i1: usize) {
+        let row = &mut self.bits[j * self.words_per_row..(j + 1) * self.words_per_row];
+        let (w0, w1) = (i0 / 64, (i1 - 1) / 64);
+        let lo_mask = !0u64 << (i0 % 64);
+        let hi_mask = !0u64 >> (63 - (i1 - 1) % 64);
+        if w0 == w1 {
+            row[w0] |= lo_mask & hi_mask;
+        } else {
+            row[w0] |= lo_mask;
+            for w in &mut row[w0 + 1..w1] {
+                *w = !0;
+            }
+            row[w1] |= hi_mask;
+        }
+    }
+
+    /// True when sample (i, j) is covered.
+    pub fn get(&self, i: usize, j: usize) -> bool {
+        i < self.width && j < self.height && self.bits[j * self.words_per_row + i / 64] >> (i % 64) & 1 == 1
+    }
+
+    /// Number of covered samples.
+    pub fn covered(&self) -> u64 {
+        self.bits.iter().map(|w| u64::from(w.count_ones())).sum()
+    }
+
+    /// Number of horizontally and vertically adjacent sample pairs that differ.
+    pub fn boundary_pairs(&self) -> u64 {
+        let wpr = self.words_per_row;
+        let mut n = 0u64;
+        for j in 0..self.height {
+            let row = &self.bits[j * wpr..(j + 1) * wpr];
+            for (k, &w) in row.iter().enumerate() {
+                // Horizontal: bit i vs bit i+1, carrying across words (padding bits are 0).
+                let next_low = if k + 1 < wpr { row[k + 1] & 1 } else { 0 };
+                n += u64::from((w ^ ((w >> 1) | (next_low << 63))).count_ones());
+                if j + 1 < self.height {
+                    n += u64::from((w ^ self.bits[(j + 1) * wpr + k]).count_ones());
+                }
+            }
+        }
+        n
+    }
+
+    /// Area = covered samples × h², with the bound (boundary pairs) × h² / 2, ft².
+    pub fn estimate(&self) -> AreaEstimate {
+        let h2 = self.h_ft * self.h_ft;
+        AreaEstimate { a_ft2: self.covered() as f64 * h2, bound_ft2: self.boundary_pairs() as f64 * h2 / 2.0 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testmesh::{cuboid, sphere};
+    use super::super::{Method, projected_area};
+    use super::*;
+
+    #[test]
+    fn square_and_triangle_areas() {
+        let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+        let e = Coverage::rasterize(&pts, &[[0, 1, 2], [0, 2, 3]], RasterSettings::default()).estimate();
+        assert!((e.a_ft2 - 4.0).abs() <= e.bound_ft2 && (e.a_ft2 - 4.0).abs() < 4e-3, "{e:?}");
+        // The same square twice: overlap is not double counted.
+        let e2 = Coverage::rasterize(&pts, &[[0, 1, 2], [0, 2, 3], [1, 2, 3], [0, 1, 3]], RasterSettings::default());
+        assert_eq!(e2.estimate().a_ft2, e.a_ft2);
+        let tri = [[0.0, 0.0], [3.0, 0.3], [1.0, 2.0]];
+        let a = 0.5 * (3.0 * 2.0 - 0.3 * 1.0);
+        let e =
+            Coverage::rasterize(&tri, &[[0, 1, 2]], RasterSettings { resolution_px: 256, subsamples: 4 }).estimate();
+        assert!((e.a_ft2 - a).abs() <= e.bound_ft2, "{e:?} vs {a}");
+        assert!((e.a_ft2 - a).abs() < 1e-3 * a);
+    }
+
+    #[test]
+    fn matches_exact_on_shapes() {
+        let mut m = cuboid([0.0, 0.0, 0.0], [4.0, 4.0, 1.0]);
+        m.append(&cuboid([2.0, 2.0, 0.0], [6.0, 6.0, 1.0]));
+        m.append(&sphere(1.5, 24, 48));
+        for (az, el) in [(0.0, 0.0), (30.0, 20.0), (0.0, 90.0), (250.0, -65.0)] {
+            let ex = projected_area(&m, az, el, Method::Exact).a_ft2;
+            let r = projected_area(&m, az, el, Method::default());
+            assert!((r.a_ft2 - ex).abs() <= r.bound_ft2, "{az} {el}: {r:?} vs {ex}");
+            assert!((r.a_ft2 / ex - 1.0).abs() < 1e-3, "{az} {el}: {r:?} vs {ex}");
+        }
+    }
+
+    #[test]
+    fn empty_and_flat_input() {
+        let c = Coverage::rasterize(&[], &[], RasterSettings::default());
+        assert_eq!(c.estimate().a_ft2, 0.0);
+        let pts = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]];
+        assert_eq!(Coverage::rasterize(&pts, &[[0, 1, 2]], RasterSettings::default()).covered(), 0);
+    }
+}
