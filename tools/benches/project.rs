@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use seebeseen_tools::mesh::{self, LoadOptions, Mesh};
-use seebeseen_tools::project::{Method, RasterSettings, projected_area};
+use seebeseen_tools::project::{Method, Prepared, RasterSettings, projected_area};
 
 fn main() {
     for icao in ["c172", "b738"] {
@@ -31,6 +31,7 @@ fn run(bencher: divan::Bencher, icao: &str, method: Method) {
         eprintln!("models/{icao}.obj missing: skipped");
         return;
     };
+    let m = Prepared::new(m);
     let vs = views();
     bencher
         .counter(divan::counter::ItemsCount::new(vs.len()))

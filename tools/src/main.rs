@@ -100,6 +100,9 @@ struct BuildArgs {
     /// Raster: samples per pixel side.
     #[arg(long, default_value_t = RasterSettings::default().subsamples)]
     subsamples: u32,
+    /// Write only `areas.bin`, no per-type CSV files.
+    #[arg(long)]
+    no_csv: bool,
     /// Hide the progress bar.
     #[arg(long)]
     quiet: bool,
@@ -214,7 +217,8 @@ fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
     };
     let built = tables::build_tables(&jobs, &meshes, grid, method, &tick)?;
     bar.finish_and_clear();
-    tables::write_outputs(&a.out, &built, grid).with_context(|| format!("writing {}", a.out.display()))?;
+    let mode = tables::WriteMode { csv: !a.no_csv, merge: !a.all };
+    tables::write_outputs(&a.out, &built, grid, mode).with_context(|| format!("writing {}", a.out.display()))?;
     let tris: usize = built.iter().map(|b| b.report.triangles).sum();
     let degenerate: usize = built.iter().map(|b| b.report.degenerate_triangles).sum();
     let worst = built.iter().map(|b| b.max_rel_bound).fold(0.0, f64::max);

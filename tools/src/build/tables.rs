@@ -7,7 +7,7 @@ use seebeseen::io::Located;
 use seebeseen::tables::{AreaPack, AreaTable, AzElGrid, PackedTable, TableError, degas_csv, quantize_area_ft2};
 
 use crate::mesh::{self, LoadOptions, LoadedMesh, MeshError};
-use crate::project::{Method, projected_area};
+use crate::project::{Method, Prepared, projected_area};
 
 /// One mesh to tabulate.
 #[derive(Debug, Clone, PartialEq)]
@@ -117,10 +117,11 @@ pub fn build_tables(
     let n_az = grid.n_az() - 1;
     let views: Vec<(usize, usize, usize)> =
         (0..meshes.len()).flat_map(|m| (0..grid.n_el()).flat_map(move |j| (0..n_az).map(move |i| (m, i, j)))).collect();
+    let prepared: Vec<Prepared> = meshes.par_iter().map(|l| Prepared::new(l.mesh.clone())).collect();
     let results: Vec<(f64, f64)> = views
         .par_iter()
         .map(|&(m, i, j)| {
-            let e = projected_area(&meshes[m].mesh, grid.az_deg(i), grid.el_deg(j), method);
+            let e = projected_area(&prepared[m], grid.az_deg(i), grid.el_deg(j), method);
             tick();
             (e.a_ft2, e.bound_ft2)
         })
@@ -151,27 +152,44 @@ pub fn build_tables(
         .collect()
 }
 
-/// Writes `<out>/<icao>.csv` for each table and merges them into `<out>/areas.bin` (kept
-/// entries of other types if the existing pack has the same grid; replaced otherwise). All
+/// What [`write_outputs`] writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WriteMode {
+    /// Write `<icao>.csv` files (else only `areas.bin`).
+    pub csv: bool,
+    /// Keep the other types of an existing `areas.bin` with the same grid (else start a new
+    /// pack holding exactly `built`, as `build --all` does).
+    pub merge: bool,
+}
+
+/// Writes `<out>/<icao>.csv` for each table and `<out>/areas.bin` (see [`WriteMode`]). All
 /// writes are atomic. Returns the pack written.
-pub fn write_outputs(out: &Path, built: &[BuiltTable], grid: AzElGrid) -> Result<AreaPack, BuildError> {
+pub fn write_outputs(
+    out: &Path,
+    built: &[BuiltTable],
+    grid: AzElGrid,
+    mode: WriteMode,
+) -> Result<AreaPack, BuildError> {
     let io = |path: &Path| {
         let path = path.to_path_buf();
         move |e: std::io::Error| BuildError::Io { path, message: e.to_string() }
     };
     std::fs::create_dir_all(out).map_err(io(out))?;
     let bin = out.join("areas.bin");
-    let mut pack = match std::fs::read(&bin) {
-        Ok(bytes) => match AreaPack::from_bytes(&bytes) {
+    let existing = if mode.merge { std::fs::read(&bin).ok() } else { None };
+    let mut pack = match existing {
+        Some(bytes) => match AreaPack::from_bytes(&bytes) {
             Ok(p) if p.grid == grid => p,
             _ => AreaPack::new(super::TOOL_VERSION, grid),
         },
-        Err(_) => AreaPack::new(super::TOOL_VERSION, grid),
+        None => AreaPack::new(super::TOOL_VERSION, grid),
     };
     pack.tool = super::TOOL_VERSION.to_string();
     for b in built {
-        let path = out.join(format!("{}.csv", b.packed.icao));
-        seebeseen::io::atomic_write(&path, degas_csv::to_string(&b.table).as_bytes()).map_err(io(&path))?;
+        if mode.csv {
+            let path = out.join(format!("{}.csv", b.packed.icao));
+            seebeseen::io::atomic_write(&path, degas_csv::to_string(&b.table).as_bytes()).map_err(io(&path))?;
+        }
         pack.tables.remove(&b.packed.icao);
         pack.insert(b.packed.clone()).map_err(|source| BuildError::Table { icao: b.packed.icao.clone(), source })?;
     }
@@ -215,13 +233,13 @@ mod tests {
             assert!((t.values_ft2()[k] - want).abs() < 1.5e-3, "{az} {el}");
         }
         let out = dir.path().join("out");
-        let pack = write_outputs(&out, &built, grid).unwrap();
+        let pack = write_outputs(&out, &built, grid, WriteMode { csv: true, merge: true }).unwrap();
         let bytes = std::fs::read(out.join("areas.bin")).unwrap();
         assert_eq!(AreaPack::from_bytes(&bytes).unwrap(), pack);
         assert_eq!(read_csv(&out.join("bx1.csv")).unwrap(), *t);
         let csv = std::fs::read(out.join("bx1.csv")).unwrap();
         let again = build_tables(&jobs, &meshes, grid, Method::Exact, &|| {}).unwrap();
-        write_outputs(&out, &again, grid).unwrap();
+        write_outputs(&out, &again, grid, WriteMode { csv: true, merge: true }).unwrap();
         assert_eq!(std::fs::read(out.join("bx1.csv")).unwrap(), csv);
         assert_eq!(std::fs::read(out.join("areas.bin")).unwrap(), bytes);
         assert!(jobs_for_types(dir.path(), &["zz9".into()]).is_err());

@@ -98,11 +98,15 @@ fn contour_length(c: &[IntPoint<i32>]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::super::testmesh::{cuboid, cylinder, sphere};
-    use super::super::{Method, projected_area};
+    use super::super::{Method, Prepared, projected_area, projected_area_all};
     use super::*;
 
+    /// Exact area with culling, checked against the unculled union.
     fn exact(m: &crate::mesh::Mesh, az: f64, el: f64) -> f64 {
-        projected_area(m, az, el, Method::Exact).a_ft2
+        let a = projected_area(&Prepared::new(m.clone()), az, el, Method::Exact).a_ft2;
+        let all = projected_area_all(m, az, el, Method::Exact).a_ft2;
+        assert!((a - all).abs() <= 1e-6 * all.max(1.0), "culled {a} vs all {all}");
+        a
     }
 
     #[test]
@@ -156,6 +160,35 @@ mod tests {
         ring.append(&cuboid([0.0, 0.0, 0.0], [1.0, 4.0, 1.0]));
         ring.append(&cuboid([3.0, 0.0, 0.0], [4.0, 4.0, 1.0]));
         assert!((exact(&ring, 0.0, 90.0) - 12.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn cauchy_mean_projected_area_is_a_quarter_of_the_surface() {
+        // Midpoint quadrature over the sphere, 5° cells, cos(el) weights.
+        let mean = |m: &crate::mesh::Mesh| {
+            let p = Prepared::new(m.clone());
+            let (mut s, mut w) = (0.0, 0.0);
+            for j in 0..36 {
+                let el = -87.5 + 5.0 * j as f64;
+                for i in 0..72 {
+                    s += el.to_radians().cos() * projected_area(&p, 2.5 + 5.0 * i as f64, el, Method::Exact).a_ft2;
+                    w += el.to_radians().cos();
+                }
+            }
+            s / w
+        };
+        let b = cuboid([0.0, 0.0, 0.0], [10.0, 4.0, 2.0]);
+        assert!((mean(&b) / 34.0 - 1.0).abs() < 5e-3, "{}", mean(&b));
+        let s = sphere(2.0, 24, 48);
+        let area: f64 = s
+            .triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| s.vertices_ft[i as usize]);
+                0.5 * (b - a).cross(&(c - a)).norm()
+            })
+            .sum();
+        assert!((mean(&s) / (area / 4.0) - 1.0).abs() < 5e-3);
     }
 
     #[test]

@@ -21,8 +21,11 @@
 //! assert_eq!(Method::default().name(), "raster:512x4");
 //! ```
 
+mod cull;
 pub mod exact;
 pub mod raster;
+
+pub use cull::Prepared;
 
 use seebeseen::math::Vec3;
 
@@ -120,8 +123,20 @@ pub struct AreaEstimate {
     pub bound_ft2: f64,
 }
 
-/// Silhouette area of `mesh` seen from (az_deg, el_deg) with `method`.
-pub fn projected_area(mesh: &Mesh, az_deg: f64, el_deg: f64, method: Method) -> AreaEstimate {
+/// Silhouette area of a prepared mesh seen from (az_deg, el_deg) with `method`; closed,
+/// oriented parts contribute only their front faces (see [`Prepared`]).
+pub fn projected_area(prepared: &Prepared, az_deg: f64, el_deg: f64, method: Method) -> AreaEstimate {
+    let basis = ViewBasis::new(az_deg, el_deg);
+    let tris = prepared.visible_triangles(&basis.d);
+    let pts = basis.project(&prepared.mesh);
+    match method {
+        Method::Exact => exact::union_area(&pts, &tris),
+        Method::Raster(s) => raster::Coverage::rasterize(&pts, &tris, s).estimate(),
+    }
+}
+
+/// [`projected_area`] without culling: every triangle takes part (reference path for tests).
+pub fn projected_area_all(mesh: &Mesh, az_deg: f64, el_deg: f64, method: Method) -> AreaEstimate {
     let pts = ViewBasis::new(az_deg, el_deg).project(mesh);
     match method {
         Method::Exact => exact::union_area(&pts, &mesh.triangles),
@@ -157,9 +172,11 @@ pub(crate) mod testmesh {
         let mut m = Mesh::default();
         for i in 0..=n_lat {
             let th = std::f64::consts::PI * f64::from(i) / f64::from(n_lat);
+            // Exact poles, so the pole vertices weld and the mesh is closed.
+            let st = if i == 0 || i == n_lat { 0.0 } else { th.sin() };
             for j in 0..n_lon {
                 let ph = 2.0 * std::f64::consts::PI * f64::from(j) / f64::from(n_lon);
-                m.vertices_ft.push(Point3::new(r * th.sin() * ph.cos(), r * th.sin() * ph.sin(), r * th.cos()));
+                m.vertices_ft.push(Point3::new(r * st * ph.cos(), r * st * ph.sin(), r * th.cos()));
             }
         }
         for i in 0..n_lat {

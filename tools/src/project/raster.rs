@@ -155,7 +155,7 @@ impl Coverage {
 #[cfg(test)]
 mod tests {
     use super::super::testmesh::{cuboid, sphere};
-    use super::super::{Method, projected_area};
+    use super::super::{Method, Prepared, projected_area};
     use super::*;
 
     #[test]
@@ -179,6 +179,7 @@ mod tests {
         let mut m = cuboid([0.0, 0.0, 0.0], [4.0, 4.0, 1.0]);
         m.append(&cuboid([2.0, 2.0, 0.0], [6.0, 6.0, 1.0]));
         m.append(&sphere(1.5, 24, 48));
+        let m = Prepared::new(m);
         for (az, el) in [(0.0, 0.0), (30.0, 20.0), (0.0, 90.0), (250.0, -65.0)] {
             let ex = projected_area(&m, az, el, Method::Exact).a_ft2;
             let r = projected_area(&m, az, el, Method::default());

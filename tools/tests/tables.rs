@@ -1,0 +1,149 @@
+//! Integration checks of the committed meshes and tables (issue 2 item 10):
+//! * regenerating `area_tables/` from `models/` reproduces every file byte for byte;
+//! * the production raster tables are within 0.3 % of the exact reference on every cell of
+//!   every table (`tools/tests/data/exact15/areas.bin`, made by
+//!   `areagen build --all --method exact --no-csv --out tools/tests/data/exact15`), whose
+//!   mesh hashes must match the meshes and whose values are spot-checked by recomputation;
+//! * A(d) = A(−d) for every committed mesh (exact reference, all cells);
+//! * Cauchy's formula on the convex hulls of committed meshes.
+//!
+//! Without meshes in `models/` the checks skip with a message, except under `CI=true`.
+
+use std::path::{Path, PathBuf};
+
+use seebeseen::tables::{AreaPack, AzElGrid, degas_csv};
+use seebeseen_tools::build::tables::{self, BuiltTable, MeshJob};
+use seebeseen_tools::mesh::{LoadedMesh, Mesh};
+use seebeseen_tools::project::{Method, Prepared, projected_area};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// Jobs and meshes of `models/`, or `None` (skip) when there are none outside CI.
+fn models() -> Option<(Vec<MeshJob>, Vec<LoadedMesh>)> {
+    match tables::jobs_in_dir(&root().join("models")) {
+        Ok(jobs) => {
+            let meshes = tables::load_all(&jobs).expect("committed meshes load");
+            Some((jobs, meshes))
+        }
+        Err(e) => {
+            assert!(std::env::var("CI").map(|v| v != "true").unwrap_or(true), "CI=true needs models/: {e}");
+            eprintln!("skipping: {e}");
+            None
+        }
+    }
+}
+
+fn exact_reference() -> AreaPack {
+    let p = root().join("tools/tests/data/exact15/areas.bin");
+    AreaPack::from_bytes(&std::fs::read(&p).expect("exact reference pack present")).expect("valid pack")
+}
+
+fn production(jobs: &[MeshJob], meshes: &[LoadedMesh]) -> Vec<BuiltTable> {
+    tables::build_tables(jobs, meshes, AzElGrid::default(), Method::default(), &|| {}).expect("tables build")
+}
+
+#[test]
+fn committed_tables_regenerate_byte_for_byte_and_match_exact() {
+    let Some((jobs, meshes)) = models() else { return };
+    let built = production(&jobs, &meshes);
+    let dir = tempfile::tempdir().unwrap();
+    tables::write_outputs(dir.path(), &built, AzElGrid::default(), tables::WriteMode { csv: true, merge: false })
+        .unwrap();
+    let committed = root().join("area_tables");
+    for b in &built {
+        let name = format!("{}.csv", b.packed.icao);
+        let ours = std::fs::read(dir.path().join(&name)).unwrap();
+        let theirs = std::fs::read(committed.join(&name)).unwrap_or_default();
+        assert!(ours == theirs, "area_tables/{name} is stale: rerun the README build command");
+        assert_eq!(degas_csv::to_string(&b.table).into_bytes(), ours);
+    }
+    let bin = std::fs::read(committed.join("areas.bin")).unwrap_or_default();
+    assert!(std::fs::read(dir.path().join("areas.bin")).unwrap() == bin, "area_tables/areas.bin is stale");
+
+    // Raster within 0.3 % of exact on every cell of every table.
+    let exact = exact_reference();
+    assert_eq!(exact.tables.len(), built.len(), "exact reference has a different set of types");
+    let mut worst = (0.0f64, String::new());
+    for (b, l) in built.iter().zip(&meshes) {
+        let (t, p) = &exact.tables[&b.packed.icao];
+        assert_eq!(p.source_mesh_sha256, l.sha256, "{}: exact reference is stale (mesh changed)", b.packed.icao);
+        assert_eq!(p.method, "exact");
+        for (k, (r, e)) in b.table.values_ft2().iter().zip(t.values_ft2()).enumerate() {
+            let dev = (r / e - 1.0).abs();
+            if dev > worst.0 {
+                worst = (dev, format!("{} cell {k}: raster {r} vs exact {e}", b.packed.icao));
+            }
+        }
+    }
+    eprintln!("worst raster deviation from exact: {:.4} % ({})", 100.0 * worst.0, worst.1);
+    assert!(worst.0 <= 3e-3, "raster deviates {:.4} % > 0.3 %: {}", 100.0 * worst.0, worst.1);
+}
+
+#[test]
+fn exact_reference_spot_checks_and_antipodal_symmetry() {
+    let Some((jobs, meshes)) = models() else { return };
+    let exact = exact_reference();
+    let g = AzElGrid::default();
+    let n_az = g.n_az() - 1;
+    for (k, (job, l)) in jobs.iter().zip(&meshes).enumerate() {
+        let t = exact.get(&job.icao).expect("type in exact reference");
+        // A(az, el) = A(az + 180, −el), every cell (exact up to 0.001 ft² rounding + lattice).
+        for j in 0..g.n_el() {
+            for i in 0..n_az {
+                let (a, b) = (t.at(i, j), t.at((i + n_az / 2) % n_az, g.n_el() - 1 - j));
+                assert!((a - b).abs() <= 2e-3 + 1e-6 * a, "{} ({i}, {j}): {a} vs {b}", job.icao);
+            }
+        }
+        // Recompute two cells per type (rotating through the grid) with the exact method.
+        let prepared = Prepared::new(l.mesh.clone());
+        for c in [(7 * k) % (n_az * g.n_el()), (7 * k + 151) % (n_az * g.n_el())] {
+            let (i, j) = (c % n_az, c / n_az);
+            let a = projected_area(&prepared, g.az_deg(i), g.el_deg(j), Method::Exact).a_ft2;
+            let want = t.at(i, j);
+            assert!((seebeseen::tables::quantize_area_ft2(a) - want).abs() <= 1e-3, "{} cell ({i}, {j})", job.icao);
+        }
+    }
+}
+
+/// Convex hull (parry3d) of a mesh's vertices as a mesh.
+fn hull(mesh: &Mesh) -> Mesh {
+    let pts: Vec<parry3d::math::Point<f32>> =
+        mesh.vertices_ft.iter().map(|p| parry3d::math::Point::new(p.x as f32, p.y as f32, p.z as f32)).collect();
+    let (v, t) = parry3d::transformation::convex_hull(&pts);
+    Mesh {
+        vertices_ft: v.iter().map(|p| nalgebra::Point3::new(f64::from(p.x), f64::from(p.y), f64::from(p.z))).collect(),
+        triangles: t,
+    }
+}
+
+#[test]
+fn cauchy_mean_projected_area_on_convex_hulls() {
+    let Some((jobs, meshes)) = models() else { return };
+    for want in ["c172", "b738", "r22", "b2"] {
+        let Some(k) = jobs.iter().position(|j| j.icao == want) else { continue };
+        let h = hull(&meshes[k].mesh);
+        let surface: f64 = h
+            .triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| h.vertices_ft[i as usize]);
+                0.5 * (b - a).cross(&(c - a)).norm()
+            })
+            .sum();
+        // Mean over the sphere by midpoint quadrature (5° cells, cos(el) weights).
+        let p = Prepared::new(h);
+        let (mut sum, mut wsum) = (0.0, 0.0);
+        for j in 0..36 {
+            let el = -87.5 + 5.0 * j as f64;
+            let w = el.to_radians().cos();
+            for i in 0..72 {
+                sum += w * projected_area(&p, 2.5 + 5.0 * i as f64, el, Method::Exact).a_ft2;
+                wsum += w;
+            }
+        }
+        let mean = sum / wsum;
+        assert!((mean / (surface / 4.0) - 1.0).abs() < 5e-3, "{want}: mean {mean} vs S/4 {}", surface / 4.0);
+    }
+}
