@@ -1,0 +1,679 @@
+//! `models/catalog.toml`: the parametric description of every airframe type.
+//!
+//! Schema (version 1): a top-level `schema_version = 1` and one `[[aircraft]]` table per type.
+//! Every figure is a table `{ value = …, source = "…" }`; the source is a label of
+//! `aircraft-dimensions/SOURCE.md` (`faa-acd-2023`, `openap`, `published-spec`, …) or
+//! `"estimate: <rule>"` for a gap filled by this project (`docs/airframes.md`). Units are in the
+//! key names (ft, ft2, deg). Unknown keys are rejected; missing required keys are named.
+
+use std::path::Path;
+
+use seebeseen::io::{Located, Location};
+use serde::Deserialize;
+
+/// A figure with the label of where it came from.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sourced<T> {
+    /// The value (unit in the key name).
+    pub value: T,
+    /// Dataset label or `estimate: …`.
+    pub source: String,
+}
+
+impl<T> Sourced<T> {
+    /// True when the figure is a project estimate rather than a published or dataset value.
+    pub fn is_estimate(&self) -> bool {
+        self.source.starts_with("estimate")
+    }
+}
+
+/// Encounter-model class (`3ds_encmdl.csv`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Class {
+    /// Fixed wing, single engine.
+    Fwse,
+    /// Fixed wing, multi engine.
+    Fwme,
+    /// Rotorcraft.
+    Rotor,
+    /// Unmanned aircraft.
+    Uas,
+}
+
+/// Engine type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EngineType {
+    /// Piston engine with propeller.
+    Piston,
+    /// Turboprop.
+    Turboprop,
+    /// Jet (turbofan or turbojet).
+    Jet,
+    /// Turboshaft (rotorcraft, tiltrotor).
+    Turboshaft,
+}
+
+/// Vertical position of the wing on the fuselage.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WingPosition {
+    /// On top of the fuselage.
+    High,
+    /// Under the fuselage.
+    Low,
+    /// Through the middle.
+    Mid,
+    /// No wing.
+    None,
+}
+
+/// Tail configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+pub enum TailType {
+    /// Horizontal tail on the fuselage or fin root.
+    #[serde(rename = "conventional")]
+    Conventional,
+    /// Horizontal tail on top of the fin.
+    #[serde(rename = "T")]
+    T,
+    /// Horizontal tail part-way up the fin.
+    #[serde(rename = "cruciform")]
+    Cruciform,
+    /// Two inclined surfaces.
+    #[serde(rename = "V")]
+    V,
+    /// Two or more vertical fins.
+    #[serde(rename = "twin")]
+    Twin,
+    /// No tail surfaces.
+    #[serde(rename = "none")]
+    None,
+}
+
+/// Where the engines sit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+pub enum EnginePlacement {
+    /// Tractor engine in the nose.
+    #[serde(rename = "nose")]
+    Nose,
+    /// Nacelles on or in the wing.
+    #[serde(rename = "wing")]
+    Wing,
+    /// Jet pods on pylons under the wing.
+    #[serde(rename = "underwing-pods")]
+    UnderwingPods,
+    /// On the sides of or inside the rear fuselage.
+    #[serde(rename = "fuselage-rear")]
+    FuselageRear,
+    /// In the fin base.
+    #[serde(rename = "tail")]
+    Tail,
+    /// Under-wing pods plus one in the fin base (DC-10, MD-11).
+    #[serde(rename = "underwing-pods+tail")]
+    UnderwingPodsTail,
+    /// Rear-fuselage pods plus one in the tail (727, Falcon 50/900).
+    #[serde(rename = "fuselage-rear+tail")]
+    FuselageRearTail,
+    /// No separately placed engine (helicopters).
+    #[serde(rename = "none")]
+    None,
+}
+
+/// Landing gear kind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LandingGear {
+    /// Fixed wheels, always in the mesh.
+    Fixed,
+    /// Retractable wheels, retracted in the default (in-flight) mesh.
+    Retractable,
+    /// Skids (rotorcraft).
+    Skids,
+}
+
+/// Wheel arrangement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GearLayout {
+    /// Nose wheel and two mains (default).
+    Tricycle,
+    /// Two mains and a tail wheel.
+    Tailwheel,
+    /// Main wheels on the centreline (U-2, B-52).
+    Bicycle,
+}
+
+/// Rotorcraft yaw control.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AntiTorque {
+    /// Open tail rotor (default).
+    TailRotor,
+    /// Ducted fan in the fin.
+    Fenestron,
+    /// No tail rotor (MD NOTAR).
+    Notar,
+    /// Tandem main rotors.
+    Tandem,
+}
+
+/// Engine installations that differ from what `engine_placement` implies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EngineInstallation {
+    /// Inside the fuselage or wing: no nacelle.
+    Internal,
+    /// Pusher propeller at the tail.
+    PusherPropeller,
+    /// One nacelle on top of the rear fuselage.
+    DorsalPod,
+    /// Pods on the upper rear fuselage (A-10).
+    UpperRearPods,
+}
+
+/// One airframe type of the catalogue.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Entry {
+    /// Lower-case type designator; the mesh is `models/<icao>.obj`.
+    pub icao: String,
+    /// Encounter-model class.
+    pub class: Class,
+    /// Manufacturer as in the source record.
+    pub manufacturer: String,
+    /// Model as in the source record.
+    pub model: String,
+    /// Row confidence of the dataset (`high`, `medium`, `low`).
+    pub confidence: String,
+    /// Dataset notes.
+    #[serde(default)]
+    pub notes: Option<String>,
+    /// Engine type.
+    pub engine_type: Sourced<EngineType>,
+    /// Number of engines.
+    pub num_engines: Sourced<u32>,
+    /// Span of the basic wing (without winglets), ft. Required for fixed wing.
+    #[serde(default)]
+    pub wingspan_ft: Option<Sourced<f64>>,
+    /// Overall length, ft (rotorcraft: rotors turning).
+    pub length_ft: Sourced<f64>,
+    /// Height on the ground with the gear extended, ft (rotorcraft: overall).
+    pub height_ft: Sourced<f64>,
+    /// Reference (gross) wing area, trapezoid tip to tip through the fuselage, ft².
+    #[serde(default)]
+    pub wing_area_ft2: Option<Sourced<f64>>,
+    /// Maximum fuselage (cabin) width, ft.
+    pub fuselage_width_ft: Sourced<f64>,
+    /// Maximum fuselage (cabin) height, ft.
+    pub fuselage_height_ft: Sourced<f64>,
+    /// Fuselage length without rotors, ft (required for rotorcraft).
+    #[serde(default)]
+    pub fuselage_length_ft: Option<Sourced<f64>>,
+    /// Quarter-chord sweep, deg (negative = forward). Required for fixed wing.
+    #[serde(default)]
+    pub wing_sweep_deg: Option<Sourced<f64>>,
+    /// Main rotor (or proprotor) diameter, ft.
+    #[serde(default)]
+    pub rotor_diameter_ft: Option<Sourced<f64>>,
+    /// Blades per main rotor (or proprotor).
+    #[serde(default)]
+    pub main_rotor_blades: Option<Sourced<u32>>,
+    /// Wing position. Required for fixed wing.
+    #[serde(default)]
+    pub wing_position: Option<Sourced<WingPosition>>,
+    /// Tail configuration.
+    pub tail_type: Sourced<TailType>,
+    /// Engine placement.
+    pub engine_placement: Sourced<EnginePlacement>,
+    /// Landing gear.
+    pub landing_gear: Sourced<LandingGear>,
+    /// Span including winglets, ft.
+    #[serde(default)]
+    pub wingspan_with_winglets_ft: Option<Sourced<f64>>,
+    /// Overall width when something outside the wing sets it (V-22 proprotors), ft.
+    #[serde(default)]
+    pub overall_span_ft: Option<Sourced<f64>>,
+    /// Overall bounding-box height when it differs from `height_ft` (V-22 in airplane mode), ft.
+    #[serde(default)]
+    pub overall_height_ft: Option<Sourced<f64>>,
+    /// Fin tip height above ground when it differs from `height_ft`, ft.
+    #[serde(default)]
+    pub tail_height_ft: Option<Sourced<f64>>,
+    /// Tiltrotor (wingtip nacelles with proprotors; airplane mode).
+    #[serde(default)]
+    pub tiltrotor: Option<Sourced<bool>>,
+    /// Flying wing: no fuselage or tail, cranked planform.
+    #[serde(default)]
+    pub flying_wing: Option<Sourced<bool>>,
+    /// Delta wing (taper ≈ 0.1).
+    #[serde(default)]
+    pub delta_wing: Option<Sourced<bool>>,
+    /// Stretched upper deck over the forward fuselage (747).
+    #[serde(default)]
+    pub upper_deck: Option<Sourced<bool>>,
+    /// Rotodome diameter, ft (E-2, E-767).
+    #[serde(default)]
+    pub rotodome_diameter_ft: Option<Sourced<f64>>,
+    /// Rotorcraft stub-wing span, ft.
+    #[serde(default)]
+    pub stub_wing_span_ft: Option<Sourced<f64>>,
+    /// Wingtip fuel tanks.
+    #[serde(default)]
+    pub tip_tanks: Option<Sourced<bool>>,
+    /// Strut-braced wing.
+    #[serde(default)]
+    pub wing_struts: Option<Sourced<bool>>,
+    /// Rotorcraft yaw control (default tail rotor).
+    #[serde(default)]
+    pub anti_torque: Option<Sourced<AntiTorque>>,
+    /// Wheel arrangement (default tricycle).
+    #[serde(default)]
+    pub gear_layout: Option<Sourced<GearLayout>>,
+    /// Inverted V tail (RQ-1).
+    #[serde(default)]
+    pub tail_inverted: Option<Sourced<bool>>,
+    /// Engine installation override.
+    #[serde(default)]
+    pub engine_installation: Option<Sourced<EngineInstallation>>,
+}
+
+fn flag(f: &Option<Sourced<bool>>) -> bool {
+    f.as_ref().is_some_and(|s| s.value)
+}
+
+impl Entry {
+    /// Rotorcraft (class `rotor`).
+    pub fn is_rotorcraft(&self) -> bool {
+        self.class == Class::Rotor
+    }
+    /// Tiltrotor flag.
+    pub fn is_tiltrotor(&self) -> bool {
+        flag(&self.tiltrotor)
+    }
+    /// Flying-wing flag.
+    pub fn is_flying_wing(&self) -> bool {
+        flag(&self.flying_wing)
+    }
+    /// Delta-wing flag.
+    pub fn is_delta(&self) -> bool {
+        flag(&self.delta_wing)
+    }
+    /// Upper-deck flag.
+    pub fn has_upper_deck(&self) -> bool {
+        flag(&self.upper_deck)
+    }
+    /// Tip-tank flag.
+    pub fn has_tip_tanks(&self) -> bool {
+        flag(&self.tip_tanks)
+    }
+    /// Wing-strut flag.
+    pub fn has_wing_struts(&self) -> bool {
+        flag(&self.wing_struts)
+    }
+    /// Inverted-V flag.
+    pub fn has_inverted_tail(&self) -> bool {
+        flag(&self.tail_inverted)
+    }
+    /// Wheel arrangement (default tricycle).
+    pub fn gear_layout(&self) -> GearLayout {
+        self.gear_layout.as_ref().map_or(GearLayout::Tricycle, |g| g.value)
+    }
+    /// Yaw control (default tail rotor).
+    pub fn anti_torque(&self) -> AntiTorque {
+        self.anti_torque.as_ref().map_or(AntiTorque::TailRotor, |a| a.value)
+    }
+    /// Engine installation override.
+    pub fn installation(&self) -> Option<EngineInstallation> {
+        self.engine_installation.as_ref().map(|e| e.value)
+    }
+    /// Expected bounding-box width, ft: `overall_span_ft`, else the winglet span, else the
+    /// wing span; rotorcraft: the rotor diameter.
+    pub fn expected_span_ft(&self) -> f64 {
+        if let Some(o) = &self.overall_span_ft {
+            return o.value;
+        }
+        if self.is_rotorcraft() {
+            return self.rotor_diameter_ft.as_ref().map_or(0.0, |d| d.value);
+        }
+        let span = self.wingspan_ft.as_ref().map_or(0.0, |s| s.value);
+        self.wingspan_with_winglets_ft.as_ref().map_or(span, |w| w.value.max(span))
+    }
+}
+
+/// The parsed catalogue.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Catalog {
+    /// Entries in file order.
+    pub aircraft: Vec<Entry>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CatalogFile {
+    schema_version: u32,
+    aircraft: Vec<Entry>,
+}
+
+/// What is wrong with a catalogue.
+#[derive(Debug, thiserror::Error)]
+pub enum CatalogError {
+    /// The file could not be read.
+    #[error("cannot read the catalogue: {0}")]
+    Io(#[from] std::io::Error),
+    /// TOML syntax or schema error (unknown key, missing key, wrong type).
+    #[error("{entry}{message}")]
+    Schema {
+        /// `entry N (icao): ` prefix, or empty outside an entry.
+        entry: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// A value is out of range or a class-specific key is missing.
+    #[error("entry {index} ({icao}): {problem}; expected {expected}")]
+    Value {
+        /// 1-based entry number.
+        index: usize,
+        /// Type designator.
+        icao: String,
+        /// What is wrong.
+        problem: String,
+        /// What was expected.
+        expected: String,
+    },
+    /// Unsupported schema version.
+    #[error("schema_version {found} is not supported; expected 1")]
+    Version {
+        /// Version in the file.
+        found: u32,
+    },
+}
+
+/// Catalogue error at its file, line and key.
+pub type LocatedCatalogError = Located<CatalogError>;
+
+/// Reads and validates a catalogue file.
+pub fn read(path: &Path) -> Result<Catalog, Box<LocatedCatalogError>> {
+    let text =
+        std::fs::read_to_string(path).map_err(|e| Box::new(Located::new(Location::file(path), CatalogError::Io(e))))?;
+    parse(&text, path)
+}
+
+/// Parses and validates catalogue text; `path` only labels errors.
+pub fn parse(text: &str, path: &Path) -> Result<Catalog, Box<LocatedCatalogError>> {
+    let file: CatalogFile = toml::from_str(text).map_err(|e| {
+        let offset = e.span().map_or(0, |s| s.start);
+        let line = line_of(text, offset);
+        let (entry, key) = entry_and_key_at(text, offset);
+        let mut loc = Location::file(path).at_line(line);
+        if let Some(k) = key {
+            loc = loc.with_field(k);
+        }
+        Box::new(Located::new(loc, CatalogError::Schema { entry, message: e.message().trim().to_string() }))
+    })?;
+    if file.schema_version != 1 {
+        let line = text.lines().position(|l| l.trim_start().starts_with("schema_version")).map_or(1, |i| i + 1);
+        let loc = Location::file(path).at_line(line).with_field("schema_version");
+        return Err(Box::new(Located::new(loc, CatalogError::Version { found: file.schema_version })));
+    }
+    let catalog = Catalog { aircraft: file.aircraft };
+    if let Err((index, key, problem, expected)) = validate(&catalog) {
+        let icao = catalog.aircraft[index].icao.clone();
+        let line = key_line(text, index, &key);
+        let loc = Location::file(path).at_line(line).with_field(key);
+        return Err(Box::new(Located::new(loc, CatalogError::Value { index: index + 1, icao, problem, expected })));
+    }
+    Ok(catalog)
+}
+
+type Problem = (usize, String, String, String);
+
+fn validate(catalog: &Catalog) -> Result<(), Problem> {
+    let mut seen = std::collections::BTreeSet::new();
+    for (i, e) in catalog.aircraft.iter().enumerate() {
+        let err = |key: &str, problem: String, expected: &str| Err((i, key.to_string(), problem, expected.to_string()));
+        let valid_icao = !e.icao.is_empty()
+            && e.icao.len() <= 8
+            && e.icao.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit());
+        if !valid_icao {
+            return err(
+                "icao",
+                format!("designator {:?} is not a file name", e.icao),
+                "1-8 lower-case letters or digits",
+            );
+        }
+        if !seen.insert(e.icao.clone()) {
+            return err("icao", format!("designator {} appears twice", e.icao), "each type once");
+        }
+        let mut lengths: Vec<(&str, Option<f64>)> = vec![
+            ("length_ft", Some(e.length_ft.value)),
+            ("height_ft", Some(e.height_ft.value)),
+            ("fuselage_width_ft", Some(e.fuselage_width_ft.value)),
+            ("fuselage_height_ft", Some(e.fuselage_height_ft.value)),
+        ];
+        for (k, v) in [
+            ("wingspan_ft", &e.wingspan_ft),
+            ("fuselage_length_ft", &e.fuselage_length_ft),
+            ("rotor_diameter_ft", &e.rotor_diameter_ft),
+            ("wingspan_with_winglets_ft", &e.wingspan_with_winglets_ft),
+            ("overall_span_ft", &e.overall_span_ft),
+            ("tail_height_ft", &e.tail_height_ft),
+            ("overall_height_ft", &e.overall_height_ft),
+            ("rotodome_diameter_ft", &e.rotodome_diameter_ft),
+            ("stub_wing_span_ft", &e.stub_wing_span_ft),
+        ] {
+            lengths.push((k, v.as_ref().map(|s| s.value)));
+        }
+        for (k, v) in lengths {
+            if let Some(v) = v
+                && !(v.is_finite() && v > 0.0 && v < 2000.0)
+            {
+                return err(k, format!("value {v} is out of range"), "a finite length > 0 and < 2000 ft");
+            }
+        }
+        if let Some(a) = &e.wing_area_ft2
+            && !(a.value.is_finite() && a.value > 0.0 && a.value < 100_000.0)
+        {
+            return err(
+                "wing_area_ft2",
+                format!("value {} is out of range", a.value),
+                "a finite area > 0 and < 100000 ft²",
+            );
+        }
+        if e.num_engines.value == 0 || e.num_engines.value > 8 {
+            return err("num_engines", format!("value {} is out of range", e.num_engines.value), "1 to 8");
+        }
+        if e.is_rotorcraft() || e.is_tiltrotor() {
+            if e.rotor_diameter_ft.is_none() {
+                return err("rotor_diameter_ft", "missing".into(), "a rotor diameter for rotorcraft and tiltrotors");
+            }
+            match &e.main_rotor_blades {
+                None => {
+                    return err("main_rotor_blades", "missing".into(), "a blade count for rotorcraft and tiltrotors");
+                }
+                Some(b) if !(2..=8).contains(&b.value) => {
+                    return err("main_rotor_blades", format!("value {} is out of range", b.value), "2 to 8 blades");
+                }
+                _ => {}
+            }
+        }
+        if e.is_rotorcraft() {
+            if e.fuselage_length_ft.is_none() {
+                return err("fuselage_length_ft", "missing".into(), "a fuselage length for rotorcraft");
+            }
+            continue;
+        }
+        let Some(span) = &e.wingspan_ft else {
+            return err("wingspan_ft", "missing".into(), "a wing span for fixed-wing types");
+        };
+        let Some(area) = &e.wing_area_ft2 else {
+            return err("wing_area_ft2", "missing".into(), "a wing area for fixed-wing types");
+        };
+        let Some(sweep) = &e.wing_sweep_deg else {
+            return err("wing_sweep_deg", "missing".into(), "a quarter-chord sweep for fixed-wing types");
+        };
+        match &e.wing_position {
+            None => return err("wing_position", "missing".into(), "high, low or mid for fixed-wing types"),
+            Some(p) if p.value == WingPosition::None => {
+                return err("wing_position", "value none".into(), "high, low or mid for fixed-wing types");
+            }
+            _ => {}
+        }
+        if !(-40.0..=70.0).contains(&sweep.value) {
+            return err("wing_sweep_deg", format!("value {} is out of range", sweep.value), "-40 to 70 deg");
+        }
+        let aspect = span.value * span.value / area.value;
+        if !(1.0..=40.0).contains(&aspect) {
+            return err(
+                "wing_area_ft2",
+                format!("aspect ratio span²/area = {aspect:.2} is implausible"),
+                "1 to 40 (check span and area units)",
+            );
+        }
+    }
+    Ok(())
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1
+}
+
+/// Byte offsets of each `[[aircraft]]` header.
+fn entry_starts(text: &str) -> Vec<usize> {
+    let mut starts = Vec::new();
+    let mut pos = 0;
+    for line in text.split_inclusive('\n') {
+        if line.trim() == "[[aircraft]]" {
+            starts.push(pos);
+        }
+        pos += line.len();
+    }
+    starts
+}
+
+fn icao_in(block: &str) -> Option<String> {
+    block.lines().find_map(|l| {
+        let (k, v) = l.split_once('=')?;
+        (k.trim() == "icao").then(|| v.trim().trim_matches('"').to_string())
+    })
+}
+
+fn entry_and_key_at(text: &str, offset: usize) -> (String, Option<String>) {
+    let starts = entry_starts(text);
+    let Some(idx) = starts.iter().rposition(|&s| s <= offset) else {
+        return (String::new(), None);
+    };
+    let end = starts.get(idx + 1).copied().unwrap_or(text.len());
+    let block = &text[starts[idx]..end];
+    let icao = icao_in(block).unwrap_or_else(|| "?".into());
+    let line_start = text[..offset.min(text.len())].rfind('\n').map_or(0, |p| p + 1);
+    let line = text[line_start..].lines().next().unwrap_or("");
+    let key = line.split_once('=').map(|(k, _)| k.trim().to_string()).filter(|k| !k.is_empty() && !k.contains(' '));
+    (format!("entry {} ({icao}): ", idx + 1), key)
+}
+
+fn key_line(text: &str, index: usize, key: &str) -> usize {
+    let starts = entry_starts(text);
+    let Some(&start) = starts.get(index) else { return 1 };
+    let end = starts.get(index + 1).copied().unwrap_or(text.len());
+    let block = &text[start..end];
+    let rel = block.lines().position(|l| l.split_once('=').is_some_and(|(k, _)| k.trim() == key)).unwrap_or(0);
+    line_of(text, start) + rel
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"schema_version = 1
+
+[[aircraft]]
+icao = "c172"
+class = "fwse"
+manufacturer = "CESSNA"
+model = "172"
+confidence = "high"
+engine_type = { value = "piston", source = "faa-acd-2023" }
+num_engines = { value = 1, source = "faa-acd-2023" }
+wingspan_ft = { value = 36.1, source = "faa-acd-2023" }
+length_ft = { value = 27.2, source = "faa-acd-2023" }
+height_ft = { value = 8.9, source = "faa-acd-2023" }
+wing_area_ft2 = { value = 174.0, source = "published-spec" }
+fuselage_width_ft = { value = 3.69, source = "estimate: rule" }
+fuselage_height_ft = { value = 4.62, source = "estimate: rule" }
+wing_sweep_deg = { value = 0.0, source = "published-spec" }
+wing_position = { value = "high", source = "published-spec" }
+tail_type = { value = "conventional", source = "published-spec" }
+engine_placement = { value = "nose", source = "published-spec" }
+landing_gear = { value = "fixed", source = "published-spec" }
+"#;
+
+    fn err_of(text: &str) -> String {
+        parse(text, Path::new("models/catalog.toml")).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn parses_good_entry() {
+        let c = parse(GOOD, Path::new("x.toml")).unwrap();
+        assert_eq!(c.aircraft.len(), 1);
+        let e = &c.aircraft[0];
+        assert_eq!(e.wingspan_ft.as_ref().unwrap().value, 36.1);
+        assert!(e.fuselage_width_ft.is_estimate());
+        assert!(!e.length_ft.is_estimate());
+        assert_eq!(e.tail_type.value, TailType::Conventional);
+        assert_eq!(e.expected_span_ft(), 36.1);
+    }
+
+    #[test]
+    fn unknown_key_names_entry_line_and_key() {
+        let bad = GOOD.replace("confidence = \"high\"", "confidence = \"high\"\nwingspam_ft = 3");
+        let msg = err_of(&bad);
+        assert!(msg.contains("models/catalog.toml"), "{msg}");
+        assert!(msg.contains("line 9"), "{msg}");
+        assert!(msg.contains("entry 1 (c172)"), "{msg}");
+        assert!(msg.contains("wingspam_ft"), "{msg}");
+    }
+
+    #[test]
+    fn missing_key_is_named() {
+        let bad = GOOD.replace("height_ft = { value = 8.9, source = \"faa-acd-2023\" }\n", "");
+        let msg = err_of(&bad);
+        assert!(msg.contains("entry 1 (c172)") && msg.contains("height_ft"), "{msg}");
+    }
+
+    #[test]
+    fn bad_enum_and_missing_source() {
+        let msg = err_of(&GOOD.replace("\"conventional\"", "\"canard\""));
+        assert!(msg.contains("tail_type") && msg.contains("canard"), "{msg}");
+        let msg = err_of(&GOOD.replace("{ value = 27.2, source = \"faa-acd-2023\" }", "{ value = 27.2 }"));
+        assert!(msg.contains("length_ft") && msg.contains("source"), "{msg}");
+    }
+
+    #[test]
+    fn out_of_range_value_names_key_and_expectation() {
+        let msg = err_of(&GOOD.replace("value = 8.9", "value = -8.9"));
+        assert!(msg.contains("line 13") && msg.contains("field height_ft"), "{msg}");
+        assert!(msg.contains("entry 1 (c172)") && msg.contains("expected a finite length > 0"), "{msg}");
+        let msg = err_of(&GOOD.replace("value = 174.0", "value = 1.74"));
+        assert!(msg.contains("wing_area_ft2") && msg.contains("aspect ratio"), "{msg}");
+    }
+
+    #[test]
+    fn class_specific_keys_required() {
+        let msg = err_of(&GOOD.replace("wing_sweep_deg = { value = 0.0, source = \"published-spec\" }\n", ""));
+        assert!(msg.contains("wing_sweep_deg") && msg.contains("missing"), "{msg}");
+        let msg = err_of(&GOOD.replace("class = \"fwse\"", "class = \"rotor\""));
+        assert!(msg.contains("rotor_diameter_ft") && msg.contains("missing"), "{msg}");
+    }
+
+    #[test]
+    fn duplicate_and_version() {
+        let twice = format!("{GOOD}{}", &GOOD[GOOD.find("[[aircraft]]").unwrap()..]);
+        let msg = err_of(&twice);
+        assert!(msg.contains("entry 2 (c172)") && msg.contains("twice"), "{msg}");
+        let msg = err_of(&GOOD.replace("schema_version = 1", "schema_version = 7"));
+        assert!(msg.contains("schema_version 7"), "{msg}");
+    }
+}

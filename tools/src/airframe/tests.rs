@@ -1,0 +1,151 @@
+//! Catalogue ↔ mesh consistency over all committed types (issue item 7/10).
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use super::regen::{BOX_TOLERANCE, PLANFORM_TOLERANCE};
+use super::{GearState, catalog, generate, measure, write_obj};
+
+fn models_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../models")
+}
+
+fn committed() -> catalog::Catalog {
+    catalog::read(&models_dir().join("catalog.toml")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn catalogue_has_the_177_types_in_dataset_order() {
+    let cat = committed();
+    assert_eq!(cat.aircraft.len(), 177);
+    let reference = std::env::var_os("SEEBESEEN_REFERENCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/reference"))
+        .join("aircraft-dimensions/dimensions.csv");
+    let Ok(text) = std::fs::read_to_string(&reference) else {
+        assert!(std::env::var("CI").is_err(), "reference {} missing under CI", reference.display());
+        eprintln!("skipping order check: {} not found (set SEEBESEEN_REFERENCE)", reference.display());
+        return;
+    };
+    let icaos: Vec<&str> = text.lines().skip(1).filter_map(|l| l.split(',').next()).collect();
+    let ours: Vec<&str> = cat.aircraft.iter().map(|e| e.icao.as_str()).collect();
+    assert_eq!(ours, icaos);
+}
+
+#[test]
+fn every_mesh_matches_its_catalogue_entry() {
+    let cat = committed();
+    let mut worst = [0f64; 4];
+    for e in &cat.aircraft {
+        let c = measure(e);
+        let d = c.deviations();
+        assert!(c.worst_box() <= BOX_TOLERANCE, "{}: box deviation {:?} (span, length, height)", e.icao, c);
+        assert!(d[3].abs() <= PLANFORM_TOLERANCE, "{}: wing planform {:?}", e.icao, c.planform_ft2);
+        for (w, x) in worst.iter_mut().zip(d) {
+            *w = w.max(x.abs());
+        }
+    }
+    eprintln!(
+        "worst |deviation| span {:.4}, length {:.4}, height {:.4}, planform {:.4}",
+        worst[0], worst[1], worst[2], worst[3]
+    );
+}
+
+#[test]
+fn committed_obj_files_equal_the_generator_output() {
+    let cat = committed();
+    for e in &cat.aircraft {
+        let path = models_dir().join(format!("{}.obj", e.icao));
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_else(|err| panic!("{}: {err}", path.display()));
+        let fresh = write_obj(&generate(e, GearState::Flight));
+        assert!(
+            on_disk == fresh,
+            "{} differs from the generator output; run `areagen models {}`",
+            path.display(),
+            e.icao
+        );
+    }
+}
+
+#[test]
+fn every_part_is_a_closed_surface_and_finite() {
+    let cat = committed();
+    for e in &cat.aircraft {
+        for gear in [GearState::Flight, GearState::Extended] {
+            let af = generate(e, gear);
+            assert!(!af.parts.is_empty());
+            for p in &af.parts {
+                let mut edges: HashMap<(u32, u32), usize> = HashMap::new();
+                for t in &p.mesh.triangles {
+                    for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                        *edges.entry((a.min(b), a.max(b))).or_default() += 1;
+                    }
+                }
+                assert!(
+                    !edges.is_empty() && edges.values().all(|&n| n == 2),
+                    "{} part {} is not closed",
+                    e.icao,
+                    p.name
+                );
+                assert!(
+                    p.mesh.vertices_ft.iter().all(|v| v.coords.iter().all(|c| c.is_finite())),
+                    "{} {}",
+                    e.icao,
+                    p.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn generation_is_deterministic_and_retracted_gear_only_removes_parts() {
+    let cat = committed();
+    for e in cat.aircraft.iter().step_by(7) {
+        assert_eq!(write_obj(&generate(e, GearState::Flight)), write_obj(&generate(e, GearState::Flight)));
+        let flight = generate(e, GearState::Flight);
+        let ext = generate(e, GearState::Extended);
+        assert!(flight.parts.len() <= ext.parts.len());
+        if e.landing_gear.value != catalog::LandingGear::Retractable {
+            assert_eq!(flight.parts.len(), ext.parts.len(), "{}", e.icao);
+        }
+    }
+}
+
+#[test]
+fn rotorcraft_have_blades_not_discs_and_special_types_have_their_parts() {
+    let cat = committed();
+    let get = |icao: &str| generate(cat.aircraft.iter().find(|e| e.icao == icao).unwrap(), GearState::Flight);
+    let names = |icao: &str| get(icao).parts.iter().map(|p| p.name.clone()).collect::<Vec<_>>();
+    let uh1 = names("uh1");
+    assert_eq!(uh1.iter().filter(|n| n.starts_with("main_rotor_blade")).count(), 2);
+    assert!(uh1.iter().any(|n| n.starts_with("tail_rotor_blade")) && uh1.iter().any(|n| n.starts_with("skid")));
+    let h47 = names("h47");
+    assert_eq!(h47.iter().filter(|n| n.contains("main_rotor")).count(), 6);
+    assert!(names("ec35").contains(&"fenestron".to_string()));
+    assert!(!names("md60").iter().any(|n| n.contains("tail_rotor")));
+    let v22 = names("v22");
+    assert_eq!(v22.iter().filter(|n| n.starts_with("proprotor")).count(), 6);
+    let b2 = names("b2");
+    assert!(!b2.iter().any(|n| n.contains("fin") || n.contains("tailplane")));
+    assert!(names("c172").iter().any(|n| n.starts_with("wing_strut")));
+    assert!(names("c172").iter().any(|n| n.starts_with("nose_wheel")));
+    assert!(!names("b738").iter().any(|n| n.contains("wheel")), "retractable gear is retracted in flight");
+    assert_eq!(names("b744").iter().filter(|n| n.starts_with("nacelle")).count(), 4);
+    assert_eq!(names("b52").iter().filter(|n| n.starts_with("nacelle")).count(), 8);
+    assert!(names("e2").contains(&"rotodome".to_string()));
+}
+
+#[test]
+fn c172_proportions_are_plausible() {
+    // Published: wing 174 ft², horizontal tail ≈ 34 ft², fin ≈ 18 ft², propeller 75 in.
+    let cat = committed();
+    let e = cat.aircraft.iter().find(|e| e.icao == "c172").unwrap();
+    let af = generate(e, GearState::Flight);
+    let tail = super::check::planform_ft2(&af, super::Role::Other);
+    let wing = super::check::planform_ft2(&af, super::Role::Wing);
+    assert!((wing - 174.0).abs() < 0.5, "{wing}");
+    // Everything else seen from above without overlap removal: fuselage, tailplane, struts,
+    // gear, propeller; the union with the wing (exact projection) is 240-270 ft².
+    assert!(tail > 60.0 && tail < 140.0, "{tail}");
+}
