@@ -2,6 +2,7 @@
 //!
 //! | module | job |
 //! |---|---|
+//! | [`airframe`] | `models/catalog.toml` → parametric closed mesh per type → `models/<icao>.obj`; consistency checks |
 //! | [`mesh`] | triangle mesh in the body frame (ft): load OBJ/STL, units and axes, validation |
 //! | [`project`] | view direction → orthographic silhouette area (`exact` polygon union, `raster`) |
 //! | [`build`] | grid × meshes → tables (rayon), `render`, `compare`, `validate` |
@@ -10,6 +11,7 @@
 //! `seebeseen::tables` for the table formats.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
+pub mod airframe;
 pub mod build;
 pub mod mesh;
 pub mod project;

@@ -12,6 +12,8 @@ use seebeseen_tools::build::{compare, render, tables, validate};
 use seebeseen_tools::mesh::{self, AxisMap, LengthUnit, LoadOptions, Rescale};
 use seebeseen_tools::project::{Method, RasterSettings};
 
+mod models_cmd;
+
 /// areagen: aircraft meshes → projected-area tables (ft² on an az/el grid, DEGAS layout).
 #[derive(Debug, Parser)]
 #[command(name = "areagen", version, about)]
@@ -32,6 +34,8 @@ enum Command {
     Compare(CompareArgs),
     /// Validate a type against published figures (only `c172`).
     Validate(ValidateArgs),
+    /// Regenerate models/<icao>.obj from models/catalog.toml (or --check them).
+    Models(models_cmd::ModelsArgs),
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -260,6 +264,7 @@ fn run() -> anyhow::Result<()> {
         Command::Convention => println!("{}", seebeseen::tables::VIEW_CONVENTION),
         Command::Build(a) => run_build(&a)?,
         Command::Render(a) => run_render(&a)?,
+        Command::Models(a) => models_cmd::run(&a)?,
         Command::Compare(a) => {
             let theirs = a.theirs.unwrap_or_else(|| reference_dir().join("degas-target-area"));
             print!("{}", compare::format_report(&compare::compare_paths(&a.ours, &theirs)?));
