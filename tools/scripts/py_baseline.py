@@ -70,8 +70,8 @@ def main():
         line = f"{icao}: {len(vs)} views, {len(mesh.faces)} triangles, {dt:.3f} s total, {1e3 * dt / len(vs):.2f} ms/view"
         if a.reference_dir:
             ref = read_table(os.path.join(a.reference_dir, icao + ".csv"))
-            dev = max(abs(x / ref[v] - 1) for v, x in zip(vs, areas))
-            line += f", max |python/areagen - 1| = {100 * dev:.4f} %"
+            dev, worst = max((abs(x / ref[v] - 1), v) for v, x in zip(vs, areas))
+            line += f", max |python/areagen - 1| = {100 * dev:.4f} % at (az, el) = {worst}"
         print(line, flush=True)
 
 

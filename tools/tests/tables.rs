@@ -4,7 +4,8 @@
 //!   every table (`tools/tests/data/exact15/areas.bin`, made by
 //!   `areagen build --all --method exact --no-csv --out tools/tests/data/exact15`), whose
 //!   mesh hashes must match the meshes and whose values are spot-checked by recomputation;
-//! * A(d) = A(−d) for every committed mesh (exact reference, all cells);
+//! * A(d) = A(−d) for every committed mesh (exact reference, all cells), and back-face culling
+//!   agrees with the union of all triangles;
 //! * Cauchy's formula on the convex hulls of committed meshes.
 //!
 //! Without meshes in `models/` the checks skip with a message, except under `CI=true`.
@@ -14,7 +15,7 @@ use std::path::{Path, PathBuf};
 use seebeseen::tables::{AreaPack, AzElGrid, degas_csv};
 use seebeseen_tools::build::tables::{self, BuiltTable, MeshJob};
 use seebeseen_tools::mesh::{LoadedMesh, Mesh};
-use seebeseen_tools::project::{Method, Prepared, projected_area};
+use seebeseen_tools::project::{Method, Prepared, projected_area, projected_area_all};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -104,6 +105,11 @@ fn exact_reference_spot_checks_and_antipodal_symmetry() {
             let want = t.at(i, j);
             assert!((seebeseen::tables::quantize_area_ft2(a) - want).abs() <= 1e-3, "{} cell ({i}, {j})", job.icao);
         }
+        // Back-face culling changes nothing: one cell per type against the union of all triangles.
+        let c = (13 * k + 40) % (n_az * g.n_el());
+        let (i, j) = (c % n_az, c / n_az);
+        let all = projected_area_all(&l.mesh, g.az_deg(i), g.el_deg(j), Method::Exact).a_ft2;
+        assert!((all - t.at(i, j)).abs() <= 1e-3 + 1e-6 * all, "{} culled vs all at ({i}, {j})", job.icao);
     }
 }
 

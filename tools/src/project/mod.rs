@@ -131,7 +131,7 @@ pub fn projected_area(prepared: &Prepared, az_deg: f64, el_deg: f64, method: Met
     let pts = basis.project(&prepared.mesh);
     match method {
         Method::Exact => exact::union_area(&pts, &tris),
-        Method::Raster(s) => raster::Coverage::rasterize(&pts, &tris, s).estimate(),
+        Method::Raster(s) => raster::Coverage::area(&pts, &tris, s),
     }
 }
 
@@ -140,7 +140,7 @@ pub fn projected_area_all(mesh: &Mesh, az_deg: f64, el_deg: f64, method: Method)
     let pts = ViewBasis::new(az_deg, el_deg).project(mesh);
     match method {
         Method::Exact => exact::union_area(&pts, &mesh.triangles),
-        Method::Raster(s) => raster::Coverage::rasterize(&pts, &mesh.triangles, s).estimate(),
+        Method::Raster(s) => raster::Coverage::area(&pts, &mesh.triangles, s),
     }
 }
 

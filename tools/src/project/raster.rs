@@ -16,6 +16,13 @@
 
 use super::{AreaEstimate, RasterSettings};
 
+/// Rotation of the sampling grid against the image axes for area estimates: atan of the
+/// golden ratio conjugate (≈ 31.7°), the "most irrational" slope. Aircraft silhouettes are
+/// full of long edges parallel to the image axes (edge-on rotor blades and wings, struts);
+/// on an aligned grid all rows of such an edge err the same way (error up to length × h/2),
+/// on a grid at an irrational angle the per-row errors are equidistributed and cancel.
+pub const GRID_ROTATION_RAD: f64 = 0.553_574_358_897_045_3;
+
 /// A coverage bitmap of one view: `rows` × `words_per_row` 64-bit words, bit i of a row is
 /// the sample at x = x0 + (i + ½)·h.
 #[derive(Debug, Clone)]
@@ -33,7 +40,16 @@ pub struct Coverage {
 }
 
 impl Coverage {
-    /// Rasterises triangles `tris` over projected points `pts` (ft).
+    /// Area of the union of triangles `tris` over projected points `pts` (ft), sampled on a
+    /// grid rotated by [`GRID_ROTATION_RAD`] relative to the image axes.
+    pub fn area(pts: &[[f64; 2]], tris: &[[u32; 3]], s: RasterSettings) -> AreaEstimate {
+        let (sn, cs) = GRID_ROTATION_RAD.sin_cos();
+        let rotated: Vec<[f64; 2]> = pts.iter().map(|p| [cs * p[0] - sn * p[1], sn * p[0] + cs * p[1]]).collect();
+        Self::rasterize(&rotated, tris, s).estimate()
+    }
+
+    /// Rasterises triangles `tris` over projected points `pts` (ft), grid aligned with the
+    /// image axes (what [`crate::build::render`] draws).
     pub fn rasterize(pts: &[[f64; 2]], tris: &[[u32; 3]], s: RasterSettings) -> Self {
         let n = (s.resolution_px.max(1) as usize * s.subsamples.max(1) as usize).max(8);
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
