@@ -133,3 +133,15 @@ fn acquire_rejects_bad_input() {
         assert!(err.starts_with("seebeseen: ") && err.contains(want), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn acquire_with_builtin_tables() {
+    let Ok(lib) = seebeseen::tables::AirframeLibrary::builtin() else { return };
+    let front = lib.get("c172").unwrap().at(0, 6);
+    let (code, out, err) = acquire(&["--target", "c172", "--closing-kt", "200", "--tau-s", "12"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with(&format!("a_ft2 {front:.3}\n")), "{out}");
+    let (code, _, err) = acquire(&["--target", "c17z", "--closing-kt", "200", "--tau-s", "12"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("<embedded areas.bin>") && err.contains("c172"), "{err}");
+}

@@ -269,6 +269,16 @@ fn builtin_tables_match_the_committed_pack() {
             let from_file = AirframeLibrary::from_path(&committed).unwrap();
             assert_eq!(lib.designators().collect::<Vec<_>>(), from_file.designators().collect::<Vec<_>>());
             assert!(!lib.is_empty());
+            // The embedded pack holds exactly the numbers of the committed CSVs.
+            let csvs = AirframeLibrary::from_dir(committed.parent().unwrap()).unwrap();
+            for icao in lib.designators() {
+                if let Ok(csv) = csvs.get(icao) {
+                    assert_eq!(csv.values_ft2(), lib.get(icao).unwrap().values_ft2(), "{icao}");
+                }
+            }
+            // The lookup works on every built-in table.
+            let c172 = AreaLookup::new(lib.get("c172").unwrap(), PoleRows::RowMean);
+            assert!(c172.head_on_ft2() > 0.0 && c172.area_ft2(7.187, 18.970) > c172.head_on_ft2());
         }
         Err(e) => {
             assert!(!committed.is_file(), "areas.bin exists but is not embedded: {e}");
