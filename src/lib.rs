@@ -12,10 +12,14 @@
 //! | [`rng`] | random streams keyed by (seed, encounter id, purpose) |
 //! | [`io`] | located errors, atomic writes |
 //! | [`tables`] | projected-area tables: grid, DEGAS CSV, packed `areas.bin` |
+//! | [`dynamics`] | point-mass aircraft state, commands, scripts, 10 Hz Euler step |
+//! | [`encounter`] | MIT LL encounter models, importance-sampled pairing, encounter files |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
+pub mod dynamics;
+pub mod encounter;
 pub mod io;
 pub mod math;
 pub mod rng;

@@ -2,5 +2,6 @@
 
 mod util;
 
+mod degas_dynamics;
 mod degas_tables;
 mod layering;

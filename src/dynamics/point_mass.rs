@@ -1,0 +1,210 @@
+//! The point-mass equations `F(y, u)` and the Euler step (spec `avoidance.md` §4,
+//! `encounters.md` §1.8). Both upstream integrators share every equation except the speed
+//! limit, selected by [`SpeedLimitMode`].
+
+use super::state::{AircraftState, Command, StateRates, Vertical};
+use crate::math::Real;
+use crate::units::G_FTPS2;
+
+/// Integration step, s (both upstream integrators run at 10 Hz).
+pub const DT_S: Real = 0.1;
+
+/// How the speed limits `[v_min, v_max]` act.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpeedLimitMode {
+    /// DEGAS `BasicAircraftDynamics`: `v̇ = clamp(clamp(v̇_cmd, dv_min, dv_max), 10(v_min − v), 10(v_max − v))`.
+    RateClamp,
+    /// em-core `run_dynamics_fast`: `v̇ = v̇_cmd`, then `v ← clamp(v, v_min, v_max − 1e-6)` after each step.
+    StateClamp,
+}
+
+/// Dynamics limits (DEGAS `dynamicsConstraints` defaults = the limits the pairing tool passes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Minimum speed, ft/s (default 1.7).
+    pub v_min_ftps: Real,
+    /// Maximum speed, ft/s (default 1116).
+    pub v_max_ftps: Real,
+    /// Longitudinal acceleration limit (symmetric), ft/s² (default 1e6).
+    pub dv_max_ftps2: Real,
+    /// Vertical-rate command limit (symmetric), ft/s (default 1e4).
+    pub dh_max_ftps: Real,
+    /// Pitch-rate limit q_max, rad/s (default 3°/s).
+    pub q_max_radps: Real,
+    /// Yaw-rate limit r_max, rad/s (default 1e6).
+    pub r_max_radps: Real,
+    /// Bank limit φ_max, rad (default 75°).
+    pub phi_max_rad: Real,
+    /// Roll-rate limit p_max, rad/s (default 0.524).
+    pub p_max_radps: Real,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            v_min_ftps: 1.7,
+            v_max_ftps: 1116.0,
+            dv_max_ftps2: 1e6,
+            dh_max_ftps: 1e4,
+            q_max_radps: 3.0 * std::f64::consts::PI / 180.0,
+            r_max_radps: 1e6,
+            phi_max_rad: 75.0 * std::f64::consts::PI / 180.0,
+            p_max_radps: 0.524,
+        }
+    }
+}
+
+/// The point-mass integrator: limits plus the speed-limit variant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMass {
+    /// Limits.
+    pub limits: Limits,
+    /// Speed-limit variant.
+    pub speed_mode: SpeedLimitMode,
+}
+
+/// Roll-rate loop gain of both upstream models, 1/s.
+const ROLL_GAIN: Real = 20.0;
+
+impl PointMass {
+    /// DEGAS `BasicAircraftDynamics` with default limits (closed loop, `avoidance.md` §4).
+    pub fn degas_basic() -> Self {
+        Self { limits: Limits::default(), speed_mode: SpeedLimitMode::RateClamp }
+    }
+
+    /// em-core `run_dynamics_fast` with the pairing tool's limits (`encounters.md` §1.8).
+    pub fn em_core() -> Self {
+        Self { limits: Limits::default(), speed_mode: SpeedLimitMode::StateClamp }
+    }
+
+    /// State derivative `F(y, u)` (`avoidance.md` §4 items 1–7), with `V = max(1, v)`.
+    pub fn rates(&self, s: &AircraftState, c: &Command) -> StateRates {
+        let l = &self.limits;
+        let g = G_FTPS2;
+        let v = s.v_ftps;
+        let vc = v.max(1.0);
+        let dv_cmd = c.dv_ftps2;
+        let v_dot = match self.speed_mode {
+            SpeedLimitMode::RateClamp => dv_cmd
+                .clamp(-l.dv_max_ftps2, l.dv_max_ftps2)
+                .clamp(10.0 * (l.v_min_ftps - v), 10.0 * (l.v_max_ftps - v)),
+            SpeedLimitMode::StateClamp => dv_cmd,
+        };
+        let (sth, cth) = s.theta_rad.sin_cos();
+        let (sph, cph) = s.phi_rad.sin_cos();
+        let (sps, cps) = s.psi_rad.sin_cos();
+        let hd_now = v * sth;
+        let hdd_cmd = match c.vertical {
+            Vertical::AccelFtps2(a) => a,
+            Vertical::RateFtps(dh) => (dh.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) / DT_S,
+            Vertical::Hold => (hd_now.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) / DT_S,
+        };
+        // Bank limit from the vertical demand (item 3).
+        let hdd_lim = hdd_cmd.min(vc * l.q_max_radps * cph * cth);
+        let d = vc * vc * l.q_max_radps * l.q_max_radps - 4.0 * g * dv_cmd * sth
+            + 4.0 * g * hdd_lim
+            + 4.0 * g * g * cth * cth;
+        let phi_lim = if d < 0.0 {
+            1e4
+        } else {
+            let cc = (-vc * l.q_max_radps + d.sqrt()) / (2.0 * g * cth);
+            if cc.abs() < 1.0 { 0.98 * cc.acos() } else { 0.0 }
+        };
+        let phi_max = l.phi_max_rad.min(phi_lim);
+        // Pitch and yaw rates (items 4–5).
+        let q = ((hdd_cmd / cth + g * cth * sph * sph - dv_cmd * (sth / cth)) / (vc * cph))
+            .clamp(-l.q_max_radps, l.q_max_radps);
+        let r = (g * sph * cth / vc).clamp(-l.r_max_radps, l.r_max_radps);
+        let yaw = q * sph + r * cph;
+        let psi_dot = yaw / cth;
+        // Roll rate (item 6).
+        let mut p = (ROLL_GAIN * (c.dpsi_radps - psi_dot)).clamp(-l.p_max_radps, l.p_max_radps);
+        if s.phi_rad + DT_S * p > phi_max {
+            p = (phi_max - s.phi_rad) / DT_S;
+        } else if s.phi_rad + DT_S * p < -phi_max {
+            p = (-phi_max - s.phi_rad) / DT_S;
+        }
+        StateRates {
+            v_dot_ftps2: v_dot,
+            n_dot_ftps: v * cth * cps,
+            e_dot_ftps: v * cth * sps,
+            h_dot_ftps: hd_now,
+            psi_dot_radps: psi_dot,
+            theta_dot_radps: q * cph - r * sph,
+            phi_dot_radps: p + q * sph * (sth / cth) + r * cph * (sth / cth),
+        }
+    }
+
+    /// One explicit-Euler step of `DT_S`: `y ← y + dt·F(y, u)`; returns `F(y_old, u)`.
+    /// Allocates nothing.
+    pub fn step(&self, s: &mut AircraftState, c: &Command) -> StateRates {
+        let f = self.rates(s, c);
+        s.v_ftps += DT_S * f.v_dot_ftps2;
+        s.n_ft += DT_S * f.n_dot_ftps;
+        s.e_ft += DT_S * f.e_dot_ftps;
+        s.h_ft += DT_S * f.h_dot_ftps;
+        s.psi_rad += DT_S * f.psi_dot_radps;
+        s.theta_rad += DT_S * f.theta_dot_radps;
+        s.phi_rad += DT_S * f.phi_dot_radps;
+        if self.speed_mode == SpeedLimitMode::StateClamp {
+            s.v_ftps = s.v_ftps.clamp(self.limits.v_min_ftps, self.limits.v_max_ftps - 1e-6);
+        }
+        f
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn straight_level_flight_is_exact() {
+        let m = PointMass::degas_basic();
+        let mut s = AircraftState { v_ftps: 150.0, h_ft: 1000.0, psi_rad: 0.5, ..Default::default() };
+        for _ in 0..100 {
+            m.step(&mut s, &Command::scripted(0.0, 0.0, 0.0));
+        }
+        assert!((s.n_ft - 1500.0 * 0.5f64.cos()).abs() < 1e-9);
+        assert!((s.e_ft - 1500.0 * 0.5f64.sin()).abs() < 1e-9);
+        assert_eq!(s.h_ft, 1000.0);
+    }
+
+    #[test]
+    fn steady_turn_reaches_coordinated_bank() {
+        // 3°/s at 165 ft/s: coordinated bank atan(V·ω/g) = 15.0° (avoidance.md §4, last line).
+        let m = PointMass::degas_basic();
+        let w = 3f64.to_radians();
+        let mut s = AircraftState { v_ftps: 165.0, h_ft: 1000.0, ..Default::default() };
+        for _ in 0..300 {
+            m.step(&mut s, &Command::scripted(0.0, w, 0.0));
+        }
+        let expected = (165.0 * w / G_FTPS2).atan();
+        assert!((s.phi_rad - expected).abs() < 1e-3, "bank {} vs {}", s.phi_rad, expected);
+        assert!((m.rates(&s, &Command::scripted(0.0, w, 0.0)).psi_dot_radps - w).abs() < 1e-4);
+    }
+
+    #[test]
+    fn speed_limits_hold_in_both_modes() {
+        for m in [PointMass::degas_basic(), PointMass::em_core()] {
+            let mut s = AircraftState { v_ftps: 10.0, ..Default::default() };
+            for _ in 0..100 {
+                m.step(&mut s, &Command::scripted(0.0, 0.0, -50.0));
+            }
+            assert!((s.v_ftps - 1.7).abs() < 1e-9, "{:?}: {}", m.speed_mode, s.v_ftps);
+        }
+    }
+
+    #[test]
+    fn climb_rate_is_tracked_with_pitch_rate_limit() {
+        let m = PointMass::em_core();
+        let mut s = AircraftState { v_ftps: 150.0, ..Default::default() };
+        let c = Command::scripted(10.0, 0.0, 0.0);
+        let mut max_q: f64 = 0.0;
+        for _ in 0..200 {
+            let f = m.step(&mut s, &c);
+            max_q = max_q.max(f.theta_dot_radps.abs());
+        }
+        assert!(max_q <= 3f64.to_radians() + 1e-12);
+        assert!((s.vertical_speed_ftps() - 10.0).abs() < 1e-6);
+    }
+}
