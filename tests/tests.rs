@@ -4,4 +4,6 @@ mod util;
 
 mod degas_dynamics;
 mod degas_tables;
+mod em_model;
+mod em_pairing;
 mod layering;

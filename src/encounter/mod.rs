@@ -1,4 +1,40 @@
 //! Encounter generation: MIT LL encounter models, importance-sampled pairing, encounter files.
+//!
+//! Data flow (spec `encounters.md`):
+//! 1. [`EncounterModel::read`] parses an em-model-manned-bayes text model (§1.1).
+//! 2. [`BayesSampler`] draws one aircraft: initial network with presets G = 1, A = 4 and prior 0
+//!    (§1.3), the 1 s dynamic network ([`DbnSemantics::Markov`] by default,
+//!    [`DbnSemantics::HeadCompat`] for v1.4+ behaviour, §1.4), within-bin resampling (§1.5),
+//!    dediscretisation (§1.6) and conversion to initial conditions + a 1 Hz control script (§1.7).
+//!    [`SyntheticModel`] is the built-in, file-free alternative (labelled synthetic).
+//! 3. [`generate_one`] pairs two aircraft (§3): both flown with [`crate::dynamics::PointMass::em_core`]
+//!    at 10 Hz, VMD acceptance, flux-weighted heading, HMD proposal, CPA placement and rigid
+//!    transform, weight `w = vrelnorm·hmd_weight·vmd_weight` ([`EllipticArgument::Exact`] by
+//!    default, [`EllipticArgument::Compat`] for the tool's E(m = k)), then the checks: R(0) ≥ the
+//!    configured minimum (3.5 nmi, enforced explicitly — the tool never enforces it, §3.7 item 2),
+//!    HMD/VMD mismatch, filters, TCA (seconds semantics; [`TcaCheck::IndexCompat`] for the tool's).
+//! 4. [`Generator`] runs ids in parallel; streams are keyed by (seed, id, purpose, trial).
+//! 5. [`write_jsonl`] / [`read_encounter_file`] store and load encounter files; [`read_scripted`]
+//!    reads DEGAS scripted encounters.
+mod config;
 mod format;
+mod generate;
+mod model_file;
+mod pairing;
+mod sample;
+mod sampling;
+mod stats;
+mod weight;
 
+pub use config::{AircraftConfig, ConfigError, EncounterConfig, SYNTHETIC};
 pub use format::*;
+pub use generate::{Generator, shard_ids};
+pub use model_file::{CountTable, EncounterModel, ModelFileError, Network};
+pub use pairing::{
+    AircraftFilter, FilterMode, KT_PER_FTPS, PURPOSE_INT, PURPOSE_OWN, PURPOSE_PAIR, PairingConfig, PairingError,
+    Rejections, TcaCheck, Workspace, generate_one,
+};
+pub use sample::{AircraftModel, AircraftSample, SampleError, SyntheticModel, u01_open};
+pub use sampling::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
+pub use stats::{Histogram, Stats};
+pub use weight::{Bins, EllipticArgument, elliptic_e, hmd_weight, vrelnorm_ftps};

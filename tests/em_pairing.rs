@@ -1,0 +1,126 @@
+//! `encounters.md` §3 and §6 (c), (d): weight vectors, generated sets meet their constraints,
+//! the weighted HMD histogram is flat over the proposal, determinism across counts, threads, shards.
+
+use std::path::PathBuf;
+
+use crate::util::reference;
+use seebeseen::dynamics::{PointMass, fly};
+use seebeseen::encounter::{
+    Bins, EllipticArgument, EncounterConfig, KT_PER_FTPS, hmd_weight, shard_ids, vrelnorm_ftps,
+};
+
+#[test]
+fn weight_test_vectors_of_spec_3_6() {
+    let Some(p) = reference::path("degas-oracles/em-pairing-example/metadata.csv") else { return };
+    let mut rdr = csv::Reader::from_path(p).unwrap();
+    let h = rdr.headers().unwrap().clone();
+    let col = |n: &str| h.iter().position(|x| x == n).unwrap();
+    let hmd = Bins::new(
+        &[-18240.0, -1500.0, -500.0, 0.0, 500.0, 1500.0, 18240.0],
+        &[1.0 / 1.5, 1.0 / 1.25, 1.0, 1.0, 1.0 / 1.25, 1.0 / 1.5],
+    )
+    .unwrap();
+    let vmd =
+        Bins::new(&[-1500.0, -500.0, -100.0, 0.0, 100.0, 500.0, 1500.0], &[0.5, 1.0 / 1.5, 1.0, 1.0, 1.0 / 1.5, 0.5])
+            .unwrap();
+    // d = 0 except the ownship of encounter 4 (README §4 table).
+    let d_own = [0.0, 0.0, 0.0, -4.617601435639244, 0.0];
+    let exact_expected = [103.937, 174.726, 190.111, 73.973, 27.828];
+    for (i, rec) in rdr.records().enumerate() {
+        let r = rec.unwrap();
+        let f = |n: &str| r[col(n)].parse::<f64>().unwrap();
+        let hz = |kt: f64, d: f64| ((kt / KT_PER_FTPS).powi(2) - d * d).max(0.1).sqrt();
+        let (v1, v2) = (hz(f("ownSpeedAtTCA_kt"), d_own[i]), hz(f("intSpeedAtTCA_kt"), 0.0));
+        let hw = hmd_weight(&hmd, f("hmd"), 10.0 * 6076.115);
+        let vw = 1.0 / vmd.acceptance(vmd.bin(f("vmd")).unwrap());
+        let compat = vrelnorm_ftps(v1, v2, d_own[i], 0.0, EllipticArgument::Compat) * hw * vw;
+        assert!((compat - f("w")).abs() < 1e-9 * f("w"), "encounter {}: {compat} vs {}", i + 1, f("w"));
+        let exact = vrelnorm_ftps(v1, v2, d_own[i], 0.0, EllipticArgument::Exact) * hw * vw;
+        assert!((exact - exact_expected[i]).abs() < 1e-3, "encounter {} exact {exact}", i + 1);
+    }
+}
+
+fn configs_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("configs/encounters")
+}
+
+fn fixed_wing() -> Option<seebeseen::encounter::Generator> {
+    let models = reference::path("em-model-manned-bayes/model")?;
+    let p = configs_dir().join("fixed-wing.toml");
+    let cfg = EncounterConfig::read(&p).unwrap_or_else(|e| panic!("{e}"));
+    Some(cfg.resolve(&p, &[models], None).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// Re-flies a record and checks R(0) ≥ 3.5 nmi, the whole-encounter filters and the outcome.
+#[test]
+fn em_pairing_enforces_3p5_nmi_and_filters() {
+    let Some(g) = fixed_wing() else { return };
+    let (recs, rej) = g.generate(7, 1..=120, &|| {}).unwrap();
+    eprintln!("fixed-wing: 120 encounters, {} trials, rejections {rej:?}", recs.iter().map(|r| r.trials).sum::<u64>());
+    let m = PointMass::em_core();
+    let mut tracks = [Vec::new(), Vec::new()];
+    for r in &recs {
+        for (a, track) in r.aircraft.iter().zip(tracks.iter_mut()) {
+            fly(&m, &a.initial_state(), &a.script().unwrap(), 2200, track);
+            for s in track.iter() {
+                assert!((200.0..=4000.0).contains(&s.h_ft), "id {} alt {}", r.id, s.h_ft);
+                assert!((60.0..=250.0).contains(&(s.v_ftps * KT_PER_FTPS)), "id {} speed", r.id);
+            }
+        }
+        let range = |n: usize| (tracks[1][n].n_ft - tracks[0][n].n_ft).hypot(tracks[1][n].e_ft - tracks[0][n].e_ft);
+        assert!(range(0) >= 3.5 * 6076.115, "id {}: R(0) {} ft", r.id, range(0));
+        assert!((range(0) - r.outcome.r0_ft).abs() < 1e-6);
+        let (n_min, hmd) = (0..=2200).map(|n| (n, range(n))).min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        assert!((hmd - r.outcome.hmd_ft).abs() < 1e-6, "re-flown hmd {hmd} vs {}", r.outcome.hmd_ft);
+        assert!((hmd - r.hmd_sampled_ft.abs()).abs() < 500.0);
+        assert!(n_min as f64 * 0.1 >= 179.0);
+        assert!(r.vmd_sampled_ft.abs() < 450.0 && r.weight > 0.0);
+        assert_eq!(r.aircraft[0].class.as_deref(), Some("fwse"));
+        assert!(r.aircraft[0].n_ft == 0.0 && r.aircraft[0].e_ft == 0.0);
+    }
+}
+
+#[test]
+fn determinism_across_counts_threads_and_shards() {
+    let Some(g) = fixed_wing() else { return };
+    let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+    let (all, _) = pool(2).install(|| g.generate(3, 1..=24, &|| {})).unwrap();
+    let (one_thread, _) = pool(1).install(|| g.generate(3, 1..=24, &|| {})).unwrap();
+    assert_eq!(all, one_thread);
+    let mut sharded = Vec::new();
+    for i in 1..=5 {
+        sharded.extend(g.generate(3, shard_ids(24, i, 5), &|| {}).unwrap().0);
+    }
+    assert_eq!(all, sharded);
+    // A larger count keeps the first encounters unchanged.
+    let (more, _) = g.generate(3, 1..=30, &|| {}).unwrap();
+    assert_eq!(all[..], more[..24]);
+    assert_ne!(g.generate(4, 1..=1, &|| {}).unwrap().0[0], all[0]);
+}
+
+#[test]
+fn weighted_hmd_histogram_is_flat_over_the_proposal() {
+    // Synthetic aircraft (fast) with a strongly non-uniform proposal: 1 : 6 : 1 bin masses.
+    let mut cfg = EncounterConfig::builtin_synthetic();
+    cfg.hmd_proportions = vec![1.0, 6.0, 1.0];
+    let g = cfg.resolve(std::path::Path::new("<builtin>"), &[], None).unwrap();
+    let (recs, _) = g.generate(1, 1..=4000, &|| {}).unwrap();
+    let bins = 8;
+    let mut w = vec![0.0; bins];
+    let mut n = vec![0usize; bins];
+    for r in &recs {
+        let i = (((r.hmd_sampled_ft + 2000.0) / 4000.0) * bins as f64) as usize;
+        w[i.min(bins - 1)] += r.hmd_weight;
+        n[i.min(bins - 1)] += 1;
+    }
+    let total: f64 = w.iter().sum();
+    for i in 0..bins {
+        let frac = w[i] / total;
+        // Relative standard error of a bin ≈ 1/√n_i.
+        let tol = 4.0 / (n[i] as f64).sqrt() / bins as f64;
+        assert!((frac - 1.0 / bins as f64).abs() < tol + 0.005, "bin {i}: {frac} (n {})", n[i]);
+    }
+    // The raw counts are far from flat (proposal 1:6:1), so the test has power.
+    assert!(n[3] > 3 * n[0]);
+    assert!(recs.iter().all(|r| r.outcome.r0_ft >= 3.5 * 6076.115));
+}
