@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod encounters;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -20,6 +21,8 @@ struct Cli {
 enum Command {
     /// Check and summarise projected-area tables (DEGAS CSV or areas.bin).
     Tables(tables::Args),
+    /// Generate importance-sampled encounter sets and summarise encounter files.
+    Encounters(encounters::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -27,6 +30,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Tables(args) => tables::run(args),
+        Command::Encounters(args) => encounters::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

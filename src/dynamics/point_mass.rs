@@ -104,13 +104,19 @@ impl PointMass {
         let d = vc * vc * l.q_max_radps * l.q_max_radps - 4.0 * g * dv_cmd * sth
             + 4.0 * g * hdd_lim
             + 4.0 * g * g * cth * cth;
-        let phi_lim = if d < 0.0 {
-            1e4
-        } else {
-            let cc = (-vc * l.q_max_radps + d.sqrt()) / (2.0 * g * cth);
-            if cc.abs() < 1.0 { 0.98 * cc.acos() } else { 0.0 }
+        // φ_lim = 0.98·acos(c). acos is only evaluated when the cheap lower bound
+        // acos(c) ≥ √(2(1 − c)) cannot show that the new bank stays inside the limit; the
+        // result is bit-identical either way (the limit only matters when it binds).
+        let cc = if d < 0.0 { Real::NAN } else { (-vc * l.q_max_radps + d.sqrt()) / (2.0 * g * cth) };
+        let phi_max_of = |cc: Real| {
+            if d < 0.0 {
+                l.phi_max_rad
+            } else if cc.abs() < 1.0 {
+                l.phi_max_rad.min(0.98 * cc.acos())
+            } else {
+                0.0
+            }
         };
-        let phi_max = l.phi_max_rad.min(phi_lim);
         // Pitch and yaw rates (items 4–5).
         let q = ((hdd_cmd / cth + g * cth * sph * sph - dv_cmd * (sth / cth)) / (vc * cph))
             .clamp(-l.q_max_radps, l.q_max_radps);
@@ -119,6 +125,10 @@ impl PointMass {
         let psi_dot = yaw / cth;
         // Roll rate (item 6).
         let mut p = (ROLL_GAIN * (c.dpsi_radps - psi_dot)).clamp(-l.p_max_radps, l.p_max_radps);
+        let phi_new = (s.phi_rad + DT_S * p).abs();
+        let surely_inside = d < 0.0 && phi_new <= l.phi_max_rad
+            || cc.abs() < 1.0 && phi_new <= l.phi_max_rad.min(0.98 * (1.0 - 1e-12) * (2.0 * (1.0 - cc)).sqrt());
+        let phi_max = if surely_inside { l.phi_max_rad } else { phi_max_of(cc) };
         if s.phi_rad + DT_S * p > phi_max {
             p = (phi_max - s.phi_rad) / DT_S;
         } else if s.phi_rad + DT_S * p < -phi_max {
@@ -156,6 +166,14 @@ impl PointMass {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn acos_lower_bound_holds() {
+        for i in 0..=2000 {
+            let c = -1.0 + i as f64 / 1000.0;
+            assert!(c.acos() >= (2.0 * (1.0 - c)).sqrt() - 1e-15, "{c}");
+        }
+    }
 
     #[test]
     fn straight_level_flight_is_exact() {

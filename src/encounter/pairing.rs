@@ -207,35 +207,42 @@ pub fn generate_one(
     Err(PairingError::Impossible { id, trials: cfg.max_trials, rejections })
 }
 
-/// Flies samples `from..=to` of one aircraft into `track`, checking ground and filters.
-#[allow(clippy::too_many_arguments)]
-fn fly_segment(
+/// Flies both aircraft in lockstep up to sample `to` (inclusive) into `ws`, checking ground
+/// and (when given) the filters at every sample, so a failing aircraft stops both early.
+fn fly_pair(
     model: &PointMass,
-    a: &AircraftSample,
-    cursor: &mut ScriptCursor,
-    track: &mut Vec<AircraftState>,
+    ac: [&AircraftSample; 2],
+    cursors: &mut [ScriptCursor; 2],
+    ws: &mut Workspace,
     to: usize,
-    filter: Option<&AircraftFilter>,
+    filters: Option<&[AircraftFilter; 2]>,
 ) -> Result<(), fn(&mut Rejections)> {
-    let check = |s: &AircraftState| -> Result<(), fn(&mut Rejections)> {
+    let check = |k: usize, s: &AircraftState| -> Result<(), fn(&mut Rejections)> {
         if s.h_ft < 0.0 {
             return Err(|r| r.below_ground += 1);
         }
-        if filter.is_some_and(|f| !f.pass(s)) {
+        if filters.is_some_and(|f| !f[k].pass(s)) {
             return Err(|r| r.filter += 1);
         }
         Ok(())
     };
-    if track.is_empty() {
-        track.push(a.initial);
-        check(&a.initial)?;
+    if ws.tracks[0].is_empty() {
+        for (k, a) in ac.iter().enumerate() {
+            check(k, &a.initial)?;
+        }
+        for (t, a) in ws.tracks.iter_mut().zip(ac) {
+            t.push(a.initial);
+        }
     }
-    let mut s = track[track.len() - 1];
-    for n in track.len()..=to {
-        let c = cursor.command_at(&a.script, n as Real * DT_S);
-        model.step(&mut s, &c);
-        track.push(s);
-        check(&s)?;
+    let mut s = [ws.tracks[0][ws.tracks[0].len() - 1], ws.tracks[1][ws.tracks[1].len() - 1]];
+    for n in ws.tracks[0].len()..=to {
+        let t_s = n as Real * DT_S;
+        for k in 0..2 {
+            let c = cursors[k].command_at(&ac[k].script, t_s);
+            model.step(&mut s[k], &c);
+            ws.tracks[k].push(s[k]);
+            check(k, &s[k])?;
+        }
     }
     Ok(())
 }
@@ -246,15 +253,14 @@ fn try_trial(cfg: &PairingConfig, ac: [&AircraftSample; 2], rng: &mut Stream, ws
     let n_cpa = 10 * cfg.t_cpa_s as usize;
     let whole = cfg.filter_mode == FilterMode::WholeEncounter;
     let mut cursors = [ScriptCursor::default(); 2];
-    for k in 0..2 {
-        ws.tracks[k].clear();
+    for t in &mut ws.tracks {
+        t.clear();
     }
-    // Fly to tCPA, test the VMD (cheap rejection), then fly to the end (§3.1 steps 2–4).
-    for k in 0..2 {
-        let f = whole.then_some(&cfg.filters[k]);
-        if let Err(bump) = fly_segment(&model, ac[k], &mut cursors[k], &mut ws.tracks[k], n_cpa, f) {
-            return Trial::Rejected(bump);
-        }
+    // Fly to tCPA, test the VMD (cheap rejection), then fly to the end (§3.1 steps 2–4). The
+    // order of the checks does not change which trials are accepted.
+    let filters = whole.then_some(&cfg.filters);
+    if let Err(bump) = fly_pair(&model, ac, &mut cursors, ws, n_cpa, filters) {
+        return Trial::Rejected(bump);
     }
     let (own, int) = (&ws.tracks[0][n_cpa], &ws.tracks[1][n_cpa]);
     let rel_ft = int.h_ft - own.h_ft;
@@ -263,11 +269,8 @@ fn try_trial(cfg: &PairingConfig, ac: [&AircraftSample; 2], rng: &mut Stream, ws
     if u01_open(rng) > a_i {
         return Trial::Rejected(|r| r.vmd += 1);
     }
-    for k in 0..2 {
-        let f = whole.then_some(&cfg.filters[k]);
-        if let Err(bump) = fly_segment(&model, ac[k], &mut cursors[k], &mut ws.tracks[k], n_end, f) {
-            return Trial::Rejected(bump);
-        }
+    if let Err(bump) = fly_pair(&model, ac, &mut cursors, ws, n_end, filters) {
+        return Trial::Rejected(bump);
     }
     let [t_own, t_int] = &ws.tracks;
     // Intruder heading at TCA by relative-flux rejection with the t = 0 speeds (§3.3).

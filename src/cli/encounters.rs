@@ -1,0 +1,127 @@
+//! `seebeseen encounters generate|stats`: importance-sampled encounter sets (docs/encounters.md).
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, bail};
+use seebeseen::encounter::{EncounterConfig, Stats, read_encounter_file, shard_ids, write_jsonl};
+
+/// Arguments of `seebeseen encounters`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    action: Action,
+}
+
+#[derive(Debug, clap::Subcommand)]
+enum Action {
+    /// Generate an encounter set (JSON Lines) from a TOML config, or from the built-in
+    /// synthetic model when no --config is given.
+    Generate {
+        /// Encounter-set config (e.g. configs/encounters/fixed-wing.toml). Default: the built-in
+        /// synthetic set (study geometry, synthetic aircraft; labelled synthetic).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Model files or directories holding them (matched by the config's file names).
+        #[arg(long = "model", value_name = "PATH")]
+        models: Vec<PathBuf>,
+        /// Number of encounters in the whole set (ids 1..=N).
+        #[arg(long)]
+        count: u64,
+        /// Run seed; encounter id k depends only on (seed, k, config).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output file (.jsonl), written atomically.
+        #[arg(long)]
+        out: PathBuf,
+        /// Generate only shard I of N (1-based, contiguous id ranges), e.g. 2/4.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Print statistics of an encounter file: weighted HMD/VMD histograms, speeds, altitudes,
+    /// acceptance.
+    Stats {
+        /// Encounter file (.jsonl).
+        file: PathBuf,
+    },
+}
+
+fn parse_shard(s: &str) -> anyhow::Result<[u64; 2]> {
+    let (i, n) = s.split_once('/').with_context(|| format!("--shard {s:?}: expected I/N, e.g. 1/4"))?;
+    let (i, n): (u64, u64) = (
+        i.trim().parse().with_context(|| format!("--shard {s:?}: I is not an integer"))?,
+        n.trim().parse().with_context(|| format!("--shard {s:?}: N is not an integer"))?,
+    );
+    if n == 0 || i == 0 || i > n {
+        bail!("--shard {s:?}: expected 1 ≤ I ≤ N");
+    }
+    Ok([i, n])
+}
+
+/// Runs `seebeseen encounters`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.action {
+        Action::Generate { config, models, count, seed, out, shard, threads } => {
+            if count == 0 {
+                bail!("--count 0: expected at least 1 encounter");
+            }
+            let shard = shard.as_deref().map(parse_shard).transpose()?;
+            let (cfg, cfg_path) = match &config {
+                Some(p) => (EncounterConfig::read(p)?, p.clone()),
+                None => (EncounterConfig::builtin_synthetic(), PathBuf::from("<builtin synthetic>")),
+            };
+            let dir = config.as_ref().and_then(|p| p.parent()).map(|d| d.to_path_buf());
+            let generator = cfg.resolve(&cfg_path, &models, dir.as_deref())?;
+            if generator.is_synthetic() {
+                eprintln!(
+                    "seebeseen: note: SYNTHETIC encounter set (built-in aircraft model, not an MIT LL encounter model)"
+                );
+            }
+            let ids = match shard {
+                Some([i, n]) => shard_ids(count, i, n),
+                None => 1..=count,
+            };
+            let n = ids.end().saturating_sub(*ids.start()) + 1;
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build()?;
+            let bar = indicatif::ProgressBar::new(n);
+            if let Ok(style) =
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} encounters, {per_sec}, eta {eta}")
+            {
+                bar.set_style(style);
+            }
+            let start = Instant::now();
+            let (records, rejections) = pool.install(|| generator.generate(seed, ids.clone(), &|| bar.inc(1)))?;
+            bar.finish_and_clear();
+            let secs = start.elapsed().as_secs_f64();
+            let header = generator.header(seed, count, shard);
+            let mut file = seebeseen::io::AtomicFile::create(&out)?;
+            write_jsonl(&mut file, &header, &records).with_context(|| format!("writing {}", out.display()))?;
+            file.commit()?;
+            let trials: u64 = records.iter().map(|r| r.trials).sum();
+            println!(
+                "{}: {} encounters (ids {}..={}) of set {:?} in {:.1} s ({:.0} encounters/s), {} trials, rejections {:?}",
+                out.display(),
+                records.len(),
+                ids.start(),
+                ids.end(),
+                header.set_name,
+                secs,
+                records.len() as f64 / secs,
+                trials,
+                rejections
+            );
+            Ok(())
+        }
+        Action::Stats { file } => {
+            let (header, records) = read_encounter_file(&file)?;
+            if records.is_empty() {
+                bail!("{}: no encounters", file.display());
+            }
+            print!("{}", Stats::new(&header, &records));
+            Ok(())
+        }
+    }
+}
