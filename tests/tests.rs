@@ -6,4 +6,5 @@ mod degas_dynamics;
 mod degas_tables;
 mod em_model;
 mod em_pairing;
+mod encounter_files;
 mod layering;

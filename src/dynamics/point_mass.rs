@@ -63,6 +63,9 @@ pub struct PointMass {
     pub speed_mode: SpeedLimitMode,
 }
 
+/// 1 / [`DT_S`], 1/s.
+const INV_DT: Real = 10.0;
+
 /// Roll-rate loop gain of both upstream models, 1/s.
 const ROLL_GAIN: Real = 20.0;
 
@@ -93,11 +96,15 @@ impl PointMass {
         let (sth, cth) = s.theta_rad.sin_cos();
         let (sph, cph) = s.phi_rad.sin_cos();
         let (sps, cps) = s.psi_rad.sin_cos();
+        // Reciprocals computed once (divisions dominate the step's cost).
+        let inv_cth = 1.0 / cth;
+        let tth = sth * inv_cth;
+        let inv_vc = 1.0 / vc;
         let hd_now = v * sth;
         let hdd_cmd = match c.vertical {
             Vertical::AccelFtps2(a) => a,
-            Vertical::RateFtps(dh) => (dh.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) / DT_S,
-            Vertical::Hold => (hd_now.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) / DT_S,
+            Vertical::RateFtps(dh) => (dh.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
+            Vertical::Hold => (hd_now.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
         };
         // Bank limit from the vertical demand (item 3).
         let hdd_lim = hdd_cmd.min(vc * l.q_max_radps * cph * cth);
@@ -107,7 +114,7 @@ impl PointMass {
         // φ_lim = 0.98·acos(c). acos is only evaluated when the cheap lower bound
         // acos(c) ≥ √(2(1 − c)) cannot show that the new bank stays inside the limit; the
         // result is bit-identical either way (the limit only matters when it binds).
-        let cc = if d < 0.0 { Real::NAN } else { (-vc * l.q_max_radps + d.sqrt()) / (2.0 * g * cth) };
+        let cc = if d < 0.0 { Real::NAN } else { (-vc * l.q_max_radps + d.sqrt()) * inv_cth * (0.5 / g) };
         let phi_max_of = |cc: Real| {
             if d < 0.0 {
                 l.phi_max_rad
@@ -118,11 +125,11 @@ impl PointMass {
             }
         };
         // Pitch and yaw rates (items 4–5).
-        let q = ((hdd_cmd / cth + g * cth * sph * sph - dv_cmd * (sth / cth)) / (vc * cph))
+        let q = ((hdd_cmd * inv_cth + g * cth * sph * sph - dv_cmd * tth) * inv_vc / cph)
             .clamp(-l.q_max_radps, l.q_max_radps);
-        let r = (g * sph * cth / vc).clamp(-l.r_max_radps, l.r_max_radps);
+        let r = (g * sph * cth * inv_vc).clamp(-l.r_max_radps, l.r_max_radps);
         let yaw = q * sph + r * cph;
-        let psi_dot = yaw / cth;
+        let psi_dot = yaw * inv_cth;
         // Roll rate (item 6).
         let mut p = (ROLL_GAIN * (c.dpsi_radps - psi_dot)).clamp(-l.p_max_radps, l.p_max_radps);
         let phi_new = (s.phi_rad + DT_S * p).abs();
@@ -130,9 +137,9 @@ impl PointMass {
             || cc.abs() < 1.0 && phi_new <= l.phi_max_rad.min(0.98 * (1.0 - 1e-12) * (2.0 * (1.0 - cc)).sqrt());
         let phi_max = if surely_inside { l.phi_max_rad } else { phi_max_of(cc) };
         if s.phi_rad + DT_S * p > phi_max {
-            p = (phi_max - s.phi_rad) / DT_S;
+            p = (phi_max - s.phi_rad) * INV_DT;
         } else if s.phi_rad + DT_S * p < -phi_max {
-            p = (-phi_max - s.phi_rad) / DT_S;
+            p = (-phi_max - s.phi_rad) * INV_DT;
         }
         StateRates {
             v_dot_ftps2: v_dot,
@@ -141,7 +148,7 @@ impl PointMass {
             h_dot_ftps: hd_now,
             psi_dot_radps: psi_dot,
             theta_dot_radps: q * cph - r * sph,
-            phi_dot_radps: p + q * sph * (sth / cth) + r * cph * (sth / cth),
+            phi_dot_radps: p + q * sph * tth + r * cph * tth,
         }
     }
 
