@@ -93,8 +93,12 @@ impl PointMass {
                 .clamp(10.0 * (l.v_min_ftps - v), 10.0 * (l.v_max_ftps - v)),
             SpeedLimitMode::StateClamp => dv_cmd,
         };
-        let (sth, cth) = s.theta_rad.sin_cos();
-        let (sph, cph) = s.phi_rad.sin_cos();
+        // Wings level and zero pitch are common: skip the trig there (sin 0 = 0, cos 0 = 1 exactly).
+        let ((sth, cth), (sph, cph)) = if s.theta_rad == 0.0 && s.phi_rad == 0.0 {
+            ((0.0, 1.0), (0.0, 1.0))
+        } else {
+            (s.theta_rad.sin_cos(), s.phi_rad.sin_cos())
+        };
         let (sps, cps) = s.psi_rad.sin_cos();
         // Reciprocals computed once (divisions dominate the step's cost).
         let inv_cth = 1.0 / cth;

@@ -186,10 +186,26 @@ pub fn generate_one(
     for trial in 0..cfg.max_trials {
         let mut own_rng = substream(seed, id, PURPOSE_OWN, trial);
         let mut int_rng = substream(seed, id, PURPOSE_INT, trial);
-        let own =
-            models[0].sample(&mut own_rng, cfg.duration_s).map_err(|source| PairingError::Sample { id, source })?;
-        let int =
-            models[1].sample(&mut int_rng, cfg.duration_s).map_err(|source| PairingError::Sample { id, source })?;
+        // Initial states failing the ground/whole-encounter checks are rejected before the
+        // rest of the aircraft (and the intruder) is drawn; the accepted set is unchanged.
+        let whole = cfg.filter_mode == FilterMode::WholeEncounter;
+        let ok = |k: usize| {
+            move |h_ft: Real, v_ftps: Real| {
+                let s = AircraftState { h_ft, v_ftps, ..AircraftState::default() };
+                h_ft >= 0.0 && (!whole || cfg.filters[k].pass(&s))
+            }
+        };
+        let sample = |k: usize, rng: &mut Stream| {
+            models[k].sample_if(rng, cfg.duration_s, &ok(k)).map_err(|source| PairingError::Sample { id, source })
+        };
+        let Some(own) = sample(0, &mut own_rng)? else {
+            rejections.filter += 1;
+            continue;
+        };
+        let Some(int) = sample(1, &mut int_rng)? else {
+            rejections.filter += 1;
+            continue;
+        };
         let mut rng = substream(seed, id, PURPOSE_PAIR, trial);
         match try_trial(cfg, [&own, &int], &mut rng, ws) {
             Trial::Accepted(mut rec) => {

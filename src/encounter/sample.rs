@@ -166,6 +166,23 @@ impl AircraftModel {
         }
     }
 
+    /// One aircraft, or `Ok(None)` when its initial height (ft) and speed (ft/s) fail `accept`
+    /// (checked before the rest of the aircraft is drawn).
+    pub fn sample_if(
+        &self,
+        rng: &mut Stream,
+        duration_s: u32,
+        accept: &dyn Fn(Real, Real) -> bool,
+    ) -> Result<Option<AircraftSample>, SampleError> {
+        match self {
+            Self::Bayes(b) => b.sample_if(rng, duration_s, accept),
+            Self::Synthetic(s) => {
+                let a = s.sample(rng, duration_s)?;
+                Ok(accept(a.initial.h_ft, a.initial.v_ftps).then_some(a))
+            }
+        }
+    }
+
     /// True for the synthetic model.
     pub fn is_synthetic(&self) -> bool {
         matches!(self, Self::Synthetic(_))

@@ -156,9 +156,23 @@ impl BayesSampler {
 
     /// One aircraft: initial conditions and 1 Hz controls for `duration_s` seconds (§1.7).
     pub fn sample(&self, rng: &mut Stream, duration_s: u32) -> Result<AircraftSample, SampleError> {
+        self.sample_if(rng, duration_s, &|_, _| true)?.ok_or(SampleError::TooManyRedraws(MAX_REDRAWS))
+    }
+
+    /// Like [`BayesSampler::sample`], but returns `Ok(None)` as soon as the initial height (ft)
+    /// and speed (ft/s) fail `accept`, before the dynamic network is run (cheap early rejection
+    /// for filters that must hold at t = 0).
+    pub fn sample_if(
+        &self,
+        rng: &mut Stream,
+        duration_s: u32,
+        accept: &dyn Fn(Real, Real) -> bool,
+    ) -> Result<Option<AircraftSample>, SampleError> {
         for _ in 0..MAX_REDRAWS {
-            if let Some(s) = self.try_sample(rng, duration_s)? {
-                return Ok(s);
+            match self.try_sample(rng, duration_s, accept)? {
+                Draw::Sample(s) => return Ok(Some(*s)),
+                Draw::Rejected => return Ok(None),
+                Draw::Redraw => {}
             }
         }
         Err(SampleError::TooManyRedraws(MAX_REDRAWS))
@@ -172,8 +186,13 @@ impl BayesSampler {
         e[bin] + rng.random::<Real>() * (e[bin + 1] - e[bin])
     }
 
-    fn try_sample(&self, rng: &mut Stream, duration_s: u32) -> Result<Option<AircraftSample>, SampleError> {
-        let Some(x0) = self.try_initial(rng) else { return Ok(None) };
+    fn try_sample(
+        &self,
+        rng: &mut Stream,
+        duration_s: u32,
+        accept: &dyn Fn(Real, Real) -> bool,
+    ) -> Result<Draw, SampleError> {
+        let Some(x0) = self.try_initial(rng) else { return Ok(Draw::Redraw) };
         let n = x0.len();
         let trans = &self.model.transition;
         let mut xt = vec![0usize; trans.r.len()];
@@ -194,6 +213,14 @@ impl BayesSampler {
         }
         let layer = self.alt_layers_ft[x0[self.idx_l]];
         let h_ft = layer[0] + rng.random::<Real>() * (layer[1] - layer[0]);
+        // §1.7 step 3: the vertical rate must stay below the airspeed (initial values).
+        if v_kt * 1.68781 <= vals[1].abs() / S_PER_MIN {
+            return Ok(Draw::Redraw);
+        }
+        let v0_ftps = v_kt * FTPS_PER_KT;
+        if !accept(h_ft, v0_ftps) {
+            return Ok(Draw::Rejected);
+        }
         let mut rows: Vec<[Real; 4]> = Vec::with_capacity(32);
         rows.push(control_row(0.0, &vals));
         let rates: [Real; 3] = std::array::from_fn(|k| self.model.resample_rates[self.idx_ctrl[k]]);
@@ -207,7 +234,7 @@ impl BayesSampler {
                 new_bins[k] = match draw(tables[k], col, rng) {
                     Some(b) => b,
                     None => match self.zero_column {
-                        ZeroColumnPolicy::Redraw => return Ok(None),
+                        ZeroColumnPolicy::Redraw => return Ok(Draw::Redraw),
                         ZeroColumnPolicy::FirstBin => 0,
                         ZeroColumnPolicy::Hold => xt[self.idx_ctrl[k]],
                     },
@@ -228,16 +255,16 @@ impl BayesSampler {
                 rows.push(control_row(t as Real, &vals));
             }
         }
-        // §1.7 step 3: the vertical rate must stay below the airspeed (initial values).
-        let hdot0_fpm = rows[0][1] * S_PER_MIN;
-        if v_kt * 1.68781 <= hdot0_fpm.abs() / S_PER_MIN {
-            return Ok(None);
-        }
-        let v0_ftps = v_kt * FTPS_PER_KT;
         let pitch = (rows[0][1] / v0_ftps).asin();
         let bank = (v0_ftps * rows[0][2] / G_FTPS2).atan();
-        AircraftSample::new(v0_ftps, h_ft, pitch, bank, rows[0][3], rows).map(Some)
+        AircraftSample::new(v0_ftps, h_ft, pitch, bank, rows[0][3], rows).map(|a| Draw::Sample(Box::new(a)))
     }
+}
+
+enum Draw {
+    Sample(Box<AircraftSample>),
+    Rejected,
+    Redraw,
 }
 
 /// `[t_s, dh_ftps, dpsi_radps, dv_ftps2]` from (vdot kt/s, hdot ft/min, psidot deg/s).
