@@ -103,6 +103,7 @@ fn altitude_layer_given_g1_a4_matches_spec() {
 fn aircraft_samples_follow_section_1_7() {
     let Some(m) = model("uncor_1200only_fwse_v1p2.txt") else { return };
     let v_edges = m.boundaries[3].clone();
+    let mut means = Vec::new();
     for dbn in [DbnSemantics::Markov, DbnSemantics::HeadCompat] {
         let s = BayesSampler::new(m.clone(), 1, 4, layers(), dbn, ZeroColumnPolicy::Redraw).unwrap();
         let mut changes = 0usize;
@@ -124,5 +125,14 @@ fn aircraft_samples_follow_section_1_7() {
             changes += rows.len() - 1;
         }
         eprintln!("{dbn:?}: mean control rows after t = 0 per 220 s: {:.1}", changes as f64 / 300.0);
+        means.push(changes as f64 / 300.0);
     }
+    // §1.4: 11.5 (Markov) vs 23.8 (HEAD) mean bin changes per 220 s trajectory. A control row is
+    // written in every second with a bin change or a within-bin resample of vdot/hdot/psidot
+    // (§1.5, fwse rates 0.0630, 0.0557, 0.1168/s): P(resample second) = 1 − Π(1 − rate) = 0.2185, so
+    // rows ≈ 219·0.2185 + (1 − 0.2185)·changes = 47.9 + 0.78·changes → 56.9 and 66.5.
+    let p_res = 1.0 - (1.0 - 0.0630269) * (1.0 - 0.0557412) * (1.0 - 0.116801);
+    let rows = |changes: f64| 219.0 * p_res + (1.0 - p_res) * changes;
+    assert!((means[0] - rows(11.5)).abs() < 3.0, "Markov rows {} vs {}", means[0], rows(11.5));
+    assert!((means[1] - rows(23.8)).abs() < 4.0, "HEAD-compat rows {} vs {}", means[1], rows(23.8));
 }
