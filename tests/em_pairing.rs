@@ -124,3 +124,41 @@ fn weighted_hmd_histogram_is_flat_over_the_proposal() {
     assert!(n[3] > 3 * n[0]);
     assert!(recs.iter().all(|r| r.outcome.r0_ft >= 3.5 * 6076.115));
 }
+
+#[test]
+fn rotary_wing_set_generates_with_its_filters() {
+    let Some(models) = reference::path("em-model-manned-bayes/model") else { return };
+    let p = configs_dir().join("rotary-wing.toml");
+    let g = EncounterConfig::read(&p).unwrap().resolve(&p, &[models], None).unwrap_or_else(|e| panic!("{e}"));
+    let (recs, rej) = g.generate(5, 1..=40, &|| {}).unwrap();
+    eprintln!("rotary-wing: 40 encounters, rejections {rej:?}");
+    for r in &recs {
+        assert!(r.aircraft.iter().all(|a| a.class.as_deref() == Some("rotorcraft")));
+        assert!(
+            r.aircraft
+                .iter()
+                .all(|a| (60.0..=250.0).contains(&(a.v_ftps * KT_PER_FTPS)) && (200.0..=4000.0).contains(&a.h_ft))
+        );
+        assert!(r.outcome.r0_ft >= 3.5 * 6076.115 && r.vmd_sampled_ft.abs() < 450.0);
+    }
+}
+
+#[test]
+fn at_cpa_filter_mode_checks_only_the_closest_approach() {
+    let mut cfg = EncounterConfig::builtin_synthetic();
+    cfg.filter_mode = seebeseen::encounter::FilterMode::AtCpa;
+    cfg.ownship.min_alt_ft = Some(2000.0);
+    let g = cfg.resolve(std::path::Path::new("<builtin>"), &[], None).unwrap();
+    let (recs, _) = g.generate(2, 1..=60, &|| {}).unwrap();
+    let m = PointMass::em_core();
+    let mut below_somewhere = false;
+    for r in &recs {
+        let a = &r.aircraft[0];
+        let mut t = Vec::new();
+        fly(&m, &a.initial_state(), &a.script().unwrap(), 2200, &mut t);
+        let n = (r.outcome.tca_s * 10.0).round() as usize;
+        assert!(t[n].h_ft >= 2000.0, "id {} ownship {} ft at TCA", r.id, t[n].h_ft);
+        below_somewhere |= t.iter().any(|s| s.h_ft < 2000.0);
+    }
+    assert!(below_somewhere, "whole-encounter behaviour would never go below 2000 ft");
+}

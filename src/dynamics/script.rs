@@ -180,6 +180,32 @@ mod tests {
         assert!(matches!(ControlScript::new(vec![row(0.0, Real::NAN)]), Err(ScriptError::NonFinite { row: 0 })));
     }
 
+    proptest::proptest! {
+        /// Horizontal rotation + translation of the initial state rotates the whole track
+        /// (what the pairing's rigid transform relies on, encounters.md §3.5).
+        #[test]
+        fn tracks_are_invariant_under_horizontal_rigid_motion(
+            delta in -3.0f64..3.0, dn in -1e4f64..1e4, de in -1e4f64..1e4,
+            v in 60.0f64..300.0, turn in -0.1f64..0.1, climb in -20.0f64..20.0,
+        ) {
+            let script = ControlScript::new(vec![
+                ScriptRow { t_s: 0.0, dh_ftps: climb, dpsi_radps: turn, dv_ftps2: 0.5 },
+                ScriptRow { t_s: 7.0, dh_ftps: -climb, dpsi_radps: -turn, dv_ftps2: -0.5 },
+            ]).unwrap();
+            let ic = AircraftState { v_ftps: v, h_ft: 1000.0, psi_rad: 0.3, ..Default::default() };
+            let (sd, cd) = delta.sin_cos();
+            let moved = AircraftState { n_ft: dn, e_ft: de, psi_rad: ic.psi_rad + delta, ..ic };
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            fly(&PointMass::em_core(), &ic, &script, 150, &mut a);
+            fly(&PointMass::em_core(), &moved, &script, 150, &mut b);
+            for (x, y) in a.iter().zip(&b) {
+                let (n, e) = (x.n_ft * cd - x.e_ft * sd + dn, x.n_ft * sd + x.e_ft * cd + de);
+                proptest::prop_assert!((n - y.n_ft).abs() < 1e-6 && (e - y.e_ft).abs() < 1e-6);
+                proptest::prop_assert!((x.h_ft - y.h_ft).abs() < 1e-9 && (x.phi_rad - y.phi_rad).abs() < 1e-12);
+            }
+        }
+    }
+
     #[test]
     fn fly_until_stops_early() {
         let ic = AircraftState { v_ftps: 100.0, ..Default::default() };
