@@ -114,7 +114,9 @@ fn cli_generate_stats_and_errors() {
     let (h, r) = read_encounter_file(&out).unwrap();
     assert_eq!(h.shard, Some([2, 2]));
     assert_eq!(r.iter().map(|r| r.id).collect::<Vec<_>>(), (6..=10).collect::<Vec<_>>());
-    let o = run(&["encounters", "stats", out.to_str().unwrap()]);
+    let png_dir = dir.path().join("png");
+    let o = run(&["encounters", "stats", out.to_str().unwrap(), "--png", png_dir.to_str().unwrap()]);
+    assert!(std::fs::read(png_dir.join("hmd_sampled_ft.png")).unwrap().starts_with(b"\x89PNG"));
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(
         o.status.success() && text.contains("set: builtin-synthetic") && text.contains("histogram hmd_sampled_ft"),

@@ -46,6 +46,10 @@ enum Action {
     Stats {
         /// Encounter file (.jsonl).
         file: PathBuf,
+        /// Also write one PNG bar chart per histogram into this directory
+        /// (`<quantity>.png`; bar height = weight fraction, grey line = flat density).
+        #[arg(long, value_name = "DIR")]
+        png: Option<PathBuf>,
     },
 }
 
@@ -115,13 +119,55 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             );
             Ok(())
         }
-        Action::Stats { file } => {
+        Action::Stats { file, png } => {
             let (header, records) = read_encounter_file(&file)?;
             if records.is_empty() {
                 bail!("{}: no encounters", file.display());
             }
-            print!("{}", Stats::new(&header, &records));
+            let stats = Stats::new(&header, &records);
+            print!("{stats}");
+            if let Some(dir) = png {
+                std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+                for h in &stats.histograms {
+                    let path = dir.join(format!("{}.png", h.name));
+                    write_png(h, &path)?;
+                    println!("wrote {}", path.display());
+                }
+            }
             Ok(())
         }
     }
+}
+
+/// A plain bar chart of the weight fraction per bin (no text: the numbers are in the text output).
+fn write_png(h: &seebeseen::encounter::Histogram, path: &std::path::Path) -> anyhow::Result<()> {
+    let (w, ht, margin) = (640u32, 320u32, 20u32);
+    let mut img = image::RgbImage::from_pixel(w, ht, image::Rgb([255, 255, 255]));
+    let total: f64 = h.weighted.iter().sum();
+    let n = h.weighted.len().max(1) as u32;
+    let fracs: Vec<f64> = h.weighted.iter().map(|x| if total > 0.0 { x / total } else { 0.0 }).collect();
+    let max = fracs.iter().cloned().fold(1.0 / n as f64, f64::max) * 1.1;
+    let plot_w = w - 2 * margin;
+    let plot_h = ht - 2 * margin;
+    let y_of = |f: f64| ht - margin - ((f / max) * plot_h as f64).round().min(plot_h as f64) as u32;
+    for (i, f) in fracs.iter().enumerate() {
+        let x0 = margin + i as u32 * plot_w / n + 1;
+        let x1 = margin + (i as u32 + 1) * plot_w / n - 1;
+        for x in x0..x1 {
+            for y in y_of(*f)..(ht - margin) {
+                img.put_pixel(x, y, image::Rgb([70, 110, 170]));
+            }
+        }
+    }
+    let flat = y_of(1.0 / n as f64);
+    for x in margin..(w - margin) {
+        img.put_pixel(x, flat, image::Rgb([150, 150, 150]));
+        img.put_pixel(x, ht - margin, image::Rgb([0, 0, 0]));
+    }
+    let mut bytes = Vec::new();
+    image::DynamicImage::ImageRgb8(img)
+        .write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .with_context(|| format!("encoding {}", path.display()))?;
+    seebeseen::io::atomic_write(path, &bytes).with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
 }
