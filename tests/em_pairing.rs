@@ -74,6 +74,21 @@ fn em_pairing_enforces_3p5_nmi_and_filters() {
         assert!((hmd - r.outcome.hmd_ft).abs() < 1e-6, "re-flown hmd {hmd} vs {}", r.outcome.hmd_ft);
         assert!((hmd - r.hmd_sampled_ft.abs()).abs() < 500.0);
         assert!(n_min as f64 * 0.1 >= 179.0);
+        // §3.4–3.5 geometry at tCPA: ownship heading north, intruder at the sampled relative
+        // heading, relative position = hmd ⟂ the horizontal relative velocity.
+        let (o, i) = (&tracks[0][1800], &tracks[1][1800]);
+        let wrap = |a: f64| seebeseen::math::wrap_rad_pi(a);
+        assert!(wrap(o.psi_rad).abs() < 1e-9, "ownship heading at tCPA {}", o.psi_rad);
+        assert!(wrap(i.psi_rad - r.intruder_heading_rad).abs() < 1e-9);
+        let hv = |s: &seebeseen::dynamics::AircraftState| {
+            let h = (s.v_ftps.powi(2) - (s.v_ftps * s.theta_rad.sin()).powi(2)).max(0.1).sqrt();
+            (h * s.psi_rad.cos(), h * s.psi_rad.sin())
+        };
+        let (vo, vi) = (hv(o), hv(i));
+        let (vr, dp) = ((vi.0 - vo.0, vi.1 - vo.1), (i.n_ft - o.n_ft, i.e_ft - o.e_ft));
+        let cross = (dp.0 * vr.1 - dp.1 * vr.0) / vr.0.hypot(vr.1);
+        assert!((cross - r.hmd_sampled_ft).abs() < 1e-6, "signed CPA offset {cross} vs {}", r.hmd_sampled_ft);
+        assert!((dp.0 * vr.0 + dp.1 * vr.1).abs() < 1e-6 * vr.0.hypot(vr.1) * (1.0 + dp.0.hypot(dp.1)));
         assert!(r.vmd_sampled_ft.abs() < 450.0 && r.weight > 0.0);
         assert_eq!(r.aircraft[0].class.as_deref(), Some("fwse"));
         assert!(r.aircraft[0].n_ft == 0.0 && r.aircraft[0].e_ft == 0.0);
