@@ -14,11 +14,15 @@
 //! | [`tables`] | projected-area tables: grid, DEGAS CSV, packed `areas.bin` |
 //! | [`look`] | two aircraft states → body-frame view angles, bearing, bilinear area lookup |
 //! | [`acquisition`] | Andrews hazard with R and RLIM, FOV and seats, scan, per-step draw, latch |
+//! | [`dynamics`] | point-mass aircraft state, commands, scripts, 10 Hz Euler step |
+//! | [`encounter`] | MIT LL encounter models, importance-sampled pairing, encounter files |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
 pub mod acquisition;
+pub mod dynamics;
+pub mod encounter;
 pub mod io;
 pub mod look;
 pub mod math;

@@ -4,5 +4,9 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod degas_dynamics;
 mod degas_tables;
+mod em_model;
+mod em_pairing;
+mod encounter_files;
 mod layering;

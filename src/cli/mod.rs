@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod acquire;
+mod encounters;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -23,6 +24,8 @@ enum Command {
     Acquire(acquire::Args),
     /// Check and summarise projected-area tables (DEGAS CSV or areas.bin).
     Tables(tables::Args),
+    /// Generate importance-sampled encounter sets and summarise encounter files.
+    Encounters(encounters::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -31,6 +34,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Acquire(args) => acquire::run(args),
         Command::Tables(args) => tables::run(args),
+        Command::Encounters(args) => encounters::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
