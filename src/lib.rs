@@ -12,12 +12,16 @@
 //! | [`rng`] | random streams keyed by (seed, encounter id, purpose) |
 //! | [`io`] | located errors, atomic writes |
 //! | [`tables`] | projected-area tables: grid, DEGAS CSV, packed `areas.bin` |
+//! | [`pilot`] | UAS Pilot Model R6.1 (deterministic / stochastic) and command formatting |
+//! | [`metrics`] | segment HMD/VMD, latched NMAC, LoWC, weighted risk ratio with bootstrap CI |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
 pub mod io;
 pub mod math;
+pub mod metrics;
+pub mod pilot;
 pub mod rng;
 pub mod tables;
 pub mod units;

@@ -4,3 +4,8 @@ mod util;
 
 mod degas_tables;
 mod layering;
+
+mod degas_metrics;
+mod degas_pilot;
+mod oracle_csv;
+mod risk_ratio;

@@ -1,0 +1,270 @@
+//! Timing rules of the deterministic model (avoidance.md §3.2, §7.2 pilot unit test) and
+//! statistical tests of the stochastic model (§3.1, §3.7, §7.3 step 5).
+
+use super::*;
+
+const OWN: OwnState = OwnState { psi_rad: 0.0, h_ft: 1000.0, dh_ftps: 0.0 };
+
+/// Guidance with a band of `code` over relative headings lo..=hi deg.
+fn band(lo: i32, hi: i32, code: i32) -> Guidance {
+    let mut g = Guidance::default();
+    for d in lo..=hi {
+        g.heading_codes[(d + 135) as usize] = code;
+    }
+    g
+}
+
+struct Run {
+    decisions: Vec<f64>,
+    first_release_s: Option<f64>,
+    out: PilotOutput,
+}
+
+/// Ticks 0..n with the filtered level from `level(t)`.
+fn run(cfg: &PilotConfig, key: PilotKey, g: &Guidance, n: u32, level: impl Fn(u32) -> u8, trig: Option<f64>) -> Run {
+    let mut p = PilotModel::new(cfg.clone(), key);
+    let mut r = Run { decisions: vec![], first_release_s: None, out: PilotOutput::default() };
+    for k in 0..n {
+        let before = p.decisions();
+        let inp = PilotInput {
+            t_s: f64::from(k),
+            own: OWN,
+            daa_alert_level: level(k),
+            guidance: g,
+            valid: true,
+            visual_trigger_s: trig,
+        };
+        let out = p.tick(&inp);
+        if p.decisions() > before {
+            r.decisions.push(f64::from(k));
+        }
+        if out.maneuver_flag && r.first_release_s.is_none() {
+            r.first_release_s = Some(f64::from(k));
+        }
+        r.out = out;
+    }
+    r
+}
+
+fn key(i: u64) -> PilotKey {
+    PilotKey { seed: 2026, encounter_id: i, aircraft: 0 }
+}
+
+#[test]
+fn deterministic_corrective_and_warning_delays() {
+    let cfg = PilotConfig::new(PilotParams::deterministic(false));
+    let g = band(-10, 10, 3);
+    // Corrective from t = 20: decision +16, release +19; then a decision every 10 s.
+    let r = run(&cfg, key(0), &g, 60, |k| if k >= 20 { 2 } else { 0 }, None);
+    assert_eq!(r.decisions, vec![36.0, 46.0, 56.0]);
+    assert_eq!(r.first_release_s, Some(39.0));
+    // Warning: the coordination delay is skipped: decision +5, release +8.
+    let r = run(&cfg, key(0), &g, 40, |k| if k >= 20 { 3 } else { 0 }, None);
+    assert_eq!(r.decisions[0], 25.0);
+    assert_eq!(r.first_release_s, Some(28.0));
+    // The minimum turn is chosen: ±11° tie → left (probLeftTurn = 1); +30° buffer (not noBuffer).
+    let t = r.out.turn.unwrap();
+    assert_eq!(t.desired_heading_deg, -40.0);
+    assert!(r.out.altitude.is_none());
+}
+
+#[test]
+fn deterministic_short_pulses_give_no_maneuver() {
+    // §7.2: 5 s and 11 s alert pulses do not reach a decision (5 s initial + 11 s coordination).
+    let cfg = PilotConfig::degas_integration_test();
+    let g = band(-10, 10, 3);
+    for len in [5, 11, 16] {
+        let r = run(&cfg, key(0), &g, 80, |k| if (20..20 + len).contains(&k) { 2 } else { 0 }, None);
+        assert!(r.decisions.is_empty(), "pulse of {len} s");
+    }
+    // The trigger must still be on at t0 + 16 (c1 > 5 at t0 + 5, then c2 > 11 at t0 + 16).
+    let r = run(&cfg, key(0), &g, 80, |k| if (20..37).contains(&k) { 2 } else { 0 }, None);
+    assert_eq!(r.decisions[0], 36.0, "17 s pulse decides at its last tick");
+}
+
+#[test]
+fn visual_trigger_decides_and_releases_at_the_trigger_time() {
+    for params in [PilotParams::deterministic(true), PilotParams::stochastic()] {
+        let cfg = PilotConfig::new(params).with_trigger(Trigger::Visual);
+        let g = band(-10, 10, 3);
+        let r = run(&cfg, key(3), &g, 60, |_| 0, Some(30.0));
+        assert_eq!(r.decisions[0], 30.0);
+        assert_eq!(r.first_release_s, Some(30.0));
+        let r = run(&cfg, key(3), &g, 60, |_| 2, None);
+        assert!(r.decisions.is_empty(), "no acquisition, no maneuver");
+    }
+}
+
+#[test]
+fn invalid_ticks_hold_everything() {
+    let cfg = PilotConfig::degas_integration_test();
+    let g = band(-10, 10, 3);
+    let mut p = PilotModel::new(cfg, key(0));
+    for k in 0..40u32 {
+        let inp = PilotInput {
+            t_s: f64::from(k),
+            own: OWN,
+            daa_alert_level: 2,
+            guidance: &g,
+            valid: k % 2 == 0,
+            visual_trigger_s: None,
+        };
+        p.tick(&inp);
+    }
+    // Only the 20 valid ticks count: trigger at 0, c1 > 5 at the 6th valid tick (t = 10),
+    // c2 > 11 at the 12th counted tick after that (t = 32).
+    assert_eq!(p.last_decision_s(), Some(32.0));
+}
+
+/// P(round(Exp(5)) = n), the rounded initial delay.
+fn p_initial(n: u32) -> f64 {
+    let f = |x: f64| 1.0 - (-x.max(0.0) / 5.0).exp();
+    f(f64::from(n) + 0.5) - f(f64::from(n) - 0.5)
+}
+
+#[test]
+fn stochastic_delays_have_the_spec_distributions() {
+    let cfg = PilotConfig::new(PilotParams::stochastic());
+    let n = 20_000u64;
+    let d: Vec<DrawnDelays> = (0..n).map(|i| PilotModel::new(cfg.clone(), key(i)).delays()).collect();
+    // Initial delay: pmf of round(Exp(5)); binomial se ≤ 0.0021 → 4.5 σ bound 0.01.
+    for v in 0..6u32 {
+        let got = d.iter().filter(|x| x.initial_s == f64::from(v)).count() as f64 / n as f64;
+        assert!((got - p_initial(v)).abs() < 0.01, "initial {v}: {got} vs {}", p_initial(v));
+    }
+    // Coordination: round(Gamma(5.5, 2)): mean 11.0, var 22 + 1/12 (rounding); se(mean) 0.033.
+    let m = d.iter().map(|x| x.coordination_s).sum::<f64>() / n as f64;
+    let v = d.iter().map(|x| (x.coordination_s - m).powi(2)).sum::<f64>() / (n - 1) as f64;
+    assert!((m - 11.0).abs() < 0.15, "coordination mean {m}");
+    assert!((v - 22.08).abs() < 1.2, "coordination var {v}");
+}
+
+#[test]
+fn stochastic_execution_and_update_delays_are_geometric() {
+    // Warning from t = 0: no coordination delay; decision at D_init, release at decision + K,
+    // K ~ Geometric(p = 1 − e^{−1/3}) on {0, 1, …}, mean (1 − p)/p = 2.528.
+    let cfg = PilotConfig::new(PilotParams::stochastic());
+    let g = band(-10, 10, 3);
+    let n = 4000u64;
+    // Release hazard with censoring at the next decision: events / ticks at risk (MLE of p).
+    let (mut events, mut at_risk) = (0.0, 0.0);
+    let mut gaps = Vec::new();
+    for i in 0..n {
+        let r = run(&cfg, key(i), &g, 200, |_| 3, None);
+        let (Some(&d0), Some(rel)) = (r.decisions.first(), r.first_release_s) else { continue };
+        let end = r.decisions.get(1).copied().unwrap_or(200.0);
+        if rel < end {
+            events += 1.0;
+            at_risk += rel - d0 + 1.0;
+        } else {
+            at_risk += end - d0;
+        }
+        // Update interval at U = 4 (warning): blocked for e < 6, then p = 0.2835 per tick.
+        gaps.extend(r.decisions.windows(2).map(|w| w[1] - w[0]));
+    }
+    let p = 1.0 - (-1.0f64 / 3.0).exp();
+    let hazard = events / at_risk;
+    // se ≈ p·sqrt((1 − p)/events) ≈ 0.004 for ~3900 events.
+    assert!((hazard - p).abs() < 0.02, "release hazard {hazard} vs {p} ({events} releases)");
+    let mean_gap = gaps.iter().sum::<f64>() / gaps.len() as f64;
+    let expect = 6.0 + (1.0 - p) / p;
+    assert!((mean_gap - expect).abs() < 0.1, "update interval {mean_gap} vs {expect} over {}", gaps.len());
+    assert!(gaps.iter().all(|&x| x >= 6.0));
+}
+
+/// ln Γ(x) (Lanczos, g = 7, n = 9), for the test's reference integrals.
+fn ln_gamma(x: f64) -> f64 {
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    let x = x - 1.0;
+    let mut a = C[0];
+    let t = x + 7.5;
+    for (i, c) in C.iter().enumerate().skip(1) {
+        a += c / (x + i as f64);
+    }
+    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
+}
+
+/// E[f(X)] for X ~ Gamma(k, θ) by the midpoint rule on [0, 40kθ].
+fn gamma_expect(k: f64, theta: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let n = 400_000;
+    let top = 40.0 * k * theta;
+    let h = top / n as f64;
+    let lg = ln_gamma(k);
+    (0..n)
+        .map(|i| {
+            let x = (i as f64 + 0.5) * h;
+            f(x) * ((k - 1.0) * x.ln() - x / theta - lg - k * theta.ln()).exp() * h
+        })
+        .sum()
+}
+
+/// The first decision's released outputs with the `visual` trigger at t = 0 (released at once).
+fn first_decision(cfg: &PilotConfig, key: PilotKey, g: &Guidance) -> PilotOutput {
+    let mut p = PilotModel::new(cfg.clone().with_trigger(Trigger::Visual), key);
+    let inp =
+        PilotInput { t_s: 0.0, own: OWN, daa_alert_level: 3, guidance: g, valid: true, visual_trigger_s: Some(0.0) };
+    let out = p.tick(&inp);
+    assert_eq!(p.decisions(), 1);
+    assert!(out.maneuver_flag);
+    out
+}
+
+#[test]
+fn stochastic_turn_choice_and_magnitude() {
+    // Band −20…+10: left −21 (larger), right +11 (minimum). preferMin with p 0.8 → right,
+    // complying (Gamma(6.21, 9.67) − 30); else left, not complying (Gamma(k, 8.25) − 30 with
+    // k = 5.47 documented, 6.21 with the quirk). The desired heading is rounded to 5°.
+    let g = band(-20, 10, 3);
+    let n = 6000u64;
+    for quirk in [false, true] {
+        let quirks = PilotQuirks { turn_k_opposite_as_run: quirk, ..Default::default() };
+        let cfg = PilotConfig::new(PilotParams::stochastic()).with_quirks(quirks);
+        let (mut right, mut left) = (Vec::new(), Vec::new());
+        for i in 0..n {
+            let out = first_decision(&cfg, key(i), &g);
+            let d = out.turn.expect("turn chosen (wcH 0 < wcV 4)").desired_heading_deg;
+            if d > 0.0 { right.push(d) } else { left.push(d) }
+        }
+        let p_right = right.len() as f64 / n as f64;
+        assert!((p_right - 0.8).abs() < 0.025, "P(right) {p_right}");
+        let round5 = |x: f64| (x / 5.0).round() * 5.0;
+        let e_right = gamma_expect(6.21, 9.67, |x| {
+            let d = 11.0 + x - 30.0;
+            round5(if d > 0.0 { d } else { 11.0 })
+        });
+        let k_opp = if quirk { 6.21 } else { 5.47 };
+        let e_left = gamma_expect(k_opp, 8.25, |x| {
+            let d = -21.0 - (x - 30.0);
+            round5(if d < 0.0 { d } else { -21.0 })
+        });
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        // sd ≈ 24° (right), 22° (left); n ≈ 4800 / 1200 → 4 σ bounds 1.4° / 2.6°.
+        assert!((mean(&right) - e_right).abs() < 1.5, "right mean {} vs {e_right}", mean(&right));
+        assert!((mean(&left) - e_left).abs() < 2.7, "left mean {} vs {e_left} (quirk {quirk})", mean(&left));
+    }
+}
+
+#[test]
+fn stochastic_plane_choice_is_0_65_when_both_planes_are_blocked() {
+    // All heading cells NEAR and altitudes disabled (wcV = 4): preferTurn with P 0.65 picks the
+    // turn, otherwise the vertical (nominal-rate) maneuver (§3.6).
+    let cfg = PilotConfig::new(PilotParams::stochastic());
+    let g = band(-135, 135, 4);
+    let n = 5000u64;
+    let turns = (0..n).filter(|&i| first_decision(&cfg, key(i), &g).turn.is_some()).count() as f64 / n as f64;
+    // se = sqrt(0.65·0.35/5000) = 0.0067.
+    assert!((turns - 0.65).abs() < 0.03, "P(turn) {turns}");
+    // With a free cell the turn always wins (wcH 0 < wcV 4).
+    let g = band(-10, 10, 3);
+    assert!((0..200).all(|i| first_decision(&cfg, key(i), &g).turn.is_some()));
+}
