@@ -103,3 +103,20 @@ fn alert_outcome_reproduces_outcome_json() {
     assert_eq!(o.num_alerts, 1);
     assert_eq!((o.t_first_alert_s, o.t_last_alert_s, o.t_maneuver_s), (Some(78.0), Some(78.0), Some(97.0)));
 }
+
+#[test]
+fn run_tracker_gives_the_mitigated_outcome() {
+    let Some(dir) = reference::path("degas-oracles/integration-test") else { return };
+    let t = Table::read(&dir.join("mitigated_trajectories.csv"));
+    let flags = Table::read(&dir.join("flags_10hz.csv"));
+    let (own, int) = (track(&t, "own"), track(&t, "int"));
+    let (avoid, man) = (flags.col("mit_avoid_flag"), flags.col("mit_man_flag"));
+    let mut r = RunTracker::new(WellClearThresholds::NONCOOP);
+    for i in 0..own.len() {
+        r.step(&own[i], &int[i], avoid[i] == 1.0, man[i] == 1.0);
+    }
+    let o = r.finish();
+    assert_eq!((o.common.hmd_ft, o.common.vmd_ft, o.common.nmac), (3571.3988336669745, 11.205574669240036, false));
+    assert_eq!((o.alerts.t_first_alert_s, o.alerts.t_maneuver_s, o.alerts.num_alerts), (Some(78.0), Some(97.0), 1));
+    assert_eq!((o.well_clear.t_wcv_s, o.well_clear.dt_wcv_s, o.well_clear.lowc), (None, 0.0, false));
+}

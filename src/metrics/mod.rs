@@ -12,6 +12,9 @@
 //!   (B default 1000, streams keyed by seed and replicate), warnings for RR ≥ 1 and a CI
 //!   half-width > RR/2, error when there is no nominal event. Use it with LoWC indicators for the
 //!   LoWC ratio.
+//! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`].
+//! - [`AcquisitionTracker`] (issue 6 item 4): per observer, acquired, acquisition times, geometry
+//!   at the first acquisition, time inside RLIM / in view before it, first maneuver.
 //! - [`SafetyCase`] (§5.5): P(MAC) = P(NMAC) × RR × P(MAC|NMAC) (0.025), ASTM F3442 RR ≤ 0.30.
 //!
 //! Inputs are plain samples ([`TrackSample`]: t s, N/E/h ft, velocities ft/s) so the trackers can
@@ -31,13 +34,16 @@
 //! assert_eq!(risk_ratio(&pairs).unwrap().ratio, 1.0 / 3.0);
 //! ```
 
+mod acquisition;
 mod common;
 mod events;
 mod normal;
 mod risk_ratio;
+mod run;
 mod safety;
 mod well_clear;
 
+pub use acquisition::{AcquisitionGeometry, AcquisitionOutcome, AcquisitionStep, AcquisitionTracker};
 pub use common::{
     CommonMetrics, CommonMetricsTracker, NMAC_HORIZONTAL_FT, NMAC_VERTICAL_FT, TrackSample, common_metrics,
     segment_min_distance,
@@ -48,5 +54,6 @@ pub use risk_ratio::{
     BOOTSTRAP, BootstrapConfig, ConfidenceInterval, PairedOutcome, RatioEstimate, RiskRatioError, RiskRatioReport,
     RiskRatioWarning, bootstrap_ci, evaluate, risk_ratio,
 };
+pub use run::{RunOutcome, RunTracker};
 pub use safety::{ASTM_F3442_MAX_RISK_RATIO, P_MAC_GIVEN_NMAC, SafetyCase};
 pub use well_clear::{WellClearOutcome, WellClearThresholds, WellClearTracker, is_lowc, is_wcv};

@@ -222,7 +222,11 @@ impl PilotModel {
         let no_decision = if self.cfg.quirks.t_dec_zero_blocks_release { self.t_dec_s == 0.0 } else { !self.decided };
         let blocked2 = e2 < self.exec_min_s || no_decision;
         self.c_exec = if blocked2 { 0 } else { self.c_exec + 1 };
-        let release = if det {
+        let release = if self.cfg.trigger == Trigger::Visual {
+            // Zero execution delay: every decision is released at its own tick. (The R6.1
+            // rising-edge gate with min = mean = 0 would release only the first decision.)
+            !blocked2
+        } else if det {
             let cur = f64::from(self.c_exec) > self.exec_mean_s;
             let rising = cur && !self.exec_edge;
             self.exec_edge = cur;

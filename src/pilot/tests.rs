@@ -87,9 +87,13 @@ fn visual_trigger_decides_and_releases_at_the_trigger_time() {
     for params in [PilotParams::deterministic(true), PilotParams::stochastic()] {
         let cfg = PilotConfig::new(params).with_trigger(Trigger::Visual);
         let g = band(-10, 10, 3);
-        let r = run(&cfg, key(3), &g, 60, |_| 0, Some(30.0));
+        let r = run(&cfg, key(3), &g, 200, |_| 0, Some(30.0));
         assert_eq!(r.decisions[0], 30.0);
         assert_eq!(r.first_release_s, Some(30.0));
+        // Later decisions (update gate, level 1 → every 25 s deterministic) are released at once.
+        let last = *r.decisions.last().unwrap();
+        assert!(r.decisions.len() >= 2, "{:?}", r.decisions);
+        assert_eq!(r.out.turn.unwrap().t_s, last);
         let r = run(&cfg, key(3), &g, 60, |_| 2, None);
         assert!(r.decisions.is_empty(), "no acquisition, no maneuver");
     }
@@ -142,7 +146,8 @@ fn stochastic_delays_have_the_spec_distributions() {
 #[test]
 fn stochastic_execution_and_update_delays_are_geometric() {
     // Warning from t = 0: no coordination delay; decision at D_init, release at decision + K,
-    // K ~ Geometric(p = 1 − e^{−1/3}) on {0, 1, …}, mean (1 − p)/p = 2.528.
+    // K ~ Geometric(p = 1 − e^{−1/3}) on {0, 1, …} (mean 2.528 s): a per-tick release hazard p,
+    // estimated with censoring at the next decision.
     let cfg = PilotConfig::new(PilotParams::stochastic());
     let g = band(-10, 10, 3);
     let n = 4000u64;
