@@ -144,7 +144,8 @@ impl Guidance {
 
     /// Descend and climb targets (§3.3 "Altitudes"): `[(down_ft, wc_down), (up_ft, wc_up)]` for
     /// own altitude `h_ft`, with down ≤ h ≤ up unless both collapse to h. `accept_low` is the
-    /// §3.9 "≤ 500 ft descend acceptance" quirk (see [`super::PilotQuirks`]).
+    /// §3.9 "≤ 500 ft descend acceptance" quirk (see [`super::PilotQuirks`]); without it, pairs
+    /// whose altitude cell is 0 (no altitude band, e.g. below `min_alt`) are ignored entirely.
     pub fn altitude_targets(&self, h_ft: f64, accept_low: bool) -> [(f64, i32); 2] {
         let p = &self.alt_pairs;
         let r = (h_ft / 500.0).round() * 500.0;
@@ -170,14 +171,14 @@ impl Guidance {
         // No candidate (only possible with zeroed cells): stay at r with the worst level.
         let mut d = down.map_or((r, CODE_NEAR), |j| (p[j].alt_ft, p[j].level));
         let mut u = up.map_or((r, CODE_NEAR), |j| (p[j].alt_ft, p[j].level));
-        // Adjacent worse pair → the target becomes r.
+        // Adjacent worse pair → the target becomes r (unusable cells are no neighbours).
         if let Some(j) = down {
-            if j > 0 && p[j - 1].level > p[j].level {
+            if j > 0 && usable(&p[j - 1]) && p[j - 1].level > p[j].level {
                 d.0 = r;
             }
         }
         if let Some(j) = up {
-            if j + 1 < ALT_PAIRS && p[j + 1].level > p[j].level {
+            if j + 1 < ALT_PAIRS && usable(&p[j + 1]) && p[j + 1].level > p[j].level {
                 u.0 = r;
             }
         }

@@ -273,3 +273,122 @@ fn stochastic_plane_choice_is_0_65_when_both_planes_are_blocked() {
     let g = band(-10, 10, 3);
     assert!((0..200).all(|i| first_decision(&cfg, key(i), &g).turn.is_some()));
 }
+
+/// All heading cells NEAR; altitude pairs for h = 1000 ft: 500/1000 ft MID, 1500/2000 ft free.
+fn climb_guidance() -> Guidance {
+    let mut g = band(-135, 135, 4);
+    let alts = [0.0, 0.0, 500.0, 1000.0, 1500.0, 2000.0];
+    let lv = [3, 3, 3, 3, 0, 0];
+    for j in 0..6 {
+        g.alt_pairs[j] = AltitudePair { alt_ft: alts[j], level: lv[j] };
+    }
+    g
+}
+
+#[test]
+fn stochastic_altitude_magnitude_and_climb_command() {
+    // Minimum climb +500 ft (to the free 1500 ft pair); Δ' = 500 + Y − 1500 with
+    // Y ~ Gamma(9.73, 207.98) (mean extra +523.6 ft, §3.1), no reversal, rounded to 100 ft.
+    let mut cfg = PilotConfig::new(PilotParams::stochastic());
+    cfg.enable_vert_man = true;
+    let g = climb_guidance();
+    let n = 4000u64;
+    let mut d = Vec::new();
+    for i in 0..n {
+        let out = first_decision(&cfg, key(i), &g);
+        assert!(out.turn.is_none(), "wcH 4 > wcV 0: always the vertical plane");
+        d.push(out.altitude.unwrap().desired_alt_ft - OWN.h_ft);
+    }
+    let want = gamma_expect(9.73, 207.98, |y| {
+        let x = 500.0 + y - 1500.0;
+        ((if x > 0.0 { x } else { 500.0 }) / 100.0).round() * 100.0
+    });
+    let mean = d.iter().sum::<f64>() / n as f64;
+    // sd ≈ 640 ft → se ≈ 10 ft.
+    assert!((mean - want).abs() < 45.0, "mean climb {mean} vs {want}");
+    // No reversal keeps the sign only: small positive Δ' may round down to 0.
+    assert!(d.iter().all(|&x| x >= 0.0 && x % 100.0 == 0.0));
+    // Formatter: full 500 ft/min climb while more than 50 ft below the target.
+    let out = first_decision(&cfg, key(0), &g);
+    let c = CommandFormatter::new().format(&cfg, &out, &OWN, &AircraftCommand::nominal_script(0.0, 0.0, 0.0), 0.0);
+    assert!(c.dh_flag && (c.dh_ftps - 500.0 / 60.0).abs() < 1e-12);
+}
+
+#[test]
+fn vertical_maneuver_is_reused_while_outside_the_band() {
+    // §3.5 step 2: a later decision keeps the previous vertical output (same t_s) while its
+    // target is still at or above the climb target.
+    let mut cfg = PilotConfig::new(PilotParams::deterministic(false)).with_trigger(Trigger::Visual);
+    cfg.enable_vert_man = true;
+    let r = run(&cfg, key(0), &climb_guidance(), 40, |_| 2, Some(0.0));
+    assert!(r.decisions.len() >= 3, "{:?}", r.decisions);
+    let alt = r.out.altitude.unwrap();
+    assert_eq!((alt.t_s, alt.desired_alt_ft), (0.0, 2000.0), "deterministic: +500 + 500 ft buffer");
+}
+
+#[test]
+fn same_key_same_run_and_quirk_switches() {
+    let cfg = PilotConfig::new(PilotParams::stochastic());
+    let g = band(-20, 10, 3);
+    let a = run(&cfg, key(5), &g, 150, |k| if k > 10 { 2 } else { 0 }, None);
+    let b = run(&cfg, key(5), &g, 150, |k| if k > 10 { 2 } else { 0 }, None);
+    assert_eq!((a.decisions.clone(), a.out), (b.decisions, b.out));
+    let other = PilotKey { aircraft: 1, ..key(5) };
+    let delays = |k: PilotKey| PilotModel::new(cfg.clone(), k).delays();
+    assert!((0..20).any(|i| delays(PilotKey { encounter_id: i, ..other }) != delays(key(i))));
+
+    // reseed_each_decision: every decision repeats the same turn draws (§3.7), so with fixed
+    // guidance and heading every decision gives the same candidate.
+    let q = cfg
+        .clone()
+        .with_trigger(Trigger::Visual)
+        .with_quirks(PilotQuirks { reseed_each_decision: true, ..Default::default() });
+    let mut p = PilotModel::new(q, key(9));
+    let mut seen = Vec::new();
+    for k in 0..400u32 {
+        let inp = PilotInput {
+            t_s: f64::from(k),
+            own: OWN,
+            daa_alert_level: 2,
+            guidance: &g,
+            valid: true,
+            visual_trigger_s: Some(0.0),
+        };
+        let before = p.decisions();
+        let out = p.tick(&inp);
+        if p.decisions() > before {
+            seen.push(out.turn.unwrap().desired_heading_deg);
+        }
+    }
+    assert!(seen.len() > 10 && seen.iter().all(|&x| x == seen[0]), "{seen:?}");
+
+    // t_dec_zero_blocks_release: a decision at exactly t = 0 is never released upstream.
+    let warn_at_0 = |quirks: PilotQuirks| {
+        let mut params = PilotParams::deterministic(true);
+        params.initial_delay.offset_s = 0.0;
+        params.exec_min_s = 0.0;
+        let c = PilotConfig::new(params).with_quirks(quirks);
+        run(&c, key(0), &g, 5, |_| 3, None)
+    };
+    let up = warn_at_0(PilotQuirks { t_dec_zero_blocks_release: true, ..Default::default() });
+    assert_eq!((up.decisions[0], up.first_release_s), (0.0, None));
+    let fixed = warn_at_0(PilotQuirks::default());
+    assert_eq!(fixed.first_release_s, Some(0.0));
+}
+
+#[test]
+fn descend_acceptance_quirk() {
+    // h = 1000 ft: pairs 0, 0 (no band), 500 (MID), 1000 (MID), 1500, 2000 free. Upstream the
+    // zero cells and the ≤ 500 ft pairs are always accepted, so the descend target walks up to
+    // 500 ft (level 3, its lower neighbour not worse); fixed, 500 ft is accepted by level only.
+    let g = climb_guidance();
+    assert_eq!(g.altitude_targets(1000.0, true)[0], (1000.0, 3));
+    assert_eq!(g.altitude_targets(1000.0, false)[0], (1000.0, 3));
+    let mut g2 = g.clone();
+    g2.alt_pairs[2].level = 0; // 500 ft free, 1000 ft MID
+    // Fixed: 500 ft (0) is the best below r; the 0-ft cells are no pairs (not even neighbours).
+    assert_eq!(g2.altitude_targets(1000.0, false)[0], (500.0, 0));
+    // Upstream: the 0-ft cells (level 3) come first; 500 ft is accepted; its lower neighbour
+    // (0 ft, level 3) is worse → the target becomes r = 1000 ft.
+    assert_eq!(g2.altitude_targets(1000.0, true)[0], (1000.0, 0));
+}
