@@ -178,14 +178,15 @@ impl PilotModel {
         }
         let det = self.cfg.params.deterministic;
         let t = inp.t_s;
-        let g = inp.guidance.enabled(self.cfg.enable_horz_man, self.cfg.enable_vert_man);
         let level = inp.daa_alert_level.saturating_add(1).min(5);
         let trigger = match self.cfg.trigger {
             Trigger::DaaAlert { trigger_level } => level >= trigger_level,
             Trigger::Visual => inp.visual_trigger_s.is_some_and(|ts| t >= ts),
         };
         // 1. Update level.
-        let u_level = if g.has_heading_recovery() { 5 } else { level as usize };
+        // (The enablers are applied only where G is read: here and in the decision.)
+        let recovery = self.cfg.enable_horz_man && inp.guidance.has_heading_recovery();
+        let u_level = if recovery { 5 } else { level as usize };
         // 2. Update gate (uses the decision time held at the previous tick).
         let e = t - self.t_dec_s;
         let min_u = self.cfg.params.min_update_s[u_level];
@@ -213,6 +214,7 @@ impl PilotModel {
             self.c2 = if done1 { self.c2 + 1 } else { 0 };
             let done2 = f64::from(self.c2) > if self.man_mem { 0.0 } else { self.m_run };
             if done2 {
+                let g = inp.guidance.enabled(self.cfg.enable_horz_man, self.cfg.enable_vert_man);
                 self.decide(&g, &inp.own, t);
             }
             self.man_mem = self.sel.maneuver_flag;
