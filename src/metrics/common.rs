@@ -167,6 +167,29 @@ pub fn common_metrics(own: &[TrackSample], int: &[TrackSample]) -> CommonMetrics
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn segment_minimum_matches_dense_sampling(
+            r0 in prop::array::uniform3(-1e4..1e4f64),
+            r1 in prop::array::uniform3(-1e4..1e4f64),
+        ) {
+            let d = segment_min_distance(r0, r1);
+            let n = 10_000;
+            let brute = (0..=n)
+                .map(|i| {
+                    let s = f64::from(i) / f64::from(n);
+                    (0..3).map(|k| (r0[k] + s * (r1[k] - r0[k])).powi(2)).sum::<f64>().sqrt()
+                })
+                .fold(f64::INFINITY, f64::min);
+            let len = (0..3).map(|k| (r1[k] - r0[k]).powi(2)).sum::<f64>().sqrt();
+            // The grid minimum is above the true one by at most |d|·Δs/2.
+            prop_assert!(d <= brute + 1e-9);
+            prop_assert!(d >= brute - len * 0.5 / f64::from(n) - 1e-9);
+            prop_assert!((segment_min_distance(r1, r0) - d).abs() <= 1e-9 * (1.0 + d));
+        }
+    }
 
     fn at(t_s: f64, n_ft: f64, e_ft: f64, h_ft: f64) -> TrackSample {
         TrackSample { t_s, n_ft, e_ft, h_ft, ..Default::default() }

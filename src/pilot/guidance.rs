@@ -196,6 +196,27 @@ impl Guidance {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn min_turns_pick_the_closest_minimum_cells(codes in prop::collection::vec(prop::sample::select(vec![0, 1, 3, 4]), HEADING_CELLS)) {
+            let mut g = Guidance::default();
+            g.heading_codes.copy_from_slice(&codes);
+            let [(l, wl), (r, wr)] = g.min_turns();
+            let min_l = *codes[..=CENTER_CELL].iter().min().unwrap();
+            let min_r = *codes[CENTER_CELL..].iter().min().unwrap();
+            prop_assert!(l <= 0.0 && r >= 0.0);
+            prop_assert_eq!((wl, wr), (min_l, min_r));
+            let il = (l + 135.0) as usize;
+            let ir = (r + 135.0) as usize;
+            prop_assert_eq!(codes[il], min_l);
+            prop_assert_eq!(codes[ir], min_r);
+            // Closest to the track: no minimum cell between it and the track.
+            prop_assert!(codes[il + 1..=CENTER_CELL].iter().all(|&c| c > min_l));
+            prop_assert!(codes[CENTER_CELL..ir].iter().all(|&c| c > min_r));
+        }
+    }
 
     fn with_band(lo_deg: i32, hi_deg: i32, code: i32) -> Guidance {
         let mut g = Guidance::default();
