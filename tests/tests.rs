@@ -10,3 +10,8 @@ mod em_model;
 mod em_pairing;
 mod encounter_files;
 mod layering;
+
+mod degas_metrics;
+mod degas_pilot;
+mod oracle_csv;
+mod risk_ratio;
