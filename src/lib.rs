@@ -12,10 +12,12 @@
 //! | [`rng`] | random streams keyed by (seed, encounter id, purpose) |
 //! | [`io`] | located errors, atomic writes |
 //! | [`tables`] | projected-area tables: grid, DEGAS CSV, packed `areas.bin` |
+//! | [`daa`] | DAIDALUS v2.0.1-compatible detectors, alerting, bands; DEGAS guidance and alert filter |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
+pub mod daa;
 pub mod io;
 pub mod math;
 pub mod rng;

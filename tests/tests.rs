@@ -2,5 +2,6 @@
 
 mod util;
 
+mod daidalus_vectors;
 mod degas_tables;
 mod layering;

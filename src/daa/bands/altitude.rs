@@ -1,0 +1,212 @@
+//! Altitude bands (avoidance.md §6.3): for each target altitude min_alt + k·step, a level-out
+//! maneuver — ramp at vertical_accel to ±vertical_rate, climb or descend, ramp back to level
+//! at the target — checked for loss of separation every 1 s while maneuvering, then as a
+//! straight level line (back-projected to t = 0) for conflicts until T.
+
+use super::{Family, Query};
+use crate::daa::config::Config;
+use crate::daa::state::TrafficState;
+use crate::daa::vect::Vect3;
+
+/// Level-out profile in the vertical (signed accelerations, times from t = 0 in s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LevelOut {
+    z0: f64,
+    v0: f64,
+    a1: f64,
+    t1: f64,
+    t2: f64,
+    a2: f64,
+    t3: f64,
+}
+
+impl LevelOut {
+    /// Profile from altitude `z0` (m) and vertical speed `v0` (m/s) to `target` (m) with climb
+    /// rate `rate` (m/s, > 0) and acceleration `accel` (m/s², > 0).
+    pub fn new(z0: f64, v0: f64, target: f64, rate: f64, accel: f64) -> Self {
+        let s = target - z0;
+        let dir = if s >= 0.0 { 1.0 } else { -1.0 };
+        let c = dir * rate;
+        let a1 = if c >= v0 { accel } else { -accel };
+        let t1 = (c - v0) / a1;
+        let s1 = v0 * t1 + 0.5 * a1 * t1 * t1;
+        let s3 = dir * c * c / (2.0 * accel);
+        let a2 = -dir * accel;
+        let tc = (s - s1 - s3) / c;
+        if tc >= 0.0 {
+            let t2 = t1 + tc;
+            return Self { z0, v0, a1, t1, t2, a2, t3: t2 + rate / accel };
+        }
+        let u0 = dir * v0;
+        if u0 <= 0.0 || s.abs() >= u0 * u0 / (2.0 * accel) {
+            // Accelerate towards the target to a peak, then decelerate to level.
+            let up = ((2.0 * accel * s.abs() + v0 * v0) / 2.0).sqrt();
+            let t1 = (up - u0) / accel;
+            Self { z0, v0, a1: dir * accel, t1, t2: t1, a2, t3: t1 + up / accel }
+        } else {
+            // Too fast to stop at the target: decelerate to level (overshoots).
+            Self { z0, v0, a1: a2, t1: 0.0, t2: 0.0, a2, t3: u0 / accel }
+        }
+    }
+
+    /// Time at which the aircraft is level, s.
+    pub fn t_level(&self) -> f64 {
+        self.t3
+    }
+
+    /// (altitude m, vertical speed m/s) at time `t` s.
+    pub fn at(&self, t: f64) -> (f64, f64) {
+        let p1 = t.min(self.t1);
+        let mut z = self.z0 + self.v0 * p1 + 0.5 * self.a1 * p1 * p1;
+        let vp = self.v0 + self.a1 * self.t1;
+        if t <= self.t1 {
+            return (z, self.v0 + self.a1 * t);
+        }
+        let p2 = t.min(self.t2) - self.t1;
+        z += vp * p2;
+        if t <= self.t2 {
+            return (z, vp);
+        }
+        let p3 = t.min(self.t3) - self.t2;
+        z += vp * p3 + 0.5 * self.a2 * p3 * p3;
+        if t <= self.t3 { (z, vp + self.a2 * p3) } else { (z, 0.0) }
+    }
+}
+
+/// The altitude family for one ownship state.
+#[derive(Debug, Clone)]
+pub struct Altitude {
+    own: TrafficState,
+    rate: f64,
+    accel: f64,
+    step: f64,
+    min: f64,
+    max: f64,
+    maxk: i64,
+}
+
+impl Altitude {
+    /// Builds the family from the configuration.
+    pub fn new(cfg: &Config, own: &TrafficState) -> Self {
+        let maxk = (((cfg.max_alt - cfg.min_alt) / cfg.step_alt).floor() as i64).max(0);
+        Self {
+            own: *own,
+            rate: cfg.vertical_rate,
+            accel: cfg.vertical_accel,
+            step: cfg.step_alt,
+            min: cfg.min_alt,
+            max: cfg.max_alt,
+            maxk,
+        }
+    }
+
+    fn state(&self, p: &LevelOut, t: f64) -> TrafficState {
+        let (z, vz) = p.at(t);
+        let (s, v) = (self.own.s, self.own.v);
+        TrafficState { s: Vect3::new(s.x + v.x * t, s.y + v.y * t, z), v: Vect3::new(v.x, v.y, vz) }
+    }
+
+    fn free(&self, target: f64, q: &Query) -> bool {
+        let Query { det, rec, b, t, intr } = *q;
+        let (s, v) = (self.own.s, self.own.v);
+        if self.rate <= 0.0 || self.accel <= 0.0 {
+            let own = TrafficState { s: Vect3::new(s.x, s.y, target), v: Vect3::new(v.x, v.y, 0.0) };
+            let (rs, rv) = own.relative_to(intr);
+            return !(rec.is_some_and(|r| r.conflict(rs, rv, 0.0, b)) || det.conflict(rs, rv, b, t));
+        }
+        let p = LevelOut::new(s.z, v.z, target, self.rate, self.accel);
+        let tl = p.t_level();
+        let mut j = 0.0;
+        while j < tl && j <= t {
+            let o = self.state(&p, j);
+            let it = intr.linear(j);
+            let (rs, rv) = (o.s - it.s, o.v - it.v);
+            let hit = if j < b { rec.is_some_and(|r| r.violation(rs, rv)) } else { det.violation(rs, rv) };
+            if hit {
+                return false;
+            }
+            j += 1.0;
+        }
+        if tl > t {
+            return true;
+        }
+        let o = self.state(&p, tl);
+        let s0 = o.s.linear(o.v, -tl);
+        let (rs, rv) = ((s0 - intr.s), (o.v - intr.v));
+        if let Some(r) = rec {
+            if tl <= b && r.conflict(rs, rv, tl, b) {
+                return false;
+            }
+        }
+        let lo = b.max(tl);
+        lo > t || !det.conflict(rs, rv, lo, t)
+    }
+}
+
+impl Family for Altitude {
+    fn index_range(&self) -> (i64, i64) {
+        (0, self.maxk)
+    }
+    fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
+        let t = q.t;
+        // Targets whose level-off starts after T share the trajectory over [0, T] with the
+        // unbounded climb (or descent): evaluate that once per side.
+        let z0 = self.own.s.z;
+        let reach = self.rate * t + self.rate * self.rate / self.accel.max(1e-9) + self.own.v.z.abs() * t + self.step;
+        let mut far: [Option<bool>; 2] = [None, None];
+        let mut runs = Vec::new();
+        let mut start: Option<i64> = None;
+        for k in 0..=self.maxk {
+            let target = self.min + k as f64 * self.step;
+            let ok = if (target - z0).abs() > reach {
+                let side = usize::from(target > z0);
+                *far[side].get_or_insert_with(|| self.free(target, q))
+            } else {
+                self.free(target, q)
+            };
+            if ok {
+                start.get_or_insert(k);
+            } else if let Some(d) = start.take() {
+                runs.push((d, k - 1));
+            }
+        }
+        if let Some(d) = start {
+            runs.push((d, self.maxk));
+        }
+        runs
+    }
+    fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
+        let a = self.min + lo as f64 * self.step;
+        let b = (self.min + hi as f64 * self.step).min(self.max);
+        if a < b { vec![(a, b)] } else { Vec::new() }
+    }
+    fn domain(&self) -> (f64, f64) {
+        (self.min, self.max)
+    }
+    fn own_val(&self) -> f64 {
+        self.own.s.z
+    }
+    fn circular(&self) -> bool {
+        false
+    }
+    fn recovery_enabled(&self, cfg: &Config) -> bool {
+        cfg.recovery_alt
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn level_out_reaches_target_level() {
+        for (v0, target) in [(0.0, 300.0), (2.0, 300.0), (-3.0, 300.0), (0.0, -200.0), (1.0, 5.0)] {
+            let p = LevelOut::new(0.0, v0, target, 2.54, 2.4516625);
+            let (z, vz) = p.at(p.t_level() + 1.0);
+            assert!((z - target).abs() < 1e-9, "v0 {v0} target {target}: z {z}");
+            assert_eq!(vz, 0.0);
+            let (z0, v00) = p.at(0.0);
+            assert_eq!((z0, v00), (0.0, v0));
+        }
+    }
+}

@@ -1,0 +1,117 @@
+//! Region colouring of the none sets and the resolutions (avoidance.md §6.3).
+//!
+//! A value outside region r's none set gets region r unless a more severe region already owns
+//! it; after the first saturated region everything left is that region, except the recovery
+//! none set, which is RECOVERY.
+
+use crate::daa::region::Region;
+
+/// One coloured interval `[lo, hi]` (SI units of the family).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// Lower end.
+    pub lo: f64,
+    /// Upper end.
+    pub hi: f64,
+    /// Region.
+    pub region: Region,
+}
+
+fn contains(set: &[(f64, f64)], x: f64) -> bool {
+    set.iter().any(|&(a, b)| a <= x && x <= b)
+}
+
+/// Colours `domain` from the per-region none sets (`None` = no contributing aircraft, i.e. all
+/// free), most severe first; `saturated` is the region where the computation stopped.
+pub fn colour(
+    domain: (f64, f64),
+    regions: &[(Region, Option<super::NoneSet>)],
+    saturated: Option<Region>,
+    recovery: Option<&[(f64, f64)]>,
+) -> Vec<Band> {
+    let mut pts = vec![domain.0, domain.1];
+    for (_, set) in regions {
+        for &(a, b) in set.iter().flatten() {
+            pts.push(a);
+            pts.push(b);
+        }
+    }
+    for &(a, b) in recovery.into_iter().flatten() {
+        pts.push(a);
+        pts.push(b);
+    }
+    pts.retain(|p| *p >= domain.0 && *p <= domain.1);
+    pts.sort_by(f64::total_cmp);
+    pts.dedup();
+    let mut out: Vec<Band> = Vec::new();
+    for w in pts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if a >= b {
+            continue;
+        }
+        let m = 0.5 * (a + b);
+        let mut reg = Region::None;
+        for (r, set) in regions {
+            if let Some(set) = set {
+                if Some(*r) == saturated {
+                    reg = match recovery {
+                        Some(rs) if contains(rs, m) => Region::Recovery,
+                        _ => *r,
+                    };
+                    break;
+                }
+                if !contains(set, m) {
+                    reg = *r;
+                    break;
+                }
+            }
+        }
+        match out.last_mut() {
+            Some(last) if last.region == reg => last.hi = b,
+            _ => out.push(Band { lo: a, hi: b, region: reg }),
+        }
+    }
+    out
+}
+
+/// (resolution up/right, resolution down/left, preferred up/right) for current value `val`.
+///
+/// When `val` is in a conflict region, the resolutions are the nearest ends of NONE/RECOVERY
+/// intervals above and below (±∞ if none; measured around the circle for direction);
+/// otherwise NaN. Preferred = up iff (up − val) ≤ (val − down), angles taken modulo 2π.
+pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64)) -> (f64, f64, bool) {
+    let in_conflict = bands.iter().any(|b| b.lo <= val && val <= b.hi && b.region.is_conflict())
+        && !bands.iter().any(|b| b.lo < val && val < b.hi && !b.region.is_conflict());
+    if !in_conflict {
+        return (f64::NAN, f64::NAN, false);
+    }
+    let free = |b: &Band| matches!(b.region, Region::None | Region::Recovery);
+    let period = domain.1 - domain.0;
+    let mut up = f64::INFINITY;
+    let mut down = f64::NEG_INFINITY;
+    let mut up_d = f64::INFINITY;
+    let mut down_d = f64::INFINITY;
+    for b in bands.iter().filter(|b| free(b)) {
+        if circular {
+            let du = (b.lo - val).rem_euclid(period);
+            if du < up_d {
+                up_d = du;
+                up = b.lo;
+            }
+            let dd = (val - b.hi).rem_euclid(period);
+            if dd < down_d {
+                down_d = dd;
+                down = b.hi;
+            }
+        } else {
+            if b.lo >= val && b.lo < up {
+                up = b.lo;
+            }
+            if b.hi <= val && b.hi > down {
+                down = b.hi;
+            }
+        }
+    }
+    let preferred = if circular { up_d <= down_d } else { (up - val) <= (val - down) };
+    (up, down, preferred)
+}

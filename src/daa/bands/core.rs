@@ -1,0 +1,130 @@
+//! Family-independent kinematic band search (avoidance.md §6.3, "Per-direction search").
+//!
+//! For a monotone family (direction, horizontal speed, vertical speed) the ownship follows a
+//! maneuvering trajectory; target index k is reached at time k·τ. Per side:
+//! 1. first-loss index: the first k with a violation at k·τ (conflict detector within [B, T],
+//!    recovery detector within [0, B]) caps the search;
+//! 2. below the cap, k is conflict-free iff the post-maneuver straight line, back-projected to
+//!    a virtual start at t = 0, has no conflict over [max(B, kτ), T] and no recovery-detector
+//!    conflict over [max(0, kτ), B];
+//! 3. maximal conflict-free runs become integer intervals (left indices negated).
+
+use crate::daa::detector::Detector;
+use crate::daa::state::TrafficState;
+
+/// A monotone maneuver family: trajectory of the ownship while it maneuvers.
+pub trait Kinematic {
+    /// Time per index step τ, s (0 = instantaneous maneuvers).
+    fn tstep(&self) -> f64;
+    /// Number of index steps on the right/up (`true`) or left/down (`false`) side.
+    fn max_steps(&self, right: bool) -> i64;
+    /// Ownship state after maneuvering for `t` s towards the right/up side.
+    fn trajectory(&self, t: f64, right: bool) -> TrafficState;
+    /// Ownship state with the value changed instantly by `k` steps (instantaneous variant).
+    fn instantaneous(&self, k: i64, right: bool) -> TrafficState;
+}
+
+/// One band query: conflict detector `det` over [b, t], optional recovery detector `rec` over
+/// [0, b], against intruder `intr` (linear).
+#[derive(Debug, Clone, Copy)]
+pub struct Query<'a> {
+    /// Conflict detector.
+    pub det: &'a Detector,
+    /// Recovery detector.
+    pub rec: Option<&'a Detector>,
+    /// Start of the conflict window, s.
+    pub b: f64,
+    /// End of the conflict window, s.
+    pub t: f64,
+    /// Intruder state.
+    pub intr: &'a TrafficState,
+}
+
+fn violates(det: &Detector, own: &TrafficState, intr: &TrafficState, t: f64) -> bool {
+    let it = intr.linear(t);
+    det.violation(own.s - it.s, own.v - it.v)
+}
+
+/// First violating index (or `max + 1`) along the maneuver (step 1 above).
+fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
+    let Query { det, rec, b, t, intr } = *q;
+    let ts = k.tstep();
+    let mut first = max + 1;
+    if let Some(rec) = rec {
+        let lo = 0i64;
+        let hi = ((b / ts).floor() as i64).min(max);
+        for j in lo..=hi {
+            if violates(rec, &k.trajectory(j as f64 * ts, right), intr, j as f64 * ts) {
+                first = j;
+                break;
+            }
+        }
+    }
+    let lo = ((b / ts).ceil() as i64).max(0);
+    let hi = ((t / ts).floor() as i64).min(max).min(first - 1);
+    for j in lo..=hi {
+        if violates(det, &k.trajectory(j as f64 * ts, right), intr, j as f64 * ts) {
+            return j;
+        }
+    }
+    first
+}
+
+/// Step 2: is index `j` (on side `right`) conflict-free?
+fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
+    let Query { det, rec, b, t, intr } = *q;
+    let ts = k.tstep();
+    let (own, tsk) = if ts > 0.0 {
+        let tsk = j as f64 * ts;
+        (k.trajectory(tsk, right), tsk)
+    } else {
+        (k.instantaneous(j, right), 0.0)
+    };
+    // Virtual start: the post-maneuver straight line projected back to t = 0.
+    let s0 = own.s.linear(own.v, -tsk);
+    let s = s0 - intr.s;
+    let v = own.v - intr.v;
+    if let Some(rec) = rec {
+        let lo = tsk.max(0.0);
+        if lo <= b && rec.conflict(s, v, lo, b) {
+            return false;
+        }
+    }
+    let lo = b.max(tsk);
+    if lo > t {
+        return true;
+    }
+    !det.conflict(s, v, lo, t)
+}
+
+fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query) -> Vec<(i64, i64)> {
+    let max = k.max_steps(right);
+    let cap = if k.tstep() > 0.0 { first_los(k, right, max, q) } else { max + 1 };
+    let mut runs = Vec::new();
+    let mut start: Option<i64> = None;
+    for j in 0..cap.min(max + 1) {
+        if conflict_free(k, right, j, q) {
+            start.get_or_insert(j);
+        } else if let Some(d) = start.take() {
+            runs.push((d, j - 1));
+        }
+    }
+    if let Some(d) = start {
+        runs.push((d, cap.min(max + 1) - 1));
+    }
+    runs
+}
+
+/// Conflict-free index runs of both sides, merged in ascending order (left indices negated).
+pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
+    let left = side_runs(k, false, q);
+    let right = side_runs(k, true, q);
+    let mut out: Vec<(i64, i64)> = left.iter().rev().map(|&(a, b)| (-b, -a)).collect();
+    for r in right {
+        match out.last_mut() {
+            Some(last) if last.1 >= r.0 - 1 && last.1 >= 0 && r.0 == 0 => last.1 = last.1.max(r.1),
+            _ => out.push(r),
+        }
+    }
+    out
+}

@@ -1,0 +1,111 @@
+//! Horizontal direction bands (avoidance.md §6.3): coordinated turn at ω (turn_rate, or
+//! g·tanφ/gs from bank_angle) for k·τ seconds (τ = step/ω), then straight; ±180° in 1° steps.
+
+use super::Family;
+use super::core::{Kinematic, Query, monotone_runs};
+use crate::daa::config::Config;
+use crate::daa::si;
+use crate::daa::state::TrafficState;
+use crate::daa::vect::Vect3;
+use std::f64::consts::TAU;
+
+/// The direction family for one ownship state.
+#[derive(Debug, Clone)]
+pub struct HorizontalDirection {
+    own: TrafficState,
+    omega: f64,
+    step: f64,
+    max_left: i64,
+    max_right: i64,
+    trk: f64,
+}
+
+impl HorizontalDirection {
+    /// Builds the family from the configuration (turn rate, bank angle, step, left/right range).
+    pub fn new(cfg: &Config, own: &TrafficState) -> Self {
+        let gs = own.v.gs();
+        let omega = if cfg.turn_rate > 0.0 {
+            cfg.turn_rate
+        } else if cfg.bank_angle > 0.0 && gs > 0.0 {
+            si::G * cfg.bank_angle.tan() / gs
+        } else {
+            0.0
+        };
+        let steps = |range: f64| ((range / cfg.step_hdir).ceil() as i64).max(0);
+        let trk = own.v.trk().rem_euclid(TAU);
+        Self {
+            own: *own,
+            omega,
+            step: cfg.step_hdir,
+            max_left: steps(cfg.left_hdir),
+            max_right: steps(cfg.right_hdir),
+            trk,
+        }
+    }
+}
+
+/// Turns velocity `v` by `a` rad clockwise (compass sense) in the horizontal plane.
+fn rotate(v: Vect3, a: f64) -> Vect3 {
+    let (sn, cs) = a.sin_cos();
+    Vect3::new(v.x * cs + v.y * sn, -v.x * sn + v.y * cs, v.z)
+}
+
+impl Kinematic for HorizontalDirection {
+    fn tstep(&self) -> f64 {
+        if self.omega > 0.0 { self.step / self.omega } else { 0.0 }
+    }
+    fn max_steps(&self, right: bool) -> i64 {
+        if right { self.max_right } else { self.max_left }
+    }
+    fn trajectory(&self, t: f64, right: bool) -> TrafficState {
+        let w = if right { self.omega } else { -self.omega };
+        let v = self.own.v;
+        let (sn, cs) = (w * t).sin_cos();
+        let s = self.own.s;
+        let pos =
+            Vect3::new(s.x + (v.x * sn + v.y * (1.0 - cs)) / w, s.y + (v.y * sn - v.x * (1.0 - cs)) / w, s.z + v.z * t);
+        TrafficState { s: pos, v: rotate(v, w * t) }
+    }
+    fn instantaneous(&self, k: i64, right: bool) -> TrafficState {
+        let a = if right { k as f64 * self.step } else { -(k as f64) * self.step };
+        TrafficState { s: self.own.s, v: rotate(self.own.v, a) }
+    }
+}
+
+impl Family for HorizontalDirection {
+    fn index_range(&self) -> (i64, i64) {
+        (-self.max_left, self.max_right)
+    }
+    fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
+        monotone_runs(self, q)
+    }
+    fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
+        let a = self.trk + lo as f64 * self.step;
+        let b = self.trk + hi as f64 * self.step;
+        if b - a >= TAU {
+            return vec![(0.0, TAU)];
+        }
+        let mut a_w = a;
+        let mut b_w = b;
+        if a_w < 0.0 {
+            a_w += TAU;
+            b_w += TAU;
+        } else if a_w >= TAU {
+            a_w -= TAU;
+            b_w -= TAU;
+        }
+        if b_w <= TAU { vec![(a_w, b_w)] } else { vec![(0.0, b_w - TAU), (a_w, TAU)] }
+    }
+    fn domain(&self) -> (f64, f64) {
+        (0.0, TAU)
+    }
+    fn own_val(&self) -> f64 {
+        self.trk
+    }
+    fn circular(&self) -> bool {
+        true
+    }
+    fn recovery_enabled(&self, cfg: &Config) -> bool {
+        cfg.recovery_hdir
+    }
+}

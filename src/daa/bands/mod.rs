@@ -1,0 +1,120 @@
+//! Kinematic bands (avoidance.md §6.3): for each maneuver family, the conflict-free values
+//! per conflict region, the region colouring, recovery bands, resolutions and the preferred
+//! direction.
+//!
+//! [`core`] holds the family-independent search (first-loss truncation, per-direction search,
+//! integer runs); each family file supplies the maneuvering trajectory; [`colour`] turns none
+//! sets into coloured intervals; [`recovery`] the bisection search.
+
+pub mod altitude;
+pub mod colour;
+pub mod core;
+pub mod horizontal_direction;
+pub mod horizontal_speed;
+pub mod recovery;
+pub mod vertical_speed;
+
+use super::config::{Alerter, Config};
+use super::region::Region;
+use super::state::TrafficState;
+
+pub use self::core::Query;
+
+/// Conflict-free real intervals (SI), ascending.
+pub type NoneSet = Vec<(f64, f64)>;
+/// Per-region none sets, most severe first (`None` = no contributing aircraft).
+pub type RegionSets = Vec<(Region, Option<NoneSet>)>;
+
+pub use colour::Band;
+pub use recovery::RecoveryInfo;
+
+/// A maneuver family reduced to integer indices (§6.3): the caller asks for the integer runs
+/// of conflict-free indices and converts them to real intervals.
+pub trait Family {
+    /// Smallest and largest index (left/down negative).
+    fn index_range(&self) -> (i64, i64);
+    /// Conflict-free index runs against `intr` for detector `det` over [b, t] and optional
+    /// recovery detector `rec` over [0, b].
+    fn none_runs(&self, q: &Query) -> Vec<(i64, i64)>;
+    /// Real interval(s) of an index run, in SI, within [`Family::domain`].
+    fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)>;
+    /// Value domain (SI): [0, 2π] for direction, [min, max] otherwise.
+    fn domain(&self) -> (f64, f64);
+    /// Current value (SI).
+    fn own_val(&self) -> f64;
+    /// True for the circular direction family.
+    fn circular(&self) -> bool;
+    /// Whether recovery bands are enabled for the family.
+    fn recovery_enabled(&self, cfg: &Config) -> bool;
+}
+
+/// Bands of one family with their derived quantities (SI units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FamilyBands {
+    /// Coloured intervals covering the domain, ascending.
+    pub bands: Vec<Band>,
+    /// Recovery information (`time_s` NaN when no recovery bands were computed).
+    pub recovery: RecoveryInfo,
+    /// Resolution above / to the right (SI; NaN none computed, ±∞ none exists).
+    pub resolution_up: f64,
+    /// Resolution below / to the left.
+    pub resolution_down: f64,
+    /// Preferred direction up / right.
+    pub preferred_up: bool,
+}
+
+fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> Vec<(f64, f64)> {
+    let mut v: Vec<(f64, f64)> = runs.iter().flat_map(|&(a, b)| f.to_real(a, b)).collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+fn full_runs<F: Family>(f: &F, runs: &[(i64, i64)]) -> bool {
+    let (lo, hi) = f.index_range();
+    runs.len() == 1 && runs[0] == (lo, hi)
+}
+
+/// Computes the bands of one family for one intruder (§6.3) with `alerter`.
+pub fn compute<F: Family>(
+    f: &F,
+    cfg: &Config,
+    alerter: &Alerter,
+    own: &TrafficState,
+    intr: &TrafficState,
+) -> FamilyBands {
+    let (s, v) = own.relative_to(intr);
+    let mut regions: RegionSets = Vec::new();
+    let mut recovery = RecoveryInfo::NONE;
+    let mut rec_set: Option<NoneSet> = None;
+    let mut saturated: Option<Region> = None;
+    for region in [Region::Near, Region::Mid, Region::Far] {
+        let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
+        let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
+        let det = &level.detector;
+        let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
+        let runs = if is_conflict {
+            Some(f.none_runs(&Query { det, rec: None, b: 0.0, t: cfg.lookahead_time, intr }))
+        } else {
+            let r = f.none_runs(&Query { det, rec: None, b: 0.0, t: t_alert, intr });
+            if full_runs(f, &r) { None } else { Some(r) }
+        };
+        let set = runs.map(|r| none_set(f, &r));
+        let empty = set.as_ref().is_some_and(|s| s.is_empty());
+        regions.push((region, set));
+        if empty {
+            saturated = Some(region);
+            if region >= cfg.corrective_region && f.recovery_enabled(cfg) {
+                if let Some(corr) = alerter.levels.iter().find(|l| l.region == cfg.corrective_region) {
+                    let (info, runs) = recovery::compute(f, cfg, &corr.detector, intr);
+                    recovery = info;
+                    rec_set = runs.map(|r| none_set(f, &r));
+                }
+            }
+            break;
+        }
+    }
+    let bands = colour::colour(f.domain(), &regions, saturated, rec_set.as_deref());
+    let (resolution_up, resolution_down, preferred_up) =
+        colour::resolutions(&bands, f.own_val(), f.circular(), f.domain());
+    FamilyBands { bands, recovery, resolution_up, resolution_down, preferred_up }
+}
