@@ -3,5 +3,6 @@
 mod util;
 
 mod daidalus_vectors;
+mod degas_guidance;
 mod degas_tables;
 mod layering;
