@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod daa;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -20,6 +21,8 @@ struct Cli {
 enum Command {
     /// Check and summarise projected-area tables (DEGAS CSV or areas.bin).
     Tables(tables::Args),
+    /// DAIDALUS v2.0.1-compatible alerting and bands (eval vectors, alerting scenarios).
+    Daa(daa::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -27,6 +30,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Tables(args) => tables::run(args),
+        Command::Daa(args) => daa::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -38,6 +38,7 @@ pub mod detector;
 pub mod eval;
 pub mod guidance;
 pub mod region;
+pub mod report;
 pub mod si;
 pub mod state;
 pub mod vect;

@@ -42,7 +42,9 @@ pub fn colour(
     }
     pts.retain(|p| *p >= domain.0 && *p <= domain.1);
     pts.sort_by(f64::total_cmp);
-    pts.dedup();
+    // Ends computed on both sides of the circle (own ± 180°) may differ in the last bits.
+    let scale = domain.1.abs().max(domain.0.abs()).max(1.0);
+    pts.dedup_by(|b, a| (*b - *a).abs() <= 1e-12 * scale);
     let mut out: Vec<Band> = Vec::new();
     for w in pts.windows(2) {
         let (a, b) = (w[0], w[1]);
