@@ -4,7 +4,7 @@
 //!   (`id` + the reference's per-configuration result fields), fresh evaluation per state.
 
 use std::io::{BufRead, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 use seebeseen::daa::{Evaluation, TrafficState, UserState, conf_file, report};
@@ -61,7 +61,7 @@ fn state(v: &Value, what: &str) -> Result<UserState, String> {
     Ok(u)
 }
 
-fn eval(conf: &PathBuf, input: &PathBuf, out: &PathBuf) -> anyhow::Result<()> {
+fn eval(conf: &Path, input: &Path, out: &Path) -> anyhow::Result<()> {
     let cfg = conf_file::read(conf)?;
     if cfg.alerters.is_empty() {
         bail!("{}: no alerters defined (expected an `alerters = …` key with its levels)", conf.display());
