@@ -26,6 +26,8 @@ impl LevelOut {
     pub fn new(z0: f64, v0: f64, target: f64, rate: f64, accel: f64) -> Self {
         let s = target - z0;
         let dir = if s >= 0.0 { 1.0 } else { -1.0 };
+        // Already moving towards the target faster than `rate`: keep the current speed.
+        let rate = rate.max(dir * v0);
         let c = dir * rate;
         let a1 = if c >= v0 { accel } else { -accel };
         let t1 = (c - v0) / a1;
