@@ -145,16 +145,45 @@ impl Altitude {
     }
 }
 
+impl Altitude {
+    /// Altitude change beyond which the level-off cannot start before `t` (m): such targets
+    /// share the trajectory over [0, t] with the unbounded climb (or descent).
+    fn reach(&self, t: f64) -> f64 {
+        self.rate * t + self.rate * self.rate / self.accel.max(1e-9) + self.own.v.z.abs() * t + self.step
+    }
+
+    /// True as soon as a target is free (`want` = true) or not free (`want` = false).
+    fn scan_until(&self, q: &Query, want: bool) -> bool {
+        let z0 = self.own.s.z;
+        let reach = self.reach(q.t);
+        let lo_far = self.min;
+        let hi_far = self.min + self.maxk as f64 * self.step;
+        if (z0 - lo_far) > reach && self.free(lo_far, q) == want {
+            return true;
+        }
+        if (hi_far - z0) > reach && self.free(hi_far, q) == want {
+            return true;
+        }
+        (0..=self.maxk).any(|k| {
+            let target = self.min + k as f64 * self.step;
+            (target - z0).abs() <= reach && self.free(target, q) == want
+        })
+    }
+}
+
 impl Family for Altitude {
     fn index_range(&self) -> (i64, i64) {
         (0, self.maxk)
     }
+    fn any_free(&self, q: &Query) -> bool {
+        self.scan_until(q, true)
+    }
+    fn all_free(&self, q: &Query) -> bool {
+        !self.scan_until(q, false)
+    }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
-        let t = q.t;
-        // Targets whose level-off starts after T share the trajectory over [0, T] with the
-        // unbounded climb (or descent): evaluate that once per side.
         let z0 = self.own.s.z;
-        let reach = self.rate * t + self.rate * self.rate / self.accel.max(1e-9) + self.own.v.z.abs() * t + self.step;
+        let reach = self.reach(q.t);
         let mut far: [Option<bool>; 2] = [None, None];
         let mut runs = Vec::new();
         let mut start: Option<i64> = None;

@@ -97,13 +97,22 @@ fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
     !det.conflict(s, v, lo, t)
 }
 
-fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query) -> Vec<(i64, i64)> {
+/// `stop`: return as soon as an index is (`Some(true)`) or is not (`Some(false)`) free; the
+/// runs are then partial and only their emptiness / fullness is meaningful.
+fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query, stop: Option<bool>) -> Vec<(i64, i64)> {
     let max = k.max_steps(right);
     let cap = if k.tstep() > 0.0 { first_los(k, right, max, q) } else { max + 1 };
+    if stop == Some(false) && cap <= max {
+        return Vec::new();
+    }
     let mut runs = Vec::new();
     let mut start: Option<i64> = None;
     for j in 0..cap.min(max + 1) {
-        if conflict_free(k, right, j, q) {
+        let free = conflict_free(k, right, j, q);
+        if stop == Some(free) {
+            return if free { vec![(j, j)] } else { Vec::new() };
+        }
+        if free {
             start.get_or_insert(j);
         } else if let Some(d) = start.take() {
             runs.push((d, j - 1));
@@ -117,8 +126,8 @@ fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query) -> Vec<(i64, i64)> {
 
 /// Conflict-free index runs of both sides, merged in ascending order (left indices negated).
 pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
-    let left = side_runs(k, false, q);
-    let right = side_runs(k, true, q);
+    let left = side_runs(k, false, q, None);
+    let right = side_runs(k, true, q, None);
     let mut out: Vec<(i64, i64)> = left.iter().rev().map(|&(a, b)| (-b, -a)).collect();
     for r in right {
         match out.last_mut() {
@@ -127,4 +136,18 @@ pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
         }
     }
     out
+}
+
+/// True when some index is conflict-free (early exit).
+pub fn monotone_any_free<K: Kinematic>(k: &K, q: &Query) -> bool {
+    !side_runs(k, true, q, Some(true)).is_empty() || !side_runs(k, false, q, Some(true)).is_empty()
+}
+
+/// True when every index is conflict-free (early exit).
+pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
+    let full = |right: bool| {
+        let r = side_runs(k, right, q, Some(false));
+        r.len() == 1 && r[0] == (0, k.max_steps(right))
+    };
+    full(true) && full(false)
 }

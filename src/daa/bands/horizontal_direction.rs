@@ -2,7 +2,7 @@
 //! g·tanφ/gs from bank_angle) for k·τ seconds (τ = step/ω), then straight; ±180° in 1° steps.
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::si;
 use crate::daa::state::TrafficState;
@@ -78,6 +78,12 @@ impl Family for HorizontalDirection {
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
+    }
+    fn any_free(&self, q: &Query) -> bool {
+        monotone_any_free(self, q)
+    }
+    fn all_free(&self, q: &Query) -> bool {
+        monotone_all_free(self, q)
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
         let a = self.trk + lo as f64 * self.step;

@@ -2,7 +2,7 @@
 //! gs ± k·step (τ = step/accel), then constant; values clipped to [min_hs, max_hs].
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::state::TrafficState;
 use crate::daa::vect::Vect3;
@@ -67,6 +67,12 @@ impl Family for HorizontalSpeed {
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
+    }
+    fn any_free(&self, q: &Query) -> bool {
+        monotone_any_free(self, q)
+    }
+    fn all_free(&self, q: &Query) -> bool {
+        monotone_all_free(self, q)
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
         let a = (self.gs + lo as f64 * self.step).max(self.min);

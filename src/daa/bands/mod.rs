@@ -36,6 +36,15 @@ pub trait Family {
     /// Conflict-free index runs against `intr` for detector `det` over [b, t] and optional
     /// recovery detector `rec` over [0, b].
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)>;
+    /// True when some index is conflict-free (may stop early).
+    fn any_free(&self, q: &Query) -> bool {
+        !self.none_runs(q).is_empty()
+    }
+    /// True when every index is conflict-free (may stop early).
+    fn all_free(&self, q: &Query) -> bool {
+        let (lo, hi) = self.index_range();
+        self.none_runs(q) == [(lo, hi)]
+    }
     /// Real interval(s) of an index run, in SI, within [`Family::domain`].
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)>;
     /// Value domain (SI): [0, 2π] for direction, [min, max] otherwise.
@@ -69,11 +78,6 @@ fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> Vec<(f64, f64)> {
     v
 }
 
-fn full_runs<F: Family>(f: &F, runs: &[(i64, i64)]) -> bool {
-    let (lo, hi) = f.index_range();
-    runs.len() == 1 && runs[0] == (lo, hi)
-}
-
 /// Computes the bands of one family for one intruder (§6.3) with `alerter`.
 pub fn compute<F: Family>(
     f: &F,
@@ -95,8 +99,8 @@ pub fn compute<F: Family>(
         let runs = if is_conflict {
             Some(f.none_runs(&Query { det, rec: None, b: 0.0, t: cfg.lookahead_time, intr }))
         } else {
-            let r = f.none_runs(&Query { det, rec: None, b: 0.0, t: t_alert, intr });
-            if full_runs(f, &r) { None } else { Some(r) }
+            let q = Query { det, rec: None, b: 0.0, t: t_alert, intr };
+            if f.all_free(&q) { None } else { Some(f.none_runs(&q)) }
         };
         let set = runs.map(|r| none_set(f, &r));
         let empty = set.as_ref().is_some_and(|s| s.is_empty());

@@ -47,7 +47,7 @@ pub fn compute<F: Family>(
         h_dist_m: f64::NEG_INFINITY,
         v_dist_m: f64::NEG_INFINITY,
     };
-    if f.none_runs(&Query { det: &nmac, rec: None, b: 0.0, t, intr }).is_empty() {
+    if !f.any_free(&Query { det: &nmac, rec: None, b: 0.0, t, intr }) {
         return (unavailable(0), None);
     }
     let mut d = if cfg.min_horizontal_recovery > 0.0 { cfg.min_horizontal_recovery } else { cfg.horizontal_nmac };
@@ -55,11 +55,11 @@ pub fn compute<F: Family>(
     let mut nfactor = 0;
     loop {
         let rec = Detector::Cylinder { d_m: d, h_m: h };
-        if !f.none_runs(&Query { det, rec: Some(&rec), b: t, t, intr }).is_empty() {
+        if f.any_free(&Query { det, rec: Some(&rec), b: t, t, intr }) {
             let (mut red, mut green) = (0.0, t);
             while green - red > 0.5 {
                 let pivot = 0.5 * (red + green);
-                if f.none_runs(&Query { det, rec: Some(&rec), b: pivot, t, intr }).is_empty() {
+                if !f.any_free(&Query { det, rec: Some(&rec), b: pivot, t, intr }) {
                     red = pivot;
                 } else {
                     green = pivot;

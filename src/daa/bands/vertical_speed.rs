@@ -2,7 +2,7 @@
 //! (τ = step/accel), then constant; values clipped to [min_vs, max_vs].
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::state::TrafficState;
 use crate::daa::vect::Vect3;
@@ -54,6 +54,12 @@ impl Family for VerticalSpeed {
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
+    }
+    fn any_free(&self, q: &Query) -> bool {
+        monotone_any_free(self, q)
+    }
+    fn all_free(&self, q: &Query) -> bool {
+        monotone_all_free(self, q)
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
         let vz = self.own.v.z;
