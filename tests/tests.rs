@@ -2,6 +2,7 @@
 
 mod util;
 
+mod daidalus_scenarios;
 mod daidalus_vectors;
 mod degas_guidance;
 mod degas_tables;

@@ -2,12 +2,13 @@
 //!
 //! * `daa eval --conf FILE --input vectors.jsonl --out out.jsonl`: one JSON line per input line
 //!   (`id` + the reference's per-configuration result fields), fresh evaluation per state.
+//! * `daa alerting --conf FILE SCENARIO.daa`: the DaidalusAlerting CSV of a scenario.
 
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
-use seebeseen::daa::{Evaluation, TrafficState, UserState, conf_file, report};
+use seebeseen::daa::{Evaluation, TrafficState, UserState, alerting, conf_file, daa_file, report};
 use seebeseen::io::AtomicFile;
 use serde_json::Value;
 
@@ -33,12 +34,34 @@ enum Action {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Run a `.daa` scenario in time order (hysteresis, persistence, M-of-N act across steps)
+    /// and write the DaidalusAlerting CSV (6 decimals) to `--out` or stdout.
+    Alerting {
+        /// DAIDALUS `.conf` file.
+        #[arg(long)]
+        conf: PathBuf,
+        /// Output CSV (default: stdout).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Scenario file (`.daa`).
+        scenario: PathBuf,
+    },
 }
 
 /// Runs `seebeseen daa`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.action {
         Action::Eval { conf, input, out } => eval(&conf, &input, &out),
+        Action::Alerting { conf, out, scenario } => {
+            let cfg = conf_file::read(&conf)?;
+            let rows = daa_file::read(&scenario)?;
+            let csv = alerting::alerting_csv(&cfg, &rows);
+            match out {
+                Some(p) => seebeseen::io::atomic_write(&p, csv.as_bytes())
+                    .with_context(|| format!("cannot write {}", p.display())),
+                None => Ok(std::io::stdout().write_all(csv.as_bytes())?),
+            }
+        }
     }
 }
 

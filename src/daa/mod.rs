@@ -29,11 +29,13 @@
 
 pub mod alert_filter;
 pub mod alerter;
+pub mod alerting;
 pub mod almost;
 pub mod bands;
 pub mod conf_file;
 pub mod config;
 
+pub mod daa_file;
 pub mod detector;
 pub mod eval;
 pub mod guidance;
