@@ -18,6 +18,8 @@ pub struct LevelOut {
     t2: f64,
     a2: f64,
     t3: f64,
+    /// The profile has a constant-rate phase: until t2 it equals the unbounded climb/descent.
+    plateau: bool,
 }
 
 impl LevelOut {
@@ -37,17 +39,17 @@ impl LevelOut {
         let tc = (s - s1 - s3) / c;
         if tc >= 0.0 {
             let t2 = t1 + tc;
-            return Self { z0, v0, a1, t1, t2, a2, t3: t2 + rate / accel };
+            return Self { z0, v0, a1, t1, t2, a2, t3: t2 + rate / accel, plateau: true };
         }
         let u0 = dir * v0;
         if u0 <= 0.0 || s.abs() >= u0 * u0 / (2.0 * accel) {
             // Accelerate towards the target to a peak, then decelerate to level.
             let up = ((2.0 * accel * s.abs() + v0 * v0) / 2.0).sqrt();
             let t1 = (up - u0) / accel;
-            Self { z0, v0, a1: dir * accel, t1, t2: t1, a2, t3: t1 + up / accel }
+            Self { z0, v0, a1: dir * accel, t1, t2: t1, a2, t3: t1 + up / accel, plateau: false }
         } else {
             // Too fast to stop at the target: decelerate to level (overshoots).
-            Self { z0, v0, a1: a2, t1: 0.0, t2: 0.0, a2, t3: u0 / accel }
+            Self { z0, v0, a1: a2, t1: 0.0, t2: 0.0, a2, t3: u0 / accel, plateau: false }
         }
     }
 
@@ -108,7 +110,31 @@ impl Altitude {
         TrafficState { s: Vect3::new(s.x + v.x * t, s.y + v.y * t, z), v: Vect3::new(v.x, v.y, vz) }
     }
 
-    fn free(&self, target: f64, q: &Query) -> bool {
+    /// Loss at the 1 s sample `j` of the profile `p`.
+    fn sample_hits(&self, p: &LevelOut, j: f64, q: &Query) -> bool {
+        let o = self.state(p, j);
+        let it = q.intr.linear(j);
+        let (rs, rv) = (o.s - it.s, o.v - it.v);
+        if j < q.b { q.rec.is_some_and(|r| r.violation(rs, rv)) } else { q.det.violation(rs, rv) }
+    }
+
+    /// First lossy sample time along the unbounded climb (`up`) or descent within [0, T], or ∞.
+    fn common_first_los(&self, up: bool, q: &Query) -> f64 {
+        let (s, v) = (self.own.s, self.own.v);
+        let far = if up { s.z + 1e7 } else { s.z - 1e7 };
+        let p = LevelOut::new(s.z, v.z, far, self.rate, self.accel);
+        let mut j = 0.0;
+        while j <= q.t {
+            if self.sample_hits(&p, j, q) {
+                return j;
+            }
+            j += 1.0;
+        }
+        f64::INFINITY
+    }
+
+    /// Is the level-out to `target` conflict-free? Reuses the common-prefix first loss of each side (`pre`, lazily filled).
+    fn free_with(&self, target: f64, q: &Query, pre: &mut [Option<f64>; 2]) -> bool {
         let Query { det, rec, b, t, intr } = *q;
         let (s, v) = (self.own.s, self.own.v);
         if self.rate <= 0.0 || self.accel <= 0.0 {
@@ -119,12 +145,17 @@ impl Altitude {
         let p = LevelOut::new(s.z, v.z, target, self.rate, self.accel);
         let tl = p.t_level();
         let mut j = 0.0;
+        if p.plateau {
+            // Samples up to t2 lie on the common unbounded climb/descent.
+            let side = usize::from(target >= s.z);
+            let first = *pre[side].get_or_insert_with(|| self.common_first_los(side == 1, q));
+            if first <= p.t2 && first < tl && first <= t {
+                return false;
+            }
+            j = p.t2.floor() + 1.0;
+        }
         while j < tl && j <= t {
-            let o = self.state(&p, j);
-            let it = intr.linear(j);
-            let (rs, rv) = (o.s - it.s, o.v - it.v);
-            let hit = if j < b { rec.is_some_and(|r| r.violation(rs, rv)) } else { det.violation(rs, rv) };
-            if hit {
+            if self.sample_hits(&p, j, q) {
                 return false;
             }
             j += 1.0;
@@ -158,15 +189,16 @@ impl Altitude {
         let reach = self.reach(q.t);
         let lo_far = self.min;
         let hi_far = self.min + self.maxk as f64 * self.step;
-        if (z0 - lo_far) > reach && self.free(lo_far, q) == want {
+        let mut pre: [Option<f64>; 2] = [None, None];
+        if (z0 - lo_far) > reach && self.free_with(lo_far, q, &mut pre) == want {
             return true;
         }
-        if (hi_far - z0) > reach && self.free(hi_far, q) == want {
+        if (hi_far - z0) > reach && self.free_with(hi_far, q, &mut pre) == want {
             return true;
         }
         (0..=self.maxk).any(|k| {
             let target = self.min + k as f64 * self.step;
-            (target - z0).abs() <= reach && self.free(target, q) == want
+            (target - z0).abs() <= reach && self.free_with(target, q, &mut pre) == want
         })
     }
 }
@@ -185,15 +217,16 @@ impl Family for Altitude {
         let z0 = self.own.s.z;
         let reach = self.reach(q.t);
         let mut far: [Option<bool>; 2] = [None, None];
+        let mut pre: [Option<f64>; 2] = [None, None];
         let mut runs = Vec::new();
         let mut start: Option<i64> = None;
         for k in 0..=self.maxk {
             let target = self.min + k as f64 * self.step;
             let ok = if (target - z0).abs() > reach {
                 let side = usize::from(target > z0);
-                *far[side].get_or_insert_with(|| self.free(target, q))
+                *far[side].get_or_insert_with(|| self.free_with(target, q, &mut pre))
             } else {
-                self.free(target, q)
+                self.free_with(target, q, &mut pre)
             };
             if ok {
                 start.get_or_insert(k);

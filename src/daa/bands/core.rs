@@ -20,6 +20,10 @@ pub trait Kinematic {
     fn max_steps(&self, right: bool) -> i64;
     /// Ownship state after maneuvering for `t` s towards the right/up side.
     fn trajectory(&self, t: f64, right: bool) -> TrafficState;
+    /// Ownship state at index time `j`·τ (families may cache these).
+    fn step_state(&self, j: i64, right: bool) -> TrafficState {
+        self.trajectory(j as f64 * self.tstep(), right)
+    }
     /// Ownship state with the value changed instantly by `k` steps (instantaneous variant).
     fn instantaneous(&self, k: i64, right: bool) -> TrafficState;
 }
@@ -54,7 +58,7 @@ fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
         let lo = 0i64;
         let hi = ((b / ts).floor() as i64).min(max);
         for j in lo..=hi {
-            if violates(rec, &k.trajectory(j as f64 * ts, right), intr, j as f64 * ts) {
+            if violates(rec, &k.step_state(j, right), intr, j as f64 * ts) {
                 first = j;
                 break;
             }
@@ -63,7 +67,7 @@ fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
     let lo = ((b / ts).ceil() as i64).max(0);
     let hi = ((t / ts).floor() as i64).min(max).min(first - 1);
     for j in lo..=hi {
-        if violates(det, &k.trajectory(j as f64 * ts, right), intr, j as f64 * ts) {
+        if violates(det, &k.step_state(j, right), intr, j as f64 * ts) {
             return j;
         }
     }
@@ -76,7 +80,7 @@ fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
     let ts = k.tstep();
     let (own, tsk) = if ts > 0.0 {
         let tsk = j as f64 * ts;
-        (k.trajectory(tsk, right), tsk)
+        (k.step_state(j, right), tsk)
     } else {
         (k.instantaneous(j, right), 0.0)
     };

@@ -18,6 +18,8 @@ pub struct HorizontalDirection {
     max_left: i64,
     max_right: i64,
     trk: f64,
+    /// Turn states at j·τ, j = 0…max, for the left and right side.
+    cache: [Vec<TrafficState>; 2],
 }
 
 impl HorizontalDirection {
@@ -33,14 +35,21 @@ impl HorizontalDirection {
         };
         let steps = |range: f64| ((range / cfg.step_hdir).ceil() as i64).max(0);
         let trk = own.v.trk().rem_euclid(TAU);
-        Self {
+        let mut f = Self {
             own: *own,
             omega,
             step: cfg.step_hdir,
             max_left: steps(cfg.left_hdir),
             max_right: steps(cfg.right_hdir),
             trk,
+            cache: [Vec::new(), Vec::new()],
+        };
+        if f.omega > 0.0 {
+            let ts = f.tstep();
+            f.cache = [false, true]
+                .map(|right| (0..=f.max_steps(right)).map(|j| f.trajectory(j as f64 * ts, right)).collect());
         }
+        f
     }
 }
 
@@ -65,6 +74,12 @@ impl Kinematic for HorizontalDirection {
         let pos =
             Vect3::new(s.x + (v.x * sn + v.y * (1.0 - cs)) / w, s.y + (v.y * sn - v.x * (1.0 - cs)) / w, s.z + v.z * t);
         TrafficState { s: pos, v: rotate(v, w * t) }
+    }
+    fn step_state(&self, j: i64, right: bool) -> TrafficState {
+        match self.cache[usize::from(right)].get(j as usize) {
+            Some(s) => *s,
+            None => self.trajectory(j as f64 * self.tstep(), right),
+        }
     }
     fn instantaneous(&self, k: i64, right: bool) -> TrafficState {
         let a = if right { k as f64 * self.step } else { -(k as f64) * self.step };
