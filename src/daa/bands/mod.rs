@@ -72,8 +72,9 @@ pub struct FamilyBands {
     pub preferred_up: bool,
 }
 
-fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> Vec<(f64, f64)> {
-    let mut v: Vec<(f64, f64)> = runs.iter().flat_map(|&(a, b)| f.to_real(a, b)).collect();
+fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> NoneSet {
+    // Degenerate (single-value) intervals are dropped, as DAIDALUS's interval sets do.
+    let mut v: Vec<(f64, f64)> = runs.iter().flat_map(|&(a, b)| f.to_real(a, b)).filter(|(a, b)| a < b).collect();
     v.sort_by(|a, b| a.0.total_cmp(&b.0));
     v
 }

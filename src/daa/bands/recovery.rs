@@ -32,6 +32,12 @@ impl RecoveryInfo {
     pub const NONE: Self = Self { time_s: f64::NAN, nfactor: -1, h_dist_m: f64::NAN, v_dist_m: f64::NAN };
 }
 
+/// True when the conflict-free values form a non-degenerate real interval (single indices
+/// and values clipped away do not count, as in the band intervals themselves).
+fn has_free<F: Family>(f: &F, q: &Query) -> bool {
+    !super::none_set(f, &f.none_runs(q)).is_empty()
+}
+
 /// Runs the recovery search; returns the information and the recovery none runs (if any).
 pub fn compute<F: Family>(
     f: &F,
@@ -47,7 +53,7 @@ pub fn compute<F: Family>(
         h_dist_m: f64::NEG_INFINITY,
         v_dist_m: f64::NEG_INFINITY,
     };
-    if !f.any_free(&Query { det: &nmac, rec: None, b: 0.0, t, intr }) {
+    if !has_free(f, &Query { det: &nmac, rec: None, b: 0.0, t, intr }) {
         return (unavailable(0), None);
     }
     let mut d = if cfg.min_horizontal_recovery > 0.0 { cfg.min_horizontal_recovery } else { cfg.horizontal_nmac };
@@ -55,11 +61,11 @@ pub fn compute<F: Family>(
     let mut nfactor = 0;
     loop {
         let rec = Detector::Cylinder { d_m: d, h_m: h };
-        if f.any_free(&Query { det, rec: Some(&rec), b: t, t, intr }) {
+        if has_free(f, &Query { det, rec: Some(&rec), b: t, t, intr }) {
             let (mut red, mut green) = (0.0, t);
             while green - red > 0.5 {
                 let pivot = 0.5 * (red + green);
-                if !f.any_free(&Query { det, rec: Some(&rec), b: pivot, t, intr }) {
+                if !has_free(f, &Query { det, rec: Some(&rec), b: pivot, t, intr }) {
                     red = pivot;
                 } else {
                     green = pivot;
