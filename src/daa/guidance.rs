@@ -33,6 +33,9 @@ pub fn degas_codes(hdir_deg: &[Band], alt_ft: &[Band], track_deg: f64, own_alt_f
             *c = (*c).min(code);
         }
     }
+    // 360° is North again: it takes North's code, not that of a band ending in (359.5°, 360°)
+    // (reference vectors, state 1475).
+    table[360] = table[0];
     let h = (track_deg.rem_euclid(360.0) + 0.5).floor() as i64;
     let heading = (0..HEADING_CELLS as i64)
         .map(|k| {
