@@ -207,6 +207,11 @@ impl Family for Altitude {
     fn index_range(&self) -> (i64, i64) {
         (0, self.maxk)
     }
+    fn certainly_free(&self, q: &Query) -> bool {
+        // The maneuver keeps the horizontal path, so no horizontal loss means no loss at all.
+        let (s, v) = self.own.relative_to(q.intr);
+        q.rec.is_none() && !q.det.horizontal_loss_possible(s, v, q.t)
+    }
     fn any_free(&self, q: &Query) -> bool {
         self.scan_until(q, true)
     }

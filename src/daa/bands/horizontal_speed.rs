@@ -68,6 +68,11 @@ impl Family for HorizontalSpeed {
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
     }
+    fn certainly_free(&self, q: &Query) -> bool {
+        // The maneuver keeps the vertical path, so no vertical loss means no loss at all.
+        let (s, v) = self.own.relative_to(q.intr);
+        q.rec.is_none() && !q.det.vertical_loss_possible(s, v, q.t)
+    }
     fn any_free(&self, q: &Query) -> bool {
         monotone_any_free(self, q)
     }

@@ -36,6 +36,10 @@ pub trait Family {
     /// Conflict-free index runs against `intr` for detector `det` over [b, t] and optional
     /// recovery detector `rec` over [0, b].
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)>;
+    /// True when no maneuver of the family can conflict (a cheap sound filter; default none).
+    fn certainly_free(&self, _q: &Query) -> bool {
+        false
+    }
     /// True when some index is conflict-free (may stop early).
     fn any_free(&self, q: &Query) -> bool {
         !self.none_runs(q).is_empty()
@@ -101,7 +105,7 @@ pub fn compute<F: Family>(
             Some(f.none_runs(&Query { det, rec: None, b: 0.0, t: cfg.lookahead_time, intr }))
         } else {
             let q = Query { det, rec: None, b: 0.0, t: t_alert, intr };
-            if f.all_free(&q) { None } else { Some(f.none_runs(&q)) }
+            if f.certainly_free(&q) || f.all_free(&q) { None } else { Some(f.none_runs(&q)) }
         };
         let set = runs.map(|r| none_set(f, &r));
         let empty = set.as_ref().is_some_and(|s| s.is_empty());

@@ -55,6 +55,11 @@ impl Family for VerticalSpeed {
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
     }
+    fn certainly_free(&self, q: &Query) -> bool {
+        // The maneuver keeps the horizontal path, so no horizontal loss means no loss at all.
+        let (s, v) = self.own.relative_to(q.intr);
+        q.rec.is_none() && !q.det.horizontal_loss_possible(s, v, q.t)
+    }
     fn any_free(&self, q: &Query) -> bool {
         monotone_any_free(self, q)
     }

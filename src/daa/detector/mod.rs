@@ -103,6 +103,40 @@ impl Detector {
         }
     }
 
+    /// False only when no state with this horizontal relative motion can lose separation in
+    /// `[0, t_s]` whatever the vertical motion (a sound filter for altitude and vertical-speed
+    /// maneuvers, which keep the horizontal path).
+    pub fn horizontal_loss_possible(&self, s: Vect3, v: Vect3, t_s: f64) -> bool {
+        match self {
+            Detector::Wcv(kind, t) => {
+                let (lo, hi) = horizontal_interval(*kind, t, t_s, s, v);
+                lo <= hi
+            }
+            Detector::Cylinder { d_m, .. } => {
+                let flat = Vect3::new(s.x, s.y, 0.0);
+                let (lo, hi) = cd3d::interval(*d_m, 1.0, flat, Vect3::new(v.x, v.y, 0.0), 0.0, t_s);
+                lo <= hi
+            }
+        }
+    }
+
+    /// False only when no state with this vertical relative motion can lose separation in
+    /// `[0, t_s]` whatever the horizontal motion (a sound filter for direction and speed
+    /// maneuvers, which keep the vertical path).
+    pub fn vertical_loss_possible(&self, s: Vect3, v: Vect3, t_s: f64) -> bool {
+        match self {
+            Detector::Wcv(_, t) => {
+                let (lo, hi) = tcoa::vertical_interval(t, 0.0, t_s, s.z, v.z);
+                lo <= hi
+            }
+            Detector::Cylinder { h_m, .. } => {
+                let (lo, hi) =
+                    cd3d::interval(1.0, *h_m, Vect3::new(0.0, 0.0, s.z), Vect3::new(0.0, 0.0, v.z), 0.0, t_s);
+                lo <= hi
+            }
+        }
+    }
+
     /// True when a loss occurs within `[b_s, t_s]`; when `b_s ≈ t_s` the violation at `b_s`.
     pub fn conflict(&self, s: Vect3, v: Vect3, b_s: f64, t_s: f64) -> bool {
         if almost_equals(b_s, t_s) {
