@@ -209,6 +209,16 @@ fn daidalus_v201_vectors_match() {
     w.print("wcv_taumod");
     let cell_rate = cells.0 as f64 / cells.1 as f64;
     println!("degas heading cells {}/{} = {:.5} %", cells.0, cells.1, 100.0 * cell_rate);
+    // Issue 5 item 7 thresholds.
     assert!(a.rate("alert_level") >= 0.999 && b.rate("alert_level") >= 0.999);
+    assert!(a.rate("degas_heading_codes") >= 0.99 && cell_rate >= 0.999);
+    assert!(a.rate("degas_alt_pairs") >= 0.99);
+    // Regression guards a little below the measured rates (docs/daa.md lists them).
+    for t in [&a, &b] {
+        assert!(t.rate("level_conflicts") >= 0.999);
+        assert!(t.rate("hdir_bands") >= 0.995 && t.rate("vs_bands") >= 0.995);
+        assert!(t.rate("hs_shape") >= 0.99 && t.rate("alt_shape") >= 0.985);
+        assert!(t.rate("recovery_hdir") >= 0.995 && t.rate("recovery_vs") >= 0.995);
+    }
     assert!(w.rate("wcv_interval") >= 0.999 && w.rate("wcv_violation") >= 0.999);
 }

@@ -1,8 +1,8 @@
 //! Region colouring of the none sets and the resolutions (avoidance.md §6.3).
 //!
 //! A value outside region r's none set gets region r unless a more severe region already owns
-//! it; after the first saturated region everything left is that region, except the recovery
-//! none set, which is RECOVERY.
+//! it; after the first saturated region everything left is that region. Values in the
+//! recovery none set are RECOVERY whatever their other regions.
 
 use crate::daa::region::Region;
 
@@ -53,7 +53,14 @@ pub fn colour(
         }
         let m = 0.5 * (a + b);
         let mut reg = Region::None;
+        // Recovery values are RECOVERY even where a more severe, unsaturated region is red
+        // (reference vectors, e.g. state 887 horizontal speed).
+        let recovered = recovery.is_some_and(|rs| contains(rs, m));
         for (r, set) in regions {
+            if recovered {
+                reg = Region::Recovery;
+                break;
+            }
             if let Some(set) = set {
                 if Some(*r) == saturated {
                     reg = match recovery {
