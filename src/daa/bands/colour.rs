@@ -89,8 +89,9 @@ pub fn colour(
 /// intervals above and below (±∞ if none; measured around the circle for direction);
 /// otherwise NaN. Preferred = up iff (up − val) ≤ (val − down), angles taken modulo 2π.
 pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64)) -> (f64, f64, bool) {
+    // A value on the boundary of a free interval counts as free.
     let in_conflict = bands.iter().any(|b| b.lo <= val && val <= b.hi && b.region.is_conflict())
-        && !bands.iter().any(|b| b.lo < val && val < b.hi && !b.region.is_conflict());
+        && !bands.iter().any(|b| b.lo <= val && val <= b.hi && !b.region.is_conflict());
     if !in_conflict {
         return (f64::NAN, f64::NAN, false);
     }
