@@ -103,13 +103,14 @@ pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64))
     let mut down_d = f64::INFINITY;
     for b in bands.iter().filter(|b| free(b)) {
         if circular {
+            // Resolutions lie strictly within half a circle of the current value.
             let du = (b.lo - val).rem_euclid(period);
-            if du < up_d {
+            if du < up_d && du < 0.5 * period {
                 up_d = du;
                 up = b.lo;
             }
             let dd = (val - b.hi).rem_euclid(period);
-            if dd < down_d {
+            if dd < down_d && dd < 0.5 * period {
                 down_d = dd;
                 down = b.hi;
             }
