@@ -116,3 +116,21 @@ fn all_four_families_per_300_states(bencher: divan::Bencher) {
         divan::black_box(acc)
     });
 }
+
+#[divan::bench(sample_count = 10)]
+fn direction_bands_per_300_states(bencher: divan::Bencher) {
+    let cfg = noncoop();
+    let st = states(N);
+    bencher.bench(|| {
+        st.iter().map(|(o, i)| Evaluation::new(&cfg, 1, *o, *i).unwrap().hdir_bands().bands.len()).sum::<usize>()
+    });
+}
+
+#[divan::bench(sample_count = 10)]
+fn altitude_bands_per_300_states(bencher: divan::Bencher) {
+    let cfg = noncoop();
+    let st = states(N);
+    bencher.bench(|| {
+        st.iter().map(|(o, i)| Evaluation::new(&cfg, 1, *o, *i).unwrap().alt_bands().bands.len()).sum::<usize>()
+    });
+}

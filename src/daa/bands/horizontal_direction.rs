@@ -59,6 +59,27 @@ fn rotate(v: Vect3, a: f64) -> Vect3 {
     Vect3::new(v.x * cs + v.y * sn, -v.x * sn + v.y * cs, v.z)
 }
 
+impl HorizontalDirection {
+    /// Any turn keeps the ownship within gs·t of its start, so it stays farther than the
+    /// detector's horizontal reach from the intruder when
+    /// min over t ∈ [0, T] of |s_own − s_int(t)| − gs·t exceeds it (a convex function of t).
+    fn out_of_reach(&self, q: &Query) -> bool {
+        let gs = self.own.v.gs();
+        let vi = q.intr.v.h();
+        let reach = q.det.horizontal_reach(gs + vi.norm());
+        let d0 = (self.own.s - q.intr.s).h();
+        let f = |t: f64| d0.linear(vi, -t).norm() - gs * t;
+        let (mut a, mut b) = (0.0, q.t);
+        for _ in 0..60 {
+            let m1 = a + (b - a) / 3.0;
+            let m2 = b - (b - a) / 3.0;
+            if f(m1) <= f(m2) { b = m2 } else { a = m1 }
+        }
+        let fmin = f(0.0).min(f(q.t)).min(f(0.5 * (a + b)));
+        fmin > reach * (1.0 + 1e-9) + 1e-6
+    }
+}
+
 impl Kinematic for HorizontalDirection {
     fn tstep(&self) -> f64 {
         if self.omega > 0.0 { self.step / self.omega } else { 0.0 }
@@ -97,7 +118,7 @@ impl Family for HorizontalDirection {
     fn certainly_free(&self, q: &Query) -> bool {
         // The maneuver keeps the vertical path, so no vertical loss means no loss at all.
         let (s, v) = self.own.relative_to(q.intr);
-        q.rec.is_none() && !q.det.vertical_loss_possible(s, v, q.t)
+        q.rec.is_none() && (!q.det.vertical_loss_possible(s, v, q.t) || self.out_of_reach(q))
     }
     fn any_free(&self, q: &Query) -> bool {
         monotone_any_free(self, q)
