@@ -155,3 +155,35 @@ pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
     };
     full(true) && full(false)
 }
+
+/// Scans one side until two adjacent free indices are found; returns (index 0 free, index 1
+/// free, found a free pair).
+fn side_pair<K: Kinematic>(k: &K, right: bool, q: &Query) -> (bool, bool, bool) {
+    let max = k.max_steps(right);
+    let cap = if k.tstep() > 0.0 { first_los(k, right, max, q) } else { max + 1 };
+    let (mut f0, mut f1, mut prev) = (false, false, false);
+    for j in 0..cap.min(max + 1) {
+        let free = conflict_free(k, right, j, q);
+        if j == 0 {
+            f0 = free;
+        } else if j == 1 {
+            f1 = free;
+        }
+        if free && prev {
+            return (f0, f1, true);
+        }
+        prev = free;
+    }
+    (f0, f1, false)
+}
+
+/// True when some run of at least two adjacent indices is free (a non-degenerate interval of
+/// a direction family), with early exit.
+pub fn monotone_any_pair<K: Kinematic>(k: &K, q: &Query) -> bool {
+    let (r0, r1, rp) = side_pair(k, true, q);
+    if rp {
+        return true;
+    }
+    let (_, l1, lp) = side_pair(k, false, q);
+    lp || (r0 && (r1 || l1))
+}

@@ -2,7 +2,7 @@
 //! g·tanφ/gs from bank_angle) for k·τ seconds (τ = step/ω), then straight; ±180° in 1° steps.
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_any_pair, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::si;
 use crate::daa::state::TrafficState;
@@ -119,6 +119,13 @@ impl Family for HorizontalDirection {
         // The maneuver keeps the vertical path, so no vertical loss means no loss at all.
         let (s, v) = self.own.relative_to(q.intr);
         q.rec.is_none() && (!q.det.vertical_loss_possible(s, v, q.t) || self.out_of_reach(q))
+    }
+    fn any_free_interval(&self, q: &Query) -> bool {
+        if self.max_left + self.max_right >= 2 {
+            monotone_any_pair(self, q)
+        } else {
+            !super::none_set(self, &self.none_runs(q)).is_empty()
+        }
     }
     fn any_free(&self, q: &Query) -> bool {
         monotone_any_free(self, q)

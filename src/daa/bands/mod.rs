@@ -30,12 +30,17 @@ pub use recovery::RecoveryInfo;
 
 /// A maneuver family reduced to integer indices (§6.3): the caller asks for the integer runs
 /// of conflict-free indices and converts them to real intervals.
-pub trait Family {
+pub trait Family: Sized {
     /// Smallest and largest index (left/down negative).
     fn index_range(&self) -> (i64, i64);
     /// Conflict-free index runs against `intr` for detector `det` over [b, t] and optional
     /// recovery detector `rec` over [0, b].
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)>;
+    /// True when the conflict-free values contain a non-degenerate interval (default: from
+    /// the full runs).
+    fn any_free_interval(&self, q: &Query) -> bool {
+        !none_set(self, &self.none_runs(q)).is_empty()
+    }
     /// True when no maneuver of the family can conflict (a cheap sound filter; default none).
     fn certainly_free(&self, _q: &Query) -> bool {
         false

@@ -35,7 +35,7 @@ impl RecoveryInfo {
 /// True when the conflict-free values form a non-degenerate real interval (single indices
 /// and values clipped away do not count, as in the band intervals themselves).
 fn has_free<F: Family>(f: &F, q: &Query) -> bool {
-    !super::none_set(f, &f.none_runs(q)).is_empty()
+    f.any_free_interval(q)
 }
 
 /// Runs the recovery search; returns the information and the recovery none runs (if any).
