@@ -15,6 +15,7 @@ pub mod recovery;
 pub mod vertical_speed;
 
 use super::config::{Alerter, Config};
+use super::detector::Detector;
 use super::region::Region;
 use super::state::TrafficState;
 
@@ -101,16 +102,28 @@ pub fn compute<F: Family>(
     let mut recovery = RecoveryInfo::NONE;
     let mut rec_set: Option<NoneSet> = None;
     let mut saturated: Option<Region> = None;
+    let mut memo: Option<(Detector, f64, Option<Vec<(i64, i64)>>)> = None;
     for region in [Region::Near, Region::Mid, Region::Far] {
         let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
         let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
         let det = &level.detector;
         let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
-        let runs = if is_conflict {
-            Some(f.none_runs(&Query { det, rec: None, b: 0.0, t: cfg.lookahead_time, intr }))
-        } else {
-            let q = Query { det, rec: None, b: 0.0, t: t_alert, intr };
-            if f.certainly_free(&q) || f.all_free(&q) { None } else { Some(f.none_runs(&q)) }
+        let t_q = if is_conflict { cfg.lookahead_time } else { t_alert };
+        // Levels often share a detector (DEGAS: MID and NEAR): reuse an identical query.
+        let runs = match &memo {
+            Some((d, t, r)) if d == det && *t == t_q => r.clone(),
+            _ => {
+                let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
+                let r = if is_conflict {
+                    Some(f.none_runs(&q))
+                } else if f.certainly_free(&q) || f.all_free(&q) {
+                    None
+                } else {
+                    Some(f.none_runs(&q))
+                };
+                memo = Some((*det, t_q, r.clone()));
+                r
+            }
         };
         let set = runs.map(|r| none_set(f, &r));
         let empty = set.as_ref().is_some_and(|s| s.is_empty());
