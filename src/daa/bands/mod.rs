@@ -21,6 +21,8 @@ use super::state::TrafficState;
 
 pub use self::core::Query;
 
+/// Conflict-free index runs (inclusive), ascending.
+pub type Runs = Vec<(i64, i64)>;
 /// Conflict-free real intervals (SI), ascending.
 pub type NoneSet = Vec<(f64, f64)>;
 /// Per-region none sets, most severe first (`None` = no contributing aircraft).
@@ -102,7 +104,7 @@ pub fn compute<F: Family>(
     let mut recovery = RecoveryInfo::NONE;
     let mut rec_set: Option<NoneSet> = None;
     let mut saturated: Option<Region> = None;
-    let mut memo: Option<(Detector, f64, Option<Vec<(i64, i64)>>)> = None;
+    let mut memo: Option<(Detector, f64, Option<Runs>)> = None;
     for region in [Region::Near, Region::Mid, Region::Far] {
         let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
         let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
