@@ -48,8 +48,11 @@ impl LevelOut {
             let t1 = (up - u0) / accel;
             Self { z0, v0, a1: dir * accel, t1, t2: t1, a2, t3: t1 + up / accel, plateau: false }
         } else {
-            // Too fast to stop at the target: decelerate to level (overshoots).
-            Self { z0, v0, a1: a2, t1: 0.0, t2: 0.0, a2, t3: u0 / accel, plateau: false }
+            // Too fast to stop at the target: decelerate through zero to a reverse peak, then
+            // accelerate back to level at the target.
+            let up = ((u0 * u0 - 2.0 * accel * s.abs()) / 2.0).max(0.0).sqrt();
+            let t1 = (u0 + up) / accel;
+            Self { z0, v0, a1: -dir * accel, t1, t2: t1, a2: dir * accel, t3: t1 + up / accel, plateau: false }
         }
     }
 
@@ -269,7 +272,7 @@ mod tests {
 
     #[test]
     fn level_out_reaches_target_level() {
-        for (v0, target) in [(0.0, 300.0), (2.0, 300.0), (-3.0, 300.0), (0.0, -200.0), (1.0, 5.0)] {
+        for (v0, target) in [(0.0, 300.0), (2.0, 300.0), (-3.0, 300.0), (0.0, -200.0), (1.0, 5.0), (7.0, 3.0), (-7.0, -3.0)] {
             let p = LevelOut::new(0.0, v0, target, 2.54, 2.4516625);
             let (z, vz) = p.at(p.t_level() + 1.0);
             assert!((z - target).abs() < 1e-9, "v0 {v0} target {target}: z {z}");
