@@ -272,7 +272,9 @@ mod tests {
 
     #[test]
     fn level_out_reaches_target_level() {
-        for (v0, target) in [(0.0, 300.0), (2.0, 300.0), (-3.0, 300.0), (0.0, -200.0), (1.0, 5.0), (7.0, 3.0), (-7.0, -3.0)] {
+        for (v0, target) in
+            [(0.0, 300.0), (2.0, 300.0), (-3.0, 300.0), (0.0, -200.0), (1.0, 5.0), (7.0, 3.0), (-7.0, -3.0)]
+        {
             let p = LevelOut::new(0.0, v0, target, 2.54, 2.4516625);
             let (z, vz) = p.at(p.t_level() + 1.0);
             assert!((z - target).abs() < 1e-9, "v0 {v0} target {target}: z {z}");

@@ -123,6 +123,13 @@ pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64))
             }
         }
     }
-    let preferred = if circular { up_d <= down_d } else { (up - val) <= (val - down) };
+    // With no resolution on either side the preference is down/left (reference state 683).
+    let preferred = if up.is_infinite() && down.is_infinite() {
+        false
+    } else if circular {
+        up_d <= down_d
+    } else {
+        (up - val) <= (val - down)
+    };
     (up, down, preferred)
 }
