@@ -105,12 +105,12 @@ pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64))
         if circular {
             // Resolutions lie strictly within half a circle of the current value.
             let du = (b.lo - val).rem_euclid(period);
-            if du < up_d && du < 0.5 * period {
+            if du < up_d && du < 0.5 * period * (1.0 - 1e-9) {
                 up_d = du;
                 up = b.lo;
             }
             let dd = (val - b.hi).rem_euclid(period);
-            if dd < down_d && dd < 0.5 * period {
+            if dd < down_d && dd < 0.5 * period * (1.0 - 1e-9) {
                 down_d = dd;
                 down = b.hi;
             }
