@@ -165,7 +165,10 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<DaaRow>, DaaFileError> {
     let time_col = need("time", "a time column [s]")?;
     let unit_of = |c: usize, kind: &'static str| {
         factor(units[c], kind).ok_or_else(|| {
-            Located::new(loc(un).with_field(names[c].clone()), DaaError::Unit(units[c].to_string(), kind))
+            Located::new(
+                loc(un).with_field(names[c].clone()),
+                DaaError::Unit(units[c].trim_start_matches('[').trim_end_matches(']').to_string(), kind),
+            )
         })
     };
     let latlon = find("lat").is_some();
