@@ -216,9 +216,11 @@ fn daidalus_v201_vectors_match() {
     // Regression guards a little below the measured rates (docs/daa.md lists them).
     for t in [&a, &b] {
         assert!(t.rate("level_conflicts") >= 0.999);
-        assert!(t.rate("hdir_bands") >= 0.995 && t.rate("vs_bands") >= 0.995);
-        assert!(t.rate("hs_shape") >= 0.99 && t.rate("alt_shape") >= 0.985);
-        assert!(t.rate("recovery_hdir") >= 0.995 && t.rate("recovery_vs") >= 0.995);
+        for f in ["hdir_bands", "hs_bands", "vs_bands", "recovery_hdir", "recovery_hs", "recovery_vs"] {
+            assert!(t.rate(f) >= 0.999, "{f}");
+        }
+        assert!(t.rate("alt_bands") >= 0.99 && t.rate("recovery_alt") >= 0.8);
+        assert!(t.rate("preferred_hdir") >= 0.999 && t.rate("resolution_hdir") >= 0.999);
     }
     assert!(w.rate("wcv_interval") >= 0.999 && w.rate("wcv_violation") >= 0.999);
 }
