@@ -2,6 +2,7 @@
 
 mod util;
 
+mod daa_cli;
 mod daidalus_scenarios;
 mod daidalus_vectors;
 mod degas_guidance;
