@@ -127,7 +127,7 @@ impl Altitude {
         let far = if up { s.z + 1e7 } else { s.z - 1e7 };
         let p = LevelOut::new(s.z, v.z, far, self.rate, self.accel);
         let mut j = 0.0;
-        while j <= q.t {
+        while j <= q.t && j < p.t1 {
             if self.sample_hits(&p, j, q) {
                 return j;
             }
@@ -149,13 +149,27 @@ impl Altitude {
         let tl = p.t_level();
         let mut j = 0.0;
         if p.plateau {
-            // Samples up to t2 lie on the common unbounded climb/descent.
+            // The first ramp (samples before t1) is common to every target on this side.
             let side = usize::from(target >= s.z);
             let first = *pre[side].get_or_insert_with(|| self.common_first_los(side == 1, q));
-            if first <= p.t2 && first < tl && first <= t {
+            if first < p.t1 && first <= t {
                 return false;
             }
-            j = p.t2.floor() + 1.0;
+            // The constant-rate phase [t1, t2] is a straight line: conflict detection on it.
+            let o = self.state(&p, p.t1);
+            let s0 = o.s.linear(o.v, -p.t1);
+            let (rs, rv) = (s0 - intr.s, o.v - intr.v);
+            let (lo, hi) = (b.max(p.t1), t.min(p.t2));
+            if lo < hi && det.conflict(rs, rv, lo, hi) {
+                return false;
+            }
+            if let Some(r) = rec {
+                let hi_r = b.min(p.t2);
+                if p.t1 < hi_r && r.conflict(rs, rv, p.t1, hi_r) {
+                    return false;
+                }
+            }
+            j = p.t2.ceil();
         }
         while j < tl && j <= t {
             if self.sample_hits(&p, j, q) {
