@@ -4,6 +4,7 @@
 //! it; after the first saturated region everything left is that region. Values in the
 //! recovery none set are RECOVERY whatever their other regions.
 
+use crate::daa::almost::almost_leq;
 use crate::daa::region::Region;
 
 /// One coloured interval `[lo, hi]` (SI units of the family).
@@ -127,9 +128,10 @@ pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64))
     let preferred = if up.is_infinite() && down.is_infinite() {
         false
     } else if circular {
-        up_d <= down_d
+        almost_leq(up_d, down_d)
     } else {
-        (up - val) <= (val - down)
+        // Ties (within PRECISION13) go up (reference states 1138, 2822).
+        almost_leq(up - val, val - down)
     };
     (up, down, preferred)
 }
