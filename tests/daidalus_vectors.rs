@@ -219,8 +219,9 @@ fn daidalus_v201_vectors_match() {
         for f in ["hdir_bands", "hs_bands", "vs_bands", "recovery_hdir", "recovery_hs", "recovery_vs"] {
             assert!(t.rate(f) >= 0.999, "{f}");
         }
-        assert!(t.rate("alt_bands") >= 0.99 && t.rate("recovery_alt") >= 0.8);
+        assert!(t.rate("alt_bands") >= 0.999 && t.rate("recovery_alt") >= 0.998);
         assert!(t.rate("preferred_hdir") >= 0.999 && t.rate("resolution_hdir") >= 0.999);
+        assert!(t.rate("preferred_alt") >= 0.999 && t.rate("resolution_alt") >= 0.999);
     }
     assert!(w.rate("wcv_interval") >= 0.999 && w.rate("wcv_violation") >= 0.999);
 }

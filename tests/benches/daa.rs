@@ -81,7 +81,7 @@ fn states(n: usize) -> Vec<(TrafficState, TrafficState)> {
 
 const N: usize = 300;
 
-#[divan::bench(sample_count = 10)]
+#[divan::bench(sample_count = 30)]
 fn degas_pattern_per_300_states(bencher: divan::Bencher) {
     let cfg = noncoop();
     let st = states(N);
@@ -100,7 +100,7 @@ fn degas_pattern_per_300_states(bencher: divan::Bencher) {
     });
 }
 
-#[divan::bench(sample_count = 10)]
+#[divan::bench(sample_count = 30)]
 fn all_four_families_per_300_states(bencher: divan::Bencher) {
     let cfg = noncoop();
     let st = states(N);
@@ -117,7 +117,7 @@ fn all_four_families_per_300_states(bencher: divan::Bencher) {
     });
 }
 
-#[divan::bench(sample_count = 10)]
+#[divan::bench(sample_count = 30)]
 fn direction_bands_per_300_states(bencher: divan::Bencher) {
     let cfg = noncoop();
     let st = states(N);
@@ -126,7 +126,7 @@ fn direction_bands_per_300_states(bencher: divan::Bencher) {
     });
 }
 
-#[divan::bench(sample_count = 10)]
+#[divan::bench(sample_count = 30)]
 fn altitude_bands_per_300_states(bencher: divan::Bencher) {
     let cfg = noncoop();
     let st = states(N);

@@ -1,7 +1,8 @@
 //! Altitude bands (avoidance.md §6.3): for each target altitude min_alt + k·step, a level-out
-//! maneuver — ramp at vertical_accel to ±vertical_rate, climb or descend, ramp back to level
-//! at the target — checked for loss of separation every 1 s while maneuvering, then as a
-//! straight level line (back-projected to t = 0) for conflicts until T.
+//! maneuver — ramp at vertical_accel to ±vertical_rate (or the faster current speed towards
+//! the target), climb or descend, ramp back to level at the target. Loss of separation is
+//! sampled every 1 s on the ramps; the constant-rate phase and the final level line are
+//! straight lines and are checked by conflict detection (back-projected to t = 0) until T.
 
 use super::{Family, Query};
 use crate::daa::config::Config;
