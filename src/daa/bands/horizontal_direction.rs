@@ -139,16 +139,14 @@ impl Family for HorizontalDirection {
         if b - a >= TAU {
             return vec![(0.0, TAU)];
         }
-        let mut a_w = a;
-        let mut b_w = b;
-        if a_w < 0.0 {
-            a_w += TAU;
-            b_w += TAU;
-        } else if a_w >= TAU {
-            a_w -= TAU;
-            b_w -= TAU;
+        // Ends inside [0, 2π] are kept as computed (the current track stays exact).
+        if a < 0.0 {
+            if b <= 0.0 { vec![(a + TAU, b + TAU)] } else { vec![(0.0, b), (a + TAU, TAU)] }
+        } else if b > TAU {
+            if a >= TAU { vec![(a - TAU, b - TAU)] } else { vec![(0.0, b - TAU), (a, TAU)] }
+        } else {
+            vec![(a, b)]
         }
-        if b_w <= TAU { vec![(a_w, b_w)] } else { vec![(0.0, b_w - TAU), (a_w, TAU)] }
     }
     fn domain(&self) -> (f64, f64) {
         (0.0, TAU)
