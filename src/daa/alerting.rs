@@ -116,7 +116,10 @@ pub fn alerting_csv(cfg: &Config, rows: &[DaaRow]) -> String {
             super::daa_file::Position::LatLon { lat_rad, lon_rad, .. } => (lat_rad, lon_rad),
             super::daa_file::Position::Xyz(_) => (0.0, 0.0),
         };
-        let own = TrafficState { s: own_row.pos.project(lat0, lon0), v: own_row.vel };
+        let own = TrafficState {
+            s: own_row.pos.project(lat0, lon0),
+            v: super::daa_file::project_velocity(&own_row.pos, own_row.vel, lat0, lon0),
+        };
         for r in &rows[i + 1..j] {
             let intr = TrafficState {
                 s: r.pos.project(lat0, lon0),

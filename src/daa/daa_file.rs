@@ -100,20 +100,34 @@ impl Position {
     }
 }
 
-/// Velocity `v` (local East, North, up at this position) expressed in the tangent plane at
-/// (`lat0`, `lon0`): the horizontal part is rotated through Earth-centred axes; vz is kept.
+/// Time step of the velocity projection, s: the aircraft is moved this long along its
+/// great circle and both ends are projected (reference scenario outputs, `docs/daa.md`).
+pub const VELOCITY_PROJECTION_STEP_S: f64 = 10.0;
+
+/// The point reached from (`lat_rad`, `lon_rad`) after `dist_m` along the great circle with
+/// initial true course `trk_rad` (spherical earth of radius [`EARTH_RADIUS_M`]); returns
+/// (lat, lon) in rad.
+pub fn great_circle_destination(lat_rad: f64, lon_rad: f64, trk_rad: f64, dist_m: f64) -> (f64, f64) {
+    let d = dist_m / EARTH_RADIUS_M;
+    let (sla, cla) = lat_rad.sin_cos();
+    let (sd, cd) = d.sin_cos();
+    let lat2 = (sla * cd + cla * sd * trk_rad.cos()).clamp(-1.0, 1.0).asin();
+    let lon2 = lon_rad + (trk_rad.sin() * sd * cla).atan2(cd - sla * lat2.sin());
+    (lat2, lon2)
+}
+
+/// Velocity `v` (East, North, up at this position, m/s) expressed in the tangent plane at
+/// (`lat0`, `lon0`): the aircraft is moved [`VELOCITY_PROJECTION_STEP_S`] along its great
+/// circle (initial course = track, distance = ground speed × step), both points are projected
+/// with [`Position::project`] and the horizontal velocity is their difference over the step;
+/// vz is kept. Xyz positions return `v` unchanged.
 pub fn project_velocity(pos: &Position, v: Vect3, lat0: f64, lon0: f64) -> Vect3 {
-    let Position::LatLon { lat_rad, lon_rad, .. } = *pos else { return v };
-    let frame = |la: f64, lo: f64| {
-        let (sla, cla) = la.sin_cos();
-        let (slo, clo) = lo.sin_cos();
-        (Vect3::new(-slo, clo, 0.0), Vect3::new(-sla * clo, -sla * slo, cla))
-    };
-    let (e1, n1) = frame(lat_rad, lon_rad);
-    let (e0, n0) = frame(lat0, lon0);
-    let w = Vect3::new(v.x * e1.x + v.y * n1.x, v.x * e1.y + v.y * n1.y, v.x * e1.z + v.y * n1.z);
-    let dot = |a: Vect3, b: Vect3| a.x * b.x + a.y * b.y + a.z * b.z;
-    Vect3::new(dot(w, e0), dot(w, n0), v.z)
+    let Position::LatLon { lat_rad, lon_rad, alt_m } = *pos else { return v };
+    let dt = VELOCITY_PROJECTION_STEP_S;
+    let (lat2, lon2) = great_circle_destination(lat_rad, lon_rad, v.trk(), v.gs() * dt);
+    let p1 = pos.project(lat0, lon0);
+    let p2 = Position::LatLon { lat_rad: lat2, lon_rad: lon2, alt_m }.project(lat0, lon0);
+    Vect3::new((p2.x - p1.x) / dt, (p2.y - p1.y) / dt, v.z)
 }
 
 fn factor(unit: &str, kind: &'static str) -> Option<f64> {
@@ -244,5 +258,30 @@ mod tests {
             parse("NAME sx sy sz vx vy vz time\n[none] [nmi] [nmi] [kg] [knot] [knot] [fpm] [s]\n", Path::new("a.daa"))
                 .unwrap_err();
         assert!(e.to_string().contains("field sz: unit [kg] is not a length unit"), "{e}");
+    }
+
+    #[test]
+    fn great_circle_and_velocity_projection() {
+        // 60 nmi along a meridian is 1 degree (1 nmi = 1 arc minute); along the equator too.
+        let (la, lo) = great_circle_destination(0.0, 0.0, 0.0, 60.0 * si::NMI);
+        assert!((la - si::DEG).abs() < 1e-15 && lo.abs() < 1e-15);
+        let (la, lo) = great_circle_destination(0.0, 0.0, std::f64::consts::FRAC_PI_2, 60.0 * si::NMI);
+        assert!(la.abs() < 1e-15 && (lo - si::DEG).abs() < 1e-15);
+        // At the tangent point the projected velocity is the velocity, to the step's chord
+        // shortening (gs·step/R)²/6 ≈ 4e-9 relative here.
+        let p = Position::LatLon { lat_rad: 0.6, lon_rad: -2.0, alt_m: 5000.0 };
+        let v = Vect3::new(60.0, -80.0, 3.0);
+        let w = project_velocity(&p, v, 0.6, -2.0);
+        assert!((w - v).gs() < 1e-6 && w.z == v.z, "{w:?}");
+        // A northbound aircraft at angular distance a north of the tangent point moves in the
+        // plane at v·cos(a + h/2)·sin(h/2)/(h/2), h = ω·step (North coordinate R·sin(lat − lat0)).
+        let a = 0.01;
+        let p = Position::LatLon { lat_rad: 0.6 + a, lon_rad: -2.0, alt_m: 0.0 };
+        let v = Vect3::new(0.0, 300.0, 0.0);
+        let w = project_velocity(&p, v, 0.6, -2.0);
+        let h2 = 300.0 * VELOCITY_PROJECTION_STEP_S / 2.0 / EARTH_RADIUS_M;
+        let want = 300.0 * (a + h2).cos() * h2.sin() / h2;
+        assert!((w.y - want).abs() < 1e-9 && w.x.abs() < 1e-9, "{} vs {want}", w.y);
+        assert!(Position::Xyz(v).project(0.6, -2.0) == v);
     }
 }
