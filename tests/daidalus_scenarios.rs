@@ -9,7 +9,7 @@ use crate::util::reference;
 
 /// Cells where the printed value differs: (scenario, time, column, ours, DAIDALUS). H0_0_120 at
 /// t = 65 s: the closure rate is 299.99996750 kt to ~1e-12 relative, a tie at the 6th decimal
-/// that the last bits of the lat/lon projection decide.
+/// that the last bits of the lat/lon projection decide (docs/daa.md, mismatch class 3).
 const KNOWN: [(&str, &str, &str, &str, &str); 1] =
     [("H0_0_120", "65.0", "Horizontal Closure Rate", "299.999968", "299.999967")];
 
