@@ -18,6 +18,7 @@
 //! | [`encounter`] | MIT LL encounter models, importance-sampled pairing, encounter files |
 //! | [`pilot`] | UAS Pilot Model R6.1 (deterministic / stochastic) and command formatting |
 //! | [`metrics`] | segment HMD/VMD, latched NMAC, LoWC, weighted risk ratio with bootstrap CI |
+//! | [`daa`] | DAIDALUS v2.0.1-compatible detectors, alerting, bands; DEGAS guidance and alert filter |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
@@ -25,6 +26,7 @@
 pub mod acquisition;
 pub mod dynamics;
 pub mod encounter;
+pub mod daa;
 pub mod io;
 pub mod look;
 pub mod math;

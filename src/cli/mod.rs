@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod acquire;
 mod encounters;
+mod daa;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -26,6 +27,8 @@ enum Command {
     Tables(tables::Args),
     /// Generate importance-sampled encounter sets and summarise encounter files.
     Encounters(encounters::Args),
+    /// DAIDALUS v2.0.1-compatible alerting and bands (eval vectors, alerting scenarios).
+    Daa(daa::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -35,6 +38,7 @@ pub fn main() -> ExitCode {
         Command::Acquire(args) => acquire::run(args),
         Command::Tables(args) => tables::run(args),
         Command::Encounters(args) => encounters::run(args),
+        Command::Daa(args) => daa::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
