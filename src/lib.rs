@@ -16,6 +16,8 @@
 //! | [`acquisition`] | Andrews hazard with R and RLIM, FOV and seats, scan, per-step draw, latch |
 //! | [`dynamics`] | point-mass aircraft state, commands, scripts, 10 Hz Euler step |
 //! | [`encounter`] | MIT LL encounter models, importance-sampled pairing, encounter files |
+//! | [`pilot`] | UAS Pilot Model R6.1 (deterministic / stochastic) and command formatting |
+//! | [`metrics`] | segment HMD/VMD, latched NMAC, LoWC, weighted risk ratio with bootstrap CI |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
@@ -26,6 +28,8 @@ pub mod encounter;
 pub mod io;
 pub mod look;
 pub mod math;
+pub mod metrics;
+pub mod pilot;
 pub mod rng;
 pub mod tables;
 pub mod units;

@@ -9,3 +9,8 @@ mod degas_tables;
 mod em_model;
 mod em_pairing;
 mod layering;
+
+mod degas_metrics;
+mod degas_pilot;
+mod oracle_csv;
+mod risk_ratio;
