@@ -5,6 +5,8 @@ mod util;
 mod acquisition_cli;
 mod acquisition_vectors;
 mod degas_dynamics;
+mod daidalus_vectors;
+mod degas_guidance;
 mod degas_tables;
 mod em_model;
 mod em_pairing;
