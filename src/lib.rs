@@ -19,19 +19,21 @@
 //! | [`pilot`] | UAS Pilot Model R6.1 (deterministic / stochastic) and command formatting |
 //! | [`metrics`] | segment HMD/VMD, latched NMAC, LoWC, weighted risk ratio with bootstrap CI |
 //! | [`daa`] | DAIDALUS v2.0.1-compatible detectors, alerting, bands; DEGAS guidance and alert filter |
+//! | [`sim`] | closed loop: dynamics, 1 Hz DAA → alert filter → pilot → formatter, visual observers |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
 
 pub mod acquisition;
+pub mod daa;
 pub mod dynamics;
 pub mod encounter;
-pub mod daa;
 pub mod io;
 pub mod look;
 pub mod math;
 pub mod metrics;
 pub mod pilot;
 pub mod rng;
+pub mod sim;
 pub mod tables;
 pub mod units;

@@ -4,8 +4,9 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
-mod degas_dynamics;
 mod daidalus_vectors;
+mod degas_closed_loop;
+mod degas_dynamics;
 mod degas_guidance;
 mod degas_tables;
 mod em_model;

@@ -1,0 +1,358 @@
+//! The closed loop of avoidance.md §1: both aircraft at dt = 0.1 s, 1 Hz ticks (DAIDALUS →
+//! alert filter → pilot → command formatter), 1 s slow→fast rate-transition delay, per-aircraft
+//! visual observers, DEGAS StopConditions. Every 10 Hz step is handed to a sink as a
+//! [`StepRecord`]; outcome metrics live downstream (`crate::metrics` consumes the records).
+
+use std::sync::Arc;
+
+use crate::acquisition::{AcquisitionEvent, AcquisitionProcess, ObserverStreams};
+use crate::daa::alert_filter::AlertFilter;
+use crate::dynamics::{AircraftState, Command, DT_S, ScriptCursor, StateRates, Vertical};
+use crate::look::{AreaLookup, Look, Pose};
+use crate::math::Attitude;
+use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
+
+use super::SimError;
+use super::config::{SimConfig, TrackLoss, TriggerMode};
+use super::daa_tick::{Surveillance, evaluate};
+use super::encounter::{SimEncounter, row_at};
+
+/// Steps per 1 Hz tick.
+pub const STEPS_PER_TICK: usize = 10;
+/// StopConditions range, ft (5 nmi, DEGAS units).
+pub const STOP_RANGE_FT: f64 = 5.0 * crate::units::degas::FT_PER_NMI;
+/// StopConditions altitude difference, ft.
+pub const STOP_DH_FT: f64 = 5000.0;
+
+/// Nominal (operator disabled, nobody maneuvers) or mitigated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunMode {
+    /// `operatorEnabled = false`: both aircraft fly their scripts. No DAIDALUS calls (alerts
+    /// of the unequipped run are not recorded); visual observers still run (recorded only).
+    Nominal,
+    /// The aircraft allowed by `SimConfig::see` respond per the trigger mode.
+    Mitigated,
+}
+
+/// One observer's facts at a step (the interval ending at this step).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ObserverStep {
+    /// The target was in the field of view of a searching seat.
+    pub in_view: bool,
+    /// The target was within RLIM.
+    pub inside_rlim: bool,
+    /// An acquisition (first or re-acquisition) happened in this interval.
+    pub acquired_now: bool,
+    /// The target is tracked after this interval.
+    pub tracking: bool,
+    /// Slant range at the interval midpoint, ft.
+    pub range_ft: f64,
+    /// Bearing of the target in the observer's body frame, deg (right positive).
+    pub bearing_deg: f64,
+    /// Elevation of the target in the observer's body frame, deg (up positive).
+    pub elevation_deg: f64,
+}
+
+/// One aircraft at one 10 Hz step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AircraftStep {
+    /// True state y(n).
+    pub state: AircraftState,
+    /// State rates f(y(n−1)) (velocity = backward difference; at n = 0 the rates at the IC).
+    pub rates: StateRates,
+    /// AvoidFlag the dynamics see (filtered level > 0, delayed 1 s).
+    pub avoid_flag: bool,
+    /// ManeuverFlag the dynamics see (delayed 1 s).
+    pub maneuver_flag: bool,
+    /// The visual observer of the other aircraft, when configured.
+    pub observer: Option<ObserverStep>,
+}
+
+/// One 10 Hz step of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepRecord {
+    /// Step index n.
+    pub n: usize,
+    /// t = n·0.1 s.
+    pub t_s: f64,
+    /// [ownship, intruder].
+    pub aircraft: [AircraftStep; 2],
+}
+
+/// Per-run facts not in the step records.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RunSummary {
+    /// Steps recorded (n = 0 … steps − 1).
+    pub steps: usize,
+    /// Last recorded time, s.
+    pub t_end_s: f64,
+    /// StopConditions ended the run before `runTime_s`.
+    pub stopped_early: bool,
+    /// Acquisition events per observer.
+    pub acquisitions: [Vec<AcquisitionEvent>; 2],
+    /// Pilot decisions per aircraft.
+    pub decisions: [u32; 2],
+    /// First tick with a raw DAIDALUS alert > 0, per aircraft (s).
+    pub t_first_raw_alert_s: [Option<f64>; 2],
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct TickOut {
+    cmd: Command,
+    maneuver: bool,
+    avoid: bool,
+}
+
+struct Agent {
+    responds: bool,
+    filter: AlertFilter,
+    pilot: PilotModel,
+    fmt: CommandFormatter,
+    triggered: bool,
+    ticks: Vec<TickOut>,
+    cursor: ScriptCursor,
+    shadow: AircraftState,
+    shadow_cursor: ScriptCursor,
+    observer: Option<(AcquisitionProcess, Arc<AreaLookup>)>,
+    first_acq_s: Option<f64>,
+}
+
+/// The bus → the fields the point-mass model uses (`dh`/`ddh` flags → vertical channel).
+pub fn to_dynamics(c: &AircraftCommand) -> Command {
+    let vertical = match (c.dh_flag, c.ddh_flag) {
+        (true, false) => Vertical::RateFtps(c.dh_ftps),
+        (false, true) => Vertical::AccelFtps2(c.ddh_ftps2),
+        _ => Vertical::Hold,
+    };
+    Command {
+        vertical,
+        dv_ftps2: if c.dv_flag { c.dv_ftps2 } else { 0.0 },
+        dpsi_radps: if c.dpsi_flag { c.dpsi_radps } else { 0.0 },
+    }
+}
+
+fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
+    let f = [
+        ("v_ftps", s.v_ftps),
+        ("n_ft", s.n_ft),
+        ("e_ft", s.e_ft),
+        ("h_ft", s.h_ft),
+        ("psi_rad", s.psi_rad),
+        ("theta_rad", s.theta_rad),
+        ("phi_rad", s.phi_rad),
+    ];
+    match f.iter().find(|(_, v)| !v.is_finite()) {
+        None => Ok(()),
+        Some((field, value)) => Err(SimError::NonFinite { id, t_s, aircraft: i, field, value: *value }),
+    }
+}
+
+fn pose(s: &AircraftState, r: &StateRates) -> Option<Pose> {
+    let att = Attitude { psi_rad: s.psi_rad, theta_rad: s.theta_rad, phi_rad: s.phi_rad };
+    Pose::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
+}
+
+/// Flies `enc` once. `sink` receives every recorded 10 Hz step in order.
+///
+/// Errors: configuration mismatches (trigger mode vs pilot trigger, missing visual setup,
+/// no DAIDALUS alerter 1) and non-finite states ([`SimError::NonFinite`], with encounter id,
+/// time, aircraft and field).
+pub fn run(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    mode: RunMode,
+    mut sink: impl FnMut(&StepRecord),
+) -> Result<RunSummary, SimError> {
+    let visual = cfg.trigger == TriggerMode::Visual;
+    match (cfg.trigger, cfg.pilot.trigger) {
+        (TriggerMode::Visual, Trigger::Visual) | (TriggerMode::DaaAlert, Trigger::DaaAlert { .. }) => {}
+        _ => return Err(SimError::Config("sim trigger mode and pilot trigger differ".into())),
+    }
+    let n_steps = enc.steps();
+    let n_ticks = n_steps / STEPS_PER_TICK + 1;
+    let mut agents: Vec<Agent> = Vec::with_capacity(2);
+    for i in 0..2 {
+        let responds = mode == RunMode::Mitigated && cfg.see.allows(i);
+        if visual && responds && cfg.visual[i].is_none() {
+            return Err(SimError::Config(format!("visual trigger needs a visual model for aircraft {i}")));
+        }
+        let observer = match &cfg.visual[i] {
+            Some(v) => {
+                let streams = ObserverStreams::keyed(cfg.seed, enc.id, i as u64);
+                let p = AcquisitionProcess::new(&v.observer, 0.0, streams)
+                    .map_err(|e| SimError::Config(format!("aircraft {i} observer: {e}")))?;
+                Some((p, v.target_area.clone()))
+            }
+            None => None,
+        };
+        let key = PilotKey { seed: cfg.seed, encounter_id: enc.id, aircraft: i as u64 };
+        agents.push(Agent {
+            responds,
+            filter: AlertFilter::new(cfg.alert_filter),
+            pilot: PilotModel::new(cfg.pilot.clone(), key),
+            fmt: CommandFormatter::new(),
+            triggered: false,
+            ticks: Vec::with_capacity(if responds { n_ticks } else { 0 }),
+            cursor: ScriptCursor::default(),
+            shadow: enc.aircraft[i].initial,
+            shadow_cursor: ScriptCursor::default(),
+            observer,
+            first_acq_s: None,
+        });
+    }
+    let dyn_ = &cfg.dynamics;
+    let mut states = [enc.aircraft[0].initial, enc.aircraft[1].initial];
+    for (i, s) in states.iter().enumerate() {
+        check_finite(enc.id, 0.0, i, s)?;
+    }
+    let mut rates = [dyn_.rates(&states[0], &Command::default()), dyn_.rates(&states[1], &Command::default())];
+    let mut summary = RunSummary::default();
+    let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
+    let mut latched = false;
+    for n in 0..=n_steps {
+        let t_s = n as f64 * DT_S;
+        if n % STEPS_PER_TICK == 0 {
+            let k = n / STEPS_PER_TICK;
+            for i in 0..2 {
+                let j = 1 - i;
+                let own = Surveillance { state: states[i], rates: rates[i] };
+                let other = Surveillance { state: states[j], rates: rates[j] };
+                tick(cfg, enc, &mut agents[i], i, k, &own, &other, &mut summary)?;
+            }
+        }
+        let held = (n / STEPS_PER_TICK).checked_sub(1);
+        let mut rec = StepRecord { n, t_s, aircraft: Default::default() };
+        for i in 0..2 {
+            let out = held.and_then(|k| agents[i].ticks.get(k)).copied().unwrap_or_default();
+            rec.aircraft[i] = AircraftStep {
+                state: states[i],
+                rates: rates[i],
+                avoid_flag: out.avoid,
+                maneuver_flag: out.maneuver,
+                observer: obs_steps[i],
+            };
+        }
+        sink(&rec);
+        summary.steps = n + 1;
+        summary.t_end_s = t_s;
+        if cfg.stop_conditions {
+            let (dn, de) = (states[1].n_ft - states[0].n_ft, states[1].e_ft - states[0].e_ft);
+            let inside = dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT
+                && (states[1].h_ft - states[0].h_ft).abs() < STOP_DH_FT;
+            if latched && !inside {
+                summary.stopped_early = n < n_steps;
+                break;
+            }
+            latched |= inside;
+        }
+        if n == n_steps {
+            break;
+        }
+        // Step n → n + 1 with the command sampled at t_{n+1}.
+        let m = n + 1;
+        let t_m = m as f64 * DT_S;
+        let held_m = (m / STEPS_PER_TICK).checked_sub(1);
+        let before = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
+        for (i, a) in agents.iter_mut().enumerate() {
+            let script = &enc.aircraft[i].script;
+            let nominal = a.cursor.command_at(script, t_m);
+            let out = held_m.and_then(|k| a.ticks.get(k)).copied().unwrap_or_default();
+            let c = if out.maneuver { out.cmd } else { nominal };
+            rates[i] = dyn_.step(&mut states[i], &c);
+            check_finite(enc.id, t_m, i, &states[i])?;
+            if a.responds {
+                let c = a.shadow_cursor.command_at(script, t_m);
+                dyn_.step(&mut a.shadow, &c);
+            }
+        }
+        let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
+        for i in 0..2 {
+            let j = 1 - i;
+            let agent = &mut agents[i];
+            let Some((proc_, area)) = agent.observer.as_mut() else { continue };
+            let (Some(o0), Some(o1), Some(t0), Some(t1)) = (before[i], after[i], before[j], after[j]) else {
+                return Err(SimError::NonFinite { id: enc.id, t_s: t_m, aircraft: i, field: "pose", value: f64::NAN });
+            };
+            let look = Look::between(&Pose::midpoint(&o0, &o1), &Pose::midpoint(&t0, &t1));
+            let a_ft2 = area.area_ft2(look.view_az_deg, look.view_el_deg);
+            let out = proc_.step(&look, a_ft2).map_err(|e| SimError::Observer {
+                id: enc.id,
+                t_s: t_m,
+                aircraft: i,
+                reason: e.to_string(),
+            })?;
+            let inside_rlim = look.range_ft <= proc_.hazard().rlim_ft(a_ft2);
+            if out.acquired && agent.first_acq_s.is_none() {
+                agent.first_acq_s = Some(t_m);
+            }
+            obs_steps[i] = Some(ObserverStep {
+                in_view: out.in_view,
+                inside_rlim,
+                acquired_now: out.acquired,
+                tracking: out.tracking,
+                range_ft: look.range_ft,
+                bearing_deg: look.bearing_deg,
+                elevation_deg: look.elevation_deg,
+            });
+        }
+    }
+    for (i, a) in agents.iter().enumerate() {
+        summary.decisions[i] = a.pilot.decisions();
+        if let Some((p, _)) = &a.observer {
+            summary.acquisitions[i] = p.events().to_vec();
+        }
+    }
+    Ok(summary)
+}
+
+/// One aircraft's 1 Hz tick k (§1 steps 2–5).
+#[allow(clippy::too_many_arguments)]
+fn tick(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    a: &mut Agent,
+    i: usize,
+    k: usize,
+    own: &Surveillance,
+    other: &Surveillance,
+    summary: &mut RunSummary,
+) -> Result<(), SimError> {
+    if !a.responds {
+        return Ok(());
+    }
+    let t_s = k as f64;
+    let sdr = false;
+    let (raw, _) = evaluate(&cfg.daa, own, other, false, sdr)
+        .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?;
+    if raw > 0 && summary.t_first_raw_alert_s[i].is_none() {
+        summary.t_first_raw_alert_s[i] = Some(t_s);
+    }
+    let f = a.filter.step(i32::from(raw)).clamp(0, 3) as u8;
+    let visual_trigger_s = a.first_acq_s.map(|t| t + cfg.response_delay_s);
+    let trigger_now = match cfg.pilot.trigger {
+        Trigger::DaaAlert { trigger_level } => f + 1 >= trigger_level,
+        Trigger::Visual => visual_trigger_s.is_some_and(|ts| t_s >= ts),
+    };
+    a.triggered |= trigger_now;
+    // Guidance is only read at decisions, and no decision happens before the first trigger
+    // (the maneuver sub-block's counters stay at zero), so it is computed from then on.
+    let guidance = if a.triggered {
+        evaluate(&cfg.daa, own, other, true, sdr).and_then(|(_, g)| g).unwrap_or_default()
+    } else {
+        Guidance::default()
+    };
+    let tracking = a.observer.as_ref().is_some_and(|(p, _)| p.tracking());
+    let valid = !(cfg.trigger == TriggerMode::Visual
+        && cfg.track_loss == TrackLoss::HoldLastManeuver
+        && a.first_acq_s.is_some()
+        && !tracking);
+    let own_state =
+        OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own.state.vertical_speed_ftps() };
+    let inp = PilotInput { t_s, own: own_state, daa_alert_level: f, guidance: &guidance, valid, visual_trigger_s };
+    let out = a.pilot.tick(&inp);
+    let row = row_at(&enc.aircraft[i].script, t_s);
+    let nominal = AircraftCommand::nominal_script(row.dh_ftps, row.dpsi_radps, row.dv_ftps2);
+    let cmd = a.fmt.format(&cfg.pilot, &out, &own_state, &nominal, a.shadow.vertical_speed_ftps());
+    a.ticks.push(TickOut { cmd: to_dynamics(&cmd), maneuver: out.maneuver_flag, avoid: f > 0 });
+    Ok(())
+}

@@ -1,0 +1,124 @@
+//! Closed-loop configuration (avoidance.md §1, issue 6 scope 1–2).
+
+use std::sync::Arc;
+
+use crate::acquisition::ObserverConfig;
+use crate::daa::Config as DaaConfig;
+use crate::daa::alert_filter::AlertFilterParams;
+use crate::dynamics::PointMass;
+use crate::look::AreaLookup;
+use crate::pilot::PilotConfig;
+
+/// Which aircraft may see (and maneuver): `--see own|int|both|none`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum See {
+    /// Nobody responds (equals the nominal run).
+    None,
+    /// Only the ownship (aircraft 0).
+    Own,
+    /// Only the intruder (aircraft 1).
+    Int,
+    /// Both aircraft (the study).
+    #[default]
+    Both,
+}
+
+impl See {
+    /// Whether aircraft `i` (0 = ownship, 1 = intruder) responds.
+    pub fn allows(self, i: usize) -> bool {
+        matches!((self, i), (See::Both, _) | (See::Own, 0) | (See::Int, 1))
+    }
+
+    /// Parses `none|own|int|both`.
+    pub fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "none" => See::None,
+            "own" => See::Own,
+            "int" => See::Int,
+            "both" => See::Both,
+            _ => return None,
+        })
+    }
+}
+
+/// What starts a pilot's avoidance (issue 6 scope 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TriggerMode {
+    /// DEGAS reference: the filtered DAIDALUS alert with the pilot model's own delays. The
+    /// pilot config must use `Trigger::DaaAlert`.
+    DaaAlert,
+    /// The study: visual acquisition + `response_delay_s`; the pilot config must use
+    /// `Trigger::Visual` (model delays zero, latency counted once).
+    Visual,
+}
+
+/// After the track of an acquired intruder is lost (visual trigger).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TrackLoss {
+    /// The pilot block is disabled while not tracking: outputs held (the last commanded
+    /// maneuver is flown) until re-acquisition (default).
+    #[default]
+    HoldLastManeuver,
+    /// The pilot keeps updating on the true intruder state as if still tracking.
+    KeepUpdating,
+}
+
+/// One observer's visual model: acquisition parameters and the *target's* area lookup.
+#[derive(Debug, Clone)]
+pub struct VisualSetup {
+    /// Acquisition model of the observer.
+    pub observer: ObserverConfig,
+    /// Projected-area lookup of the aircraft it looks at.
+    pub target_area: Arc<AreaLookup>,
+}
+
+/// Everything one closed-loop run needs besides the encounter.
+#[derive(Debug, Clone)]
+pub struct SimConfig {
+    /// Shared point-mass dynamics (DEGAS `BasicAircraftDynamics`).
+    pub dynamics: PointMass,
+    /// DAIDALUS configuration (e.g. `DEGAS_noncoop.conf`), alerter 1 is used.
+    pub daa: Arc<DaaConfig>,
+    /// DEGAS alert-filter chain (§2.4).
+    pub alert_filter: AlertFilterParams,
+    /// Pilot model (same for both aircraft; streams keyed per aircraft).
+    pub pilot: PilotConfig,
+    /// Trigger mode.
+    pub trigger: TriggerMode,
+    /// Who may see and maneuver.
+    pub see: See,
+    /// Visual trigger: delay from acquisition to the pilot trigger, s (default 10).
+    pub response_delay_s: f64,
+    /// Visual trigger: behaviour after the track is lost.
+    pub track_loss: TrackLoss,
+    /// Visual models, [ownship observing intruder, intruder observing ownship]; required for
+    /// [`TriggerMode::Visual`], optional (recorded only) for `DaaAlert`.
+    pub visual: [Option<VisualSetup>; 2],
+    /// DEGAS StopConditions (range 5 nmi, |Δh| 5000 ft, latched) — default on.
+    pub stop_conditions: bool,
+    /// Run seed (pilot and acquisition streams are keyed by (seed, encounter id, aircraft)).
+    pub seed: u64,
+}
+
+impl SimConfig {
+    /// The DEGAS integration-test setup: deterministic pilot (`noBufferMode`), `daa-alert`,
+    /// ownship equipped, intruder unequipped, no visual model.
+    pub fn degas_integration_test(daa: Arc<DaaConfig>) -> Self {
+        SimConfig {
+            dynamics: PointMass::degas_basic(),
+            daa,
+            alert_filter: AlertFilterParams::default(),
+            pilot: PilotConfig::degas_integration_test(),
+            trigger: TriggerMode::DaaAlert,
+            see: See::Own,
+            response_delay_s: 10.0,
+            track_loss: TrackLoss::default(),
+            visual: [None, None],
+            stop_conditions: true,
+            seed: 0,
+        }
+    }
+}
