@@ -20,6 +20,7 @@
 //! | [`metrics`] | segment HMD/VMD, latched NMAC, LoWC, weighted risk ratio with bootstrap CI |
 //! | [`daa`] | DAIDALUS v2.0.1-compatible detectors, alerting, bands; DEGAS guidance and alert filter |
 //! | [`sim`] | closed loop: dynamics, 1 Hz DAA → alert filter → pilot → formatter, visual observers |
+//! | [`sweep`] | paired nominal / mitigated runs over an encounter set (rayon), failures recorded |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
@@ -35,5 +36,6 @@ pub mod metrics;
 pub mod pilot;
 pub mod rng;
 pub mod sim;
+pub mod sweep;
 pub mod tables;
 pub mod units;

@@ -17,3 +17,4 @@ mod degas_metrics;
 mod degas_pilot;
 mod oracle_csv;
 mod risk_ratio;
+mod sim_sweep;
