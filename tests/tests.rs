@@ -4,6 +4,7 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod daidalus_scenarios;
 mod daidalus_vectors;
 mod degas_closed_loop;
 mod degas_dynamics;

@@ -1,8 +1,8 @@
 //! Region colouring of the none sets and the resolutions (avoidance.md §6.3).
 //!
 //! A value outside region r's none set gets region r unless a more severe region already owns
-//! it; after the first saturated region everything left is that region, except the recovery
-//! none set, which is RECOVERY.
+//! it; after the first saturated region everything left is that region. Values in the
+//! recovery none set are RECOVERY whatever their other regions.
 
 use crate::daa::region::Region;
 
@@ -53,7 +53,14 @@ pub fn colour(
         }
         let m = 0.5 * (a + b);
         let mut reg = Region::None;
+        // Recovery values are RECOVERY even where a more severe, unsaturated region is red
+        // (reference vectors, e.g. state 887 horizontal speed).
+        let recovered = recovery.is_some_and(|rs| contains(rs, m));
         for (r, set) in regions {
+            if recovered {
+                reg = Region::Recovery;
+                break;
+            }
             if let Some(set) = set {
                 if Some(*r) == saturated {
                     reg = match recovery {
@@ -82,8 +89,9 @@ pub fn colour(
 /// intervals above and below (±∞ if none; measured around the circle for direction);
 /// otherwise NaN. Preferred = up iff (up − val) ≤ (val − down), angles taken modulo 2π.
 pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64)) -> (f64, f64, bool) {
+    // A value on the boundary of a free interval counts as free.
     let in_conflict = bands.iter().any(|b| b.lo <= val && val <= b.hi && b.region.is_conflict())
-        && !bands.iter().any(|b| b.lo < val && val < b.hi && !b.region.is_conflict());
+        && !bands.iter().any(|b| b.lo <= val && val <= b.hi && !b.region.is_conflict());
     if !in_conflict {
         return (f64::NAN, f64::NAN, false);
     }
@@ -95,13 +103,14 @@ pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64))
     let mut down_d = f64::INFINITY;
     for b in bands.iter().filter(|b| free(b)) {
         if circular {
+            // Resolutions lie strictly within half a circle of the current value.
             let du = (b.lo - val).rem_euclid(period);
-            if du < up_d {
+            if du < up_d && du < 0.5 * period * (1.0 - 1e-9) {
                 up_d = du;
                 up = b.lo;
             }
             let dd = (val - b.hi).rem_euclid(period);
-            if dd < down_d {
+            if dd < down_d && dd < 0.5 * period * (1.0 - 1e-9) {
                 down_d = dd;
                 down = b.hi;
             }
@@ -114,6 +123,13 @@ pub fn resolutions(bands: &[Band], val: f64, circular: bool, domain: (f64, f64))
             }
         }
     }
-    let preferred = if circular { up_d <= down_d } else { (up - val) <= (val - down) };
+    // With no resolution on either side the preference is down/left (reference state 683).
+    let preferred = if up.is_infinite() && down.is_infinite() {
+        false
+    } else if circular {
+        up_d <= down_d
+    } else {
+        (up - val) <= (val - down)
+    };
     (up, down, preferred)
 }

@@ -20,6 +20,10 @@ pub trait Kinematic {
     fn max_steps(&self, right: bool) -> i64;
     /// Ownship state after maneuvering for `t` s towards the right/up side.
     fn trajectory(&self, t: f64, right: bool) -> TrafficState;
+    /// Ownship state at index time `j`·τ (families may cache these).
+    fn step_state(&self, j: i64, right: bool) -> TrafficState {
+        self.trajectory(j as f64 * self.tstep(), right)
+    }
     /// Ownship state with the value changed instantly by `k` steps (instantaneous variant).
     fn instantaneous(&self, k: i64, right: bool) -> TrafficState;
 }
@@ -54,7 +58,7 @@ fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
         let lo = 0i64;
         let hi = ((b / ts).floor() as i64).min(max);
         for j in lo..=hi {
-            if violates(rec, &k.trajectory(j as f64 * ts, right), intr, j as f64 * ts) {
+            if violates(rec, &k.step_state(j, right), intr, j as f64 * ts) {
                 first = j;
                 break;
             }
@@ -63,7 +67,7 @@ fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
     let lo = ((b / ts).ceil() as i64).max(0);
     let hi = ((t / ts).floor() as i64).min(max).min(first - 1);
     for j in lo..=hi {
-        if violates(det, &k.trajectory(j as f64 * ts, right), intr, j as f64 * ts) {
+        if violates(det, &k.step_state(j, right), intr, j as f64 * ts) {
             return j;
         }
     }
@@ -76,7 +80,7 @@ fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
     let ts = k.tstep();
     let (own, tsk) = if ts > 0.0 {
         let tsk = j as f64 * ts;
-        (k.trajectory(tsk, right), tsk)
+        (k.step_state(j, right), tsk)
     } else {
         (k.instantaneous(j, right), 0.0)
     };
@@ -150,4 +154,36 @@ pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
         r.len() == 1 && r[0] == (0, k.max_steps(right))
     };
     full(true) && full(false)
+}
+
+/// Scans one side until two adjacent free indices are found; returns (index 0 free, index 1
+/// free, found a free pair).
+fn side_pair<K: Kinematic>(k: &K, right: bool, q: &Query) -> (bool, bool, bool) {
+    let max = k.max_steps(right);
+    let cap = if k.tstep() > 0.0 { first_los(k, right, max, q) } else { max + 1 };
+    let (mut f0, mut f1, mut prev) = (false, false, false);
+    for j in 0..cap.min(max + 1) {
+        let free = conflict_free(k, right, j, q);
+        if j == 0 {
+            f0 = free;
+        } else if j == 1 {
+            f1 = free;
+        }
+        if free && prev {
+            return (f0, f1, true);
+        }
+        prev = free;
+    }
+    (f0, f1, false)
+}
+
+/// True when some run of at least two adjacent indices is free (a non-degenerate interval of
+/// a direction family), with early exit.
+pub fn monotone_any_pair<K: Kinematic>(k: &K, q: &Query) -> bool {
+    let (r0, r1, rp) = side_pair(k, true, q);
+    if rp {
+        return true;
+    }
+    let (_, l1, lp) = side_pair(k, false, q);
+    lp || (r0 && (r1 || l1))
 }

@@ -2,7 +2,7 @@
 //! g·tanφ/gs from bank_angle) for k·τ seconds (τ = step/ω), then straight; ±180° in 1° steps.
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_any_pair, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::si;
 use crate::daa::state::TrafficState;
@@ -18,6 +18,8 @@ pub struct HorizontalDirection {
     max_left: i64,
     max_right: i64,
     trk: f64,
+    /// Turn states at j·τ, j = 0…max, for the left and right side.
+    cache: [Vec<TrafficState>; 2],
 }
 
 impl HorizontalDirection {
@@ -33,14 +35,21 @@ impl HorizontalDirection {
         };
         let steps = |range: f64| ((range / cfg.step_hdir).ceil() as i64).max(0);
         let trk = own.v.trk().rem_euclid(TAU);
-        Self {
+        let mut f = Self {
             own: *own,
             omega,
             step: cfg.step_hdir,
             max_left: steps(cfg.left_hdir),
             max_right: steps(cfg.right_hdir),
             trk,
+            cache: [Vec::new(), Vec::new()],
+        };
+        if f.omega > 0.0 {
+            let ts = f.tstep();
+            f.cache = [false, true]
+                .map(|right| (0..=f.max_steps(right)).map(|j| f.trajectory(j as f64 * ts, right)).collect());
         }
+        f
     }
 }
 
@@ -48,6 +57,27 @@ impl HorizontalDirection {
 fn rotate(v: Vect3, a: f64) -> Vect3 {
     let (sn, cs) = a.sin_cos();
     Vect3::new(v.x * cs + v.y * sn, -v.x * sn + v.y * cs, v.z)
+}
+
+impl HorizontalDirection {
+    /// Any turn keeps the ownship within gs·t of its start, so it stays farther than the
+    /// detector's horizontal reach from the intruder when
+    /// min over t ∈ [0, T] of |s_own − s_int(t)| − gs·t exceeds it (a convex function of t).
+    fn out_of_reach(&self, q: &Query) -> bool {
+        let gs = self.own.v.gs();
+        let vi = q.intr.v.h();
+        let reach = q.det.horizontal_reach(gs + vi.norm());
+        let d0 = (self.own.s - q.intr.s).h();
+        let f = |t: f64| d0.linear(vi, -t).norm() - gs * t;
+        let (mut a, mut b) = (0.0, q.t);
+        for _ in 0..60 {
+            let m1 = a + (b - a) / 3.0;
+            let m2 = b - (b - a) / 3.0;
+            if f(m1) <= f(m2) { b = m2 } else { a = m1 }
+        }
+        let fmin = f(0.0).min(f(q.t)).min(f(0.5 * (a + b)));
+        fmin > reach * (1.0 + 1e-9) + 1e-6
+    }
 }
 
 impl Kinematic for HorizontalDirection {
@@ -66,6 +96,12 @@ impl Kinematic for HorizontalDirection {
             Vect3::new(s.x + (v.x * sn + v.y * (1.0 - cs)) / w, s.y + (v.y * sn - v.x * (1.0 - cs)) / w, s.z + v.z * t);
         TrafficState { s: pos, v: rotate(v, w * t) }
     }
+    fn step_state(&self, j: i64, right: bool) -> TrafficState {
+        match self.cache[usize::from(right)].get(j as usize) {
+            Some(s) => *s,
+            None => self.trajectory(j as f64 * self.tstep(), right),
+        }
+    }
     fn instantaneous(&self, k: i64, right: bool) -> TrafficState {
         let a = if right { k as f64 * self.step } else { -(k as f64) * self.step };
         TrafficState { s: self.own.s, v: rotate(self.own.v, a) }
@@ -78,6 +114,18 @@ impl Family for HorizontalDirection {
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
+    }
+    fn certainly_free(&self, q: &Query) -> bool {
+        // The maneuver keeps the vertical path, so no vertical loss means no loss at all.
+        let (s, v) = self.own.relative_to(q.intr);
+        q.rec.is_none() && (!q.det.vertical_loss_possible(s, v, q.t) || self.out_of_reach(q))
+    }
+    fn any_free_interval(&self, q: &Query) -> bool {
+        if self.max_left + self.max_right >= 2 {
+            monotone_any_pair(self, q)
+        } else {
+            !super::none_set(self, &self.none_runs(q)).is_empty()
+        }
     }
     fn any_free(&self, q: &Query) -> bool {
         monotone_any_free(self, q)

@@ -15,11 +15,14 @@ pub mod recovery;
 pub mod vertical_speed;
 
 use super::config::{Alerter, Config};
+use super::detector::Detector;
 use super::region::Region;
 use super::state::TrafficState;
 
 pub use self::core::Query;
 
+/// Conflict-free index runs (inclusive), ascending.
+pub type Runs = Vec<(i64, i64)>;
 /// Conflict-free real intervals (SI), ascending.
 pub type NoneSet = Vec<(f64, f64)>;
 /// Per-region none sets, most severe first (`None` = no contributing aircraft).
@@ -30,12 +33,21 @@ pub use recovery::RecoveryInfo;
 
 /// A maneuver family reduced to integer indices (§6.3): the caller asks for the integer runs
 /// of conflict-free indices and converts them to real intervals.
-pub trait Family {
+pub trait Family: Sized {
     /// Smallest and largest index (left/down negative).
     fn index_range(&self) -> (i64, i64);
     /// Conflict-free index runs against `intr` for detector `det` over [b, t] and optional
     /// recovery detector `rec` over [0, b].
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)>;
+    /// True when the conflict-free values contain a non-degenerate interval (default: from
+    /// the full runs).
+    fn any_free_interval(&self, q: &Query) -> bool {
+        !none_set(self, &self.none_runs(q)).is_empty()
+    }
+    /// True when no maneuver of the family can conflict (a cheap sound filter; default none).
+    fn certainly_free(&self, _q: &Query) -> bool {
+        false
+    }
     /// True when some index is conflict-free (may stop early).
     fn any_free(&self, q: &Query) -> bool {
         !self.none_runs(q).is_empty()
@@ -72,8 +84,9 @@ pub struct FamilyBands {
     pub preferred_up: bool,
 }
 
-fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> Vec<(f64, f64)> {
-    let mut v: Vec<(f64, f64)> = runs.iter().flat_map(|&(a, b)| f.to_real(a, b)).collect();
+fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> NoneSet {
+    // Degenerate (single-value) intervals are dropped, as DAIDALUS's interval sets do.
+    let mut v: Vec<(f64, f64)> = runs.iter().flat_map(|&(a, b)| f.to_real(a, b)).filter(|(a, b)| a < b).collect();
     v.sort_by(|a, b| a.0.total_cmp(&b.0));
     v
 }
@@ -91,16 +104,28 @@ pub fn compute<F: Family>(
     let mut recovery = RecoveryInfo::NONE;
     let mut rec_set: Option<NoneSet> = None;
     let mut saturated: Option<Region> = None;
+    let mut memo: Option<(Detector, f64, Option<Runs>)> = None;
     for region in [Region::Near, Region::Mid, Region::Far] {
         let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
         let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
         let det = &level.detector;
         let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
-        let runs = if is_conflict {
-            Some(f.none_runs(&Query { det, rec: None, b: 0.0, t: cfg.lookahead_time, intr }))
-        } else {
-            let q = Query { det, rec: None, b: 0.0, t: t_alert, intr };
-            if f.all_free(&q) { None } else { Some(f.none_runs(&q)) }
+        let t_q = if is_conflict { cfg.lookahead_time } else { t_alert };
+        // Levels often share a detector (DEGAS: MID and NEAR): reuse an identical query.
+        let runs = match &memo {
+            Some((d, t, r)) if d == det && *t == t_q => r.clone(),
+            _ => {
+                let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
+                let r = if is_conflict {
+                    Some(f.none_runs(&q))
+                } else if f.certainly_free(&q) || f.all_free(&q) {
+                    None
+                } else {
+                    Some(f.none_runs(&q))
+                };
+                memo = Some((*det, t_q, r.clone()));
+                r
+            }
         };
         let set = runs.map(|r| none_set(f, &r));
         let empty = set.as_ref().is_some_and(|s| s.is_empty());
