@@ -12,6 +12,7 @@ mod degas_guidance;
 mod degas_tables;
 mod em_model;
 mod em_pairing;
+mod encounter_files;
 mod layering;
 
 mod degas_metrics;
