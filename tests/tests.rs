@@ -19,4 +19,5 @@ mod degas_metrics;
 mod degas_pilot;
 mod oracle_csv;
 mod risk_ratio;
+mod sim_cli;
 mod sim_sweep;

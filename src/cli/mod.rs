@@ -6,8 +6,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod acquire;
-mod encounters;
 mod daa;
+mod encounters;
+mod run;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -29,6 +30,8 @@ enum Command {
     Encounters(encounters::Args),
     /// DAIDALUS v2.0.1-compatible alerting and bands (eval vectors, alerting scenarios).
     Daa(daa::Args),
+    /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
+    Run(run::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -39,6 +42,7 @@ pub fn main() -> ExitCode {
         Command::Tables(args) => tables::run(args),
         Command::Encounters(args) => encounters::run(args),
         Command::Daa(args) => daa::run(args),
+        Command::Run(args) => run::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,350 @@
+//! `seebeseen run`: nominal and mitigated closed-loop runs of every encounter in a file
+//! (issue 6 scope 6). Writes `encounters.csv` (one row per encounter, nominal `nom_*` and
+//! mitigated `mit_*` side by side), `failures.csv` and `summary.json` into `--out`, atomically.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::{Context, bail};
+use seebeseen::acquisition::{HazardParams, ObserverConfig, PostAcquisition, Scan};
+use seebeseen::daa::conf_file;
+use seebeseen::encounter::{read_encounter_file, read_scripted};
+use seebeseen::io::atomic_write;
+use seebeseen::look::{AreaLookup, PoleRows};
+use seebeseen::metrics::{BootstrapConfig, RiskRatioReport, WellClearThresholds, evaluate};
+use seebeseen::pilot::{PilotConfig, PilotParams, Trigger};
+use seebeseen::sim::{See, SimConfig, SimEncounter, TrackLoss, TriggerMode, VisualSetup};
+use seebeseen::sweep::{EncounterOutcome, RunResult, SweepResult, WeightedEncounter, run_all};
+use seebeseen::tables::AirframeLibrary;
+use serde_json::{Value, json};
+
+/// Default airframe for fixed-wing encounter classes.
+pub const DEFAULT_FIXED_WING: &str = "c172";
+/// Default airframe for rotorcraft encounter classes (Robinson R22, a light helicopter).
+pub const DEFAULT_ROTORCRAFT: &str = "r22";
+
+/// Pilot mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PilotMode {
+    /// R6.1 stochastic delays, updates and magnitudes (the study).
+    Stochastic,
+    /// R6.1 deterministic mode (`noBufferMode`).
+    Deterministic,
+}
+
+/// Trigger of the avoidance maneuver.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TriggerArg {
+    /// Visual acquisition + --delay-s (the study).
+    Visual,
+    /// Filtered DAIDALUS alert with the pilot model's own delays (DEGAS reference).
+    DaaAlert,
+}
+
+/// Who sees and responds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SeeArg {
+    /// Nobody (mitigated = nominal).
+    None,
+    /// Ownship only.
+    Own,
+    /// Intruder only.
+    Int,
+    /// Both aircraft.
+    Both,
+}
+
+/// Arguments of `seebeseen run`.
+#[derive(Debug, clap::Args, serde::Serialize)]
+pub struct Args {
+    /// Encounter file: seebeseen JSONL (`seebeseen encounters generate`) or a DEGAS scripted
+    /// encounter JSON (`*.json`, weight 1 each).
+    #[arg(long, value_name = "FILE")]
+    encounters: PathBuf,
+    /// Ownship airframe (ICAO designator). Default: c172 for fixed-wing classes, r22 for rotorcraft.
+    #[arg(long, value_name = "TYPE")]
+    ownship: Option<String>,
+    /// Intruder airframe (ICAO designator). Default as for --ownship.
+    #[arg(long, value_name = "TYPE")]
+    intruder: Option<String>,
+    /// DAIDALUS v2.0.1 configuration file (e.g. DEGAS_noncoop.conf).
+    #[arg(long, value_name = "FILE.conf")]
+    daa_config: PathBuf,
+    /// Meteorological visual range R, nmi (> 0).
+    #[arg(long, value_name = "R", default_value_t = 20.0)]
+    visual_range_nmi: f64,
+    /// Search effectiveness β per pilot, sr⁻¹·s⁻¹ (≥ 0).
+    #[arg(long, value_name = "B", default_value_t = 17000.0)]
+    beta: f64,
+    /// Scan pattern: none, uniform or weighted (expected-value mode).
+    #[arg(long, value_name = "SCAN", default_value = "none")]
+    scan: String,
+    /// Response delay from acquisition to the pilot trigger, s (≥ 0).
+    #[arg(long, value_name = "S", default_value_t = 10.0)]
+    delay_s: f64,
+    /// Who sees and maneuvers.
+    #[arg(long, value_enum, default_value_t = SeeArg::Both)]
+    see: SeeArg,
+    /// Pilot model mode.
+    #[arg(long, value_enum, default_value_t = PilotMode::Stochastic)]
+    pilot: PilotMode,
+    /// Maneuver trigger.
+    #[arg(long, value_enum, default_value_t = TriggerArg::Visual)]
+    trigger: TriggerArg,
+    /// Keep the track only while the target is in the field of view (the study); default: latch.
+    #[arg(long)]
+    track_while_in_fov: bool,
+    /// Area tables: a directory of <icao>.csv, one CSV or an areas.bin pack; default built-in.
+    #[arg(long, value_name = "DIR")]
+    area_tables: Option<PathBuf>,
+    /// Run seed (pilot and acquisition streams, bootstrap).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Bootstrap resamples for the confidence intervals.
+    #[arg(long, default_value_t = 1000)]
+    resamples: usize,
+    /// Worker threads (0 = all cores).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+}
+
+type Classes = Vec<[Option<String>; 2]>;
+
+fn load_encounters(path: &Path) -> anyhow::Result<(Vec<WeightedEncounter>, Classes)> {
+    let scripted = path.extension().is_some_and(|e| e == "json");
+    let mut encs = Vec::new();
+    let mut classes = Vec::new();
+    if scripted {
+        for e in read_scripted(path)? {
+            encs.push(WeightedEncounter { encounter: SimEncounter::from_scripted(&e)?, weight: 1.0 });
+            classes.push([None, None]);
+        }
+    } else {
+        let (_, records) = read_encounter_file(path)?;
+        for r in &records {
+            encs.push(WeightedEncounter { encounter: SimEncounter::from_record(r)?, weight: r.weight });
+            classes.push([0, 1].map(|i| r.aircraft.get(i).and_then(|a| a.class.clone())));
+        }
+    }
+    if encs.is_empty() {
+        bail!("{}: no encounters", path.display());
+    }
+    Ok((encs, classes))
+}
+
+fn default_type(class: Option<&str>) -> &'static str {
+    match class {
+        Some(c) if c.to_ascii_lowercase().contains("rotor") => DEFAULT_ROTORCRAFT,
+        _ => DEFAULT_FIXED_WING,
+    }
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or_else(|| "NaN".to_string(), |v| v.to_string())
+}
+
+const RUN_COLUMNS: &[&str] = &[
+    "nmac",
+    "hmd_ft",
+    "vmd_ft",
+    "tca_s",
+    "min_slant_ft",
+    "lowc",
+    "t_wcv_s",
+    "dt_wcv_s",
+    "t_first_alert_s",
+    "t_maneuver_s",
+    "own_acquired",
+    "own_t_acq_s",
+    "own_range_at_acq_ft",
+    "own_t_first_maneuver_s",
+    "int_acquired",
+    "int_t_acq_s",
+    "int_range_at_acq_ft",
+    "int_t_first_maneuver_s",
+];
+
+fn run_fields(r: &RunResult, out: &mut String) {
+    let c = &r.outcome.common;
+    let w = &r.outcome.well_clear;
+    let a = &r.outcome.alerts;
+    let _ = write!(
+        out,
+        ",{},{},{},{},{},{},{},{},{},{}",
+        u8::from(c.nmac),
+        c.hmd_ft,
+        c.vmd_ft,
+        c.tca_s,
+        c.min_slant_ft,
+        u8::from(w.lowc),
+        opt(w.t_wcv_s),
+        w.dt_wcv_s,
+        opt(a.t_first_alert_s),
+        opt(a.t_maneuver_s)
+    );
+    for q in &r.acquisition {
+        let _ = write!(
+            out,
+            ",{},{},{},{}",
+            u8::from(q.acquired),
+            opt(q.t_acquisitions_s.first().copied()),
+            opt(q.first_geometry.map(|g| g.range_ft)),
+            opt(q.t_first_maneuver_s)
+        );
+    }
+}
+
+fn encounters_csv(outcomes: &[EncounterOutcome]) -> String {
+    let mut s = String::from("id,weight");
+    for p in ["nom", "mit"] {
+        for c in RUN_COLUMNS {
+            let _ = write!(s, ",{p}_{c}");
+        }
+    }
+    s.push('\n');
+    for o in outcomes {
+        let _ = write!(s, "{},{}", o.id, o.weight);
+        run_fields(&o.nominal, &mut s);
+        run_fields(&o.mitigated, &mut s);
+        s.push('\n');
+    }
+    s
+}
+
+fn report_json(r: Result<RiskRatioReport, seebeseen::metrics::RiskRatioError>) -> Value {
+    match r {
+        Err(e) => json!({ "error": e.to_string() }),
+        Ok(r) => json!({
+            "ratio": r.estimate.ratio,
+            "unresolved": r.estimate.unresolved,
+            "induced": r.estimate.induced,
+            "sigma": r.estimate.sigma,
+            "unweighted_ratio": r.estimate.unweighted_ratio,
+            "count_mitigated": r.estimate.count_mitigated,
+            "count_nominal": r.estimate.count_nominal,
+            "count_both": r.estimate.count_both,
+            "count_induced": r.estimate.count_induced,
+            "ci_lo": r.ci.lo,
+            "ci_hi": r.ci.hi,
+            "ci_level": r.ci.level,
+            "ci_resamples_used": r.ci.resamples_used,
+            "warnings": r.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
+        }),
+    }
+}
+
+/// Runs `seebeseen run`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if !(args.delay_s.is_finite() && args.delay_s >= 0.0) {
+        bail!("--delay-s {}: expected a finite number ≥ 0", args.delay_s);
+    }
+    let (encs, classes) = load_encounters(&args.encounters)?;
+    let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
+    let own_type = args.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
+    let int_type = args.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
+    let daa = conf_file::read(&args.daa_config)?;
+    let trigger = match args.trigger {
+        TriggerArg::Visual => TriggerMode::Visual,
+        TriggerArg::DaaAlert => TriggerMode::DaaAlert,
+    };
+    let params = match args.pilot {
+        PilotMode::Stochastic => PilotParams::stochastic(),
+        PilotMode::Deterministic => PilotParams::deterministic(true),
+    };
+    let mut pilot = PilotConfig::new(params);
+    if trigger == TriggerMode::Visual {
+        pilot = pilot.with_trigger(Trigger::Visual);
+    }
+    let lib = match &args.area_tables {
+        Some(p) => AirframeLibrary::from_path(p)?,
+        None => AirframeLibrary::builtin()?,
+    };
+    let lookup = |t: &str| -> anyhow::Result<Arc<AreaLookup>> {
+        Ok(Arc::new(AreaLookup::new(lib.get(t).with_context(|| format!("airframe {t}"))?, PoleRows::RowMean)))
+    };
+    let observer = ObserverConfig {
+        hazard: HazardParams {
+            beta_per_sr_s: args.beta,
+            visual_range_nmi: args.visual_range_nmi,
+            ..Default::default()
+        },
+        scan: Scan::from_names(&args.scan, "expected", 2.0)?,
+        post: if args.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
+        ..ObserverConfig::default()
+    };
+    let see = match args.see {
+        SeeArg::None => See::None,
+        SeeArg::Own => See::Own,
+        SeeArg::Int => See::Int,
+        SeeArg::Both => See::Both,
+    };
+    let mut cfg = SimConfig::degas_integration_test(Arc::new(daa));
+    cfg.pilot = pilot;
+    cfg.trigger = trigger;
+    cfg.see = see;
+    cfg.response_delay_s = args.delay_s;
+    cfg.track_loss = TrackLoss::HoldLastManeuver;
+    cfg.seed = args.seed;
+    // Ownship observes the intruder's airframe and vice versa.
+    cfg.visual = [
+        Some(VisualSetup { observer: observer.clone(), target_area: lookup(&int_type)? }),
+        Some(VisualSetup { observer, target_area: lookup(&own_type)? }),
+    ];
+    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads).build()?;
+    let bar = indicatif::ProgressBar::new(encs.len() as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} encounters, {per_sec}, eta {eta}")
+    {
+        bar.set_style(style);
+    }
+    let start = Instant::now();
+    let result: SweepResult = pool.install(|| run_all(&cfg, &encs, WellClearThresholds::DEFAULT, || bar.inc(1)));
+    bar.finish_and_clear();
+    let secs = start.elapsed().as_secs_f64();
+    let boot = BootstrapConfig { resamples: args.resamples, seed: args.seed, ..Default::default() };
+    let rr = report_json(evaluate(&result.nmac_pairs(), &boot));
+    let lowc = report_json(evaluate(&result.lowc_pairs(), &boot));
+    let mut failures = String::from("id,reason\n");
+    for f in &result.failures {
+        let _ = writeln!(failures, "{},\"{}\"", f.id, f.reason.replace('"', "'"));
+    }
+    let summary = json!({
+        "tool": "seebeseen run",
+        "version": env!("CARGO_PKG_VERSION"),
+        "seed": args.seed,
+        "config": serde_json::to_value(&args)?,
+        "ownship_type": own_type,
+        "intruder_type": int_type,
+        "area_tables": lib.source_label(),
+        "encounters": encs.len(),
+        "succeeded": result.outcomes.len(),
+        "failed": result.failures.len(),
+        "wall_time_s": secs,
+        "encounters_per_s": encs.len() as f64 / secs.max(1e-9),
+        "risk_ratio": rr,
+        "lowc_ratio": lowc,
+    });
+    atomic_write(&args.out.join("encounters.csv"), encounters_csv(&result.outcomes).as_bytes())?;
+    atomic_write(&args.out.join("failures.csv"), failures.as_bytes())?;
+    atomic_write(&args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    eprintln!(
+        "seebeseen: {} encounters ({} failed) in {secs:.2} s → {}",
+        encs.len(),
+        result.failures.len(),
+        args.out.display()
+    );
+    if let Some(r) = summary["risk_ratio"]["ratio"].as_f64() {
+        println!("risk ratio {r:.6}");
+    } else {
+        println!("risk ratio: {}", summary["risk_ratio"]["error"].as_str().unwrap_or("unavailable"));
+    }
+    Ok(())
+}
