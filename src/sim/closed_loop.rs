@@ -1,7 +1,7 @@
 //! The closed loop of avoidance.md §1: both aircraft at dt = 0.1 s, 1 Hz ticks (DAIDALUS →
 //! alert filter → pilot → command formatter), 1 s slow→fast rate-transition delay, per-aircraft
 //! visual observers, DEGAS StopConditions. Every 10 Hz step is handed to a sink as a
-//! [`StepRecord`]; outcome metrics live downstream (`crate::metrics` consumes the records).
+//! [`StepRecord`]; outcome metrics live downstream (the metrics module consumes the records).
 
 use std::sync::Arc;
 

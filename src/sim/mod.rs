@@ -23,7 +23,7 @@
 //! disabled; a mitigated run with `See::None` equals it exactly.
 //!
 //! Output: a [`StepRecord`] per 10 Hz step to a caller-supplied sink (metrics are computed
-//! downstream, e.g. `crate::metrics::RunTracker` in the sweep module) and a [`RunSummary`].
+//! downstream, e.g. the metrics `RunTracker` in the sweep module) and a [`RunSummary`].
 //! DEGAS StopConditions (5 nmi / 5000 ft cylinder, latched) end a run early when enabled.
 
 mod closed_loop;
