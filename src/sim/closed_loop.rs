@@ -14,7 +14,7 @@ use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotI
 
 use super::SimError;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{Surveillance, evaluate};
+use super::daa_tick::{Surveillance, alert_impossible, evaluate, max_horizontal_threshold_ft};
 use super::encounter::{SimEncounter, row_at};
 
 /// Steps per 1 Hz tick.
@@ -209,6 +209,7 @@ pub fn run(
     let mut summary = RunSummary::default();
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
     let mut latched = false;
+    let max_dthr_ft = if cfg.daa_prefilter { max_horizontal_threshold_ft(&cfg.daa) } else { None };
     for n in 0..=n_steps {
         let t_s = n as f64 * DT_S;
         if n % STEPS_PER_TICK == 0 {
@@ -217,7 +218,7 @@ pub fn run(
                 let j = 1 - i;
                 let own = Surveillance { state: states[i], rates: rates[i] };
                 let other = Surveillance { state: states[j], rates: rates[j] };
-                tick(cfg, enc, &mut agents[i], i, k, &own, &other, &mut summary)?;
+                tick(cfg, enc, &mut agents[i], i, k, &own, &other, max_dthr_ft, &mut summary)?;
             }
         }
         let held = (n / STEPS_PER_TICK).checked_sub(1);
@@ -315,6 +316,7 @@ fn tick(
     k: usize,
     own: &Surveillance,
     other: &Surveillance,
+    max_dthr_ft: Option<f64>,
     summary: &mut RunSummary,
 ) -> Result<(), SimError> {
     if !a.responds {
@@ -322,8 +324,13 @@ fn tick(
     }
     let t_s = k as f64;
     let sdr = false;
-    let (raw, _) = evaluate(&cfg.daa, own, other, false, sdr)
-        .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?;
+    let skip = max_dthr_ft.is_some_and(|d| alert_impossible(own, other, d));
+    let (raw, _) = if skip {
+        (0, None)
+    } else {
+        evaluate(&cfg.daa, own, other, false, sdr)
+            .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?
+    };
     if raw > 0 && summary.t_first_raw_alert_s[i].is_none() {
         summary.t_first_raw_alert_s[i] = Some(t_s);
     }

@@ -1,6 +1,7 @@
 //! One aircraft's DAIDALUS call at a 1 Hz tick (avoidance.md §2.1–2.4): perfect surveillance,
 //! a fresh evaluation, the DEGAS code mapping and `processGuidance`.
 
+use crate::daa::detector::Detector;
 use crate::daa::guidance::{degas_codes, process, to_units};
 use crate::daa::{Config, Evaluation, TrafficState, UserState, si};
 use crate::dynamics::{AircraftState, StateRates};
@@ -36,6 +37,42 @@ pub fn user_states(own: &Surveillance, intr: &Surveillance) -> (UserState, UserS
         vz_fpm: 60.0 * intr.rates.h_dot_ftps,
     };
     (o, i)
+}
+
+/// Largest horizontal threshold (DTHR or cylinder radius) of alerter 1's levels, ft, when every
+/// level is a detection-based WCV / cylinder detector without bands spreads; `None` otherwise.
+pub fn max_horizontal_threshold_ft(cfg: &Config) -> Option<f64> {
+    let alerter = cfg.alerter(1)?;
+    let mut d_m: f64 = 0.0;
+    for l in &alerter.levels {
+        if l.spreads.iter().any(|&s| s != 0.0) {
+            return None;
+        }
+        d_m = d_m.max(match l.detector {
+            Detector::Wcv(_, t) => t.dthr_m,
+            Detector::Cylinder { d_m, .. } => d_m,
+        });
+    }
+    Some(d_m / si::FT)
+}
+
+/// Exact prefilter: every WCV (TAUMOD, TCPA, TEP) and cylinder test needs the projected
+/// horizontal miss distance from some future instant ≤ DTHR, and along the linear relative track
+/// that is never below the track's own minimum horizontal distance over t ≥ 0. If that minimum
+/// exceeds every level's threshold (with a 0.1 % + 1 ft margin), no level can alert.
+pub fn alert_impossible(own: &Surveillance, intr: &Surveillance, max_dthr_ft: f64) -> bool {
+    let (sx, sy) = (intr.state.e_ft - own.state.e_ft, intr.state.n_ft - own.state.n_ft);
+    let (vx, vy) = (intr.rates.e_dot_ftps - own.rates.e_dot_ftps, intr.rates.n_dot_ftps - own.rates.n_dot_ftps);
+    let sv = sx * vx + sy * vy;
+    let vv = vx * vx + vy * vy;
+    let (mx, my) = if sv < 0.0 && vv > 0.0 {
+        let t = -sv / vv;
+        (sx + vx * t, sy + vy * t)
+    } else {
+        (sx, sy)
+    };
+    let limit = max_dthr_ft * 1.001 + 1.0;
+    (mx * mx + my * my).is_finite() && mx * mx + my * my > limit * limit
 }
 
 /// Raw alert level a_k (alerter 1) and, when `with_guidance`, the processed guidance G_k.

@@ -36,7 +36,7 @@ pub use closed_loop::{
     to_dynamics,
 };
 pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
-pub use daa_tick::{Surveillance, evaluate, user_states};
+pub use daa_tick::{Surveillance, alert_impossible, evaluate, max_horizontal_threshold_ft, user_states};
 pub use encounter::{SimAircraft, SimEncounter, row_at};
 
 /// Why a run could not be completed.
