@@ -4,10 +4,11 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
-mod degas_dynamics;
 mod daa_cli;
 mod daidalus_scenarios;
 mod daidalus_vectors;
+mod degas_closed_loop;
+mod degas_dynamics;
 mod degas_guidance;
 mod degas_tables;
 mod em_model;
@@ -19,3 +20,5 @@ mod degas_metrics;
 mod degas_pilot;
 mod oracle_csv;
 mod risk_ratio;
+mod sim_cli;
+mod sim_sweep;
