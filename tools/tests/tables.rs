@@ -153,3 +153,49 @@ fn cauchy_mean_projected_area_on_convex_hulls() {
         assert!((mean / (surface / 4.0) - 1.0).abs() < 5e-3, "{want}: mean {mean} vs S/4 {}", surface / 4.0);
     }
 }
+
+#[test]
+fn cli_reports_bad_meshes_once_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.obj");
+    std::fs::write(&bad, "v 0 0 0\nv 1 0 0\nv 1 nan 0\nf 1 2 3\n").unwrap();
+    let out = dir.path().join("out");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_areagen"))
+        .args(["build", "--quiet", "--mesh"])
+        .arg(&bad)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&run.stderr);
+    let want = format!(
+        "areagen: {}: line 3: vertex 2 has a non-finite coordinate (1, NaN, 0) (expected finite numbers)\n",
+        bad.display()
+    );
+    assert_eq!(err, want);
+    assert!(!out.exists(), "no partial output");
+    // A good mesh in inches builds, with a table named by --name.
+    let good = dir.path().join("good.obj");
+    let m = seebeseen_tools::mesh::parse_bytes(
+        b"v 0 0 0\nv 240 0 0\nv 0 240 0\nv 0 0 240\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n",
+        Path::new("t.obj"),
+        &Default::default(),
+    )
+    .unwrap();
+    assert_eq!(m.report.triangles, 4);
+    std::fs::write(&good, "v 0 0 0\nv 240 0 0\nv 0 240 0\nv 0 0 240\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n").unwrap();
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_areagen"))
+        .args(["build", "--quiet", "--unit", "in", "--method", "exact", "--name", "tet1", "--mesh"])
+        .arg(&good)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let t = tables::read_csv(&out.join("tet1.csv")).unwrap();
+    // Tetrahedron with 20 ft legs seen from +x: the triangle (0,0)-(20,0)-(0,20) in y/z, 200 ft².
+    let g = AzElGrid::default();
+    assert!((t.at(0, g.n_el() / 2) - 200.0).abs() < 2e-3);
+    assert!(AreaPack::from_bytes(&std::fs::read(out.join("areas.bin")).unwrap()).unwrap().get("tet1").is_some());
+}
