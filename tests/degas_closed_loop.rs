@@ -9,21 +9,9 @@ use crate::oracle_csv::Table;
 use crate::util::reference;
 use seebeseen::daa::conf_file;
 use seebeseen::encounter::read_scripted;
-use seebeseen::metrics::{RunOutcome, RunTracker, TrackSample, WellClearThresholds};
+use seebeseen::metrics::{RunOutcome, RunTracker, WellClearThresholds};
 use seebeseen::sim::{RunMode, SimConfig, SimEncounter, StepRecord, run};
-
-fn sample(r: &StepRecord, i: usize) -> TrackSample {
-    let a = &r.aircraft[i];
-    TrackSample {
-        t_s: r.t_s,
-        n_ft: a.state.n_ft,
-        e_ft: a.state.e_ft,
-        h_ft: a.state.h_ft,
-        vn_ftps: a.rates.n_dot_ftps,
-        ve_ftps: a.rates.e_dot_ftps,
-        vh_ftps: a.rates.h_dot_ftps,
-    }
-}
+use seebeseen::sweep::track_sample as sample;
 
 fn fly(mode: RunMode) -> Option<(Vec<StepRecord>, RunOutcome)> {
     let dir = reference::dir()?;
