@@ -15,20 +15,13 @@ fn run(args: &[&str]) -> (i32, String, String) {
     )
 }
 
-#[test]
-fn run_cli_reproduces_the_integration_outcome() {
-    let Some(dir) = reference::dir() else { return };
+/// Runs the integration encounter with the DEGAS reference setting plus `extra` and checks the
+/// oracle outcome; returns summary.json.
+fn check_integration_outcome(enc: &std::path::Path, extra: &[&str]) -> serde_json::Value {
     let tmp = tempfile::tempdir().unwrap();
-    let enc = dir.join("degas-oracles/integration-test/encounter.json");
-    let conf = dir.join("daidalus-v2.0.1/DEGAS_noncoop.conf");
-    let tables = dir.join("degas-target-area");
-    let (code, out, err) = run(&[
+    let mut args = vec![
         "--encounters",
         enc.to_str().unwrap(),
-        "--daa-config",
-        conf.to_str().unwrap(),
-        "--area-tables",
-        tables.to_str().unwrap(),
         "--trigger",
         "daa-alert",
         "--pilot",
@@ -39,7 +32,9 @@ fn run_cli_reproduces_the_integration_outcome() {
         "10",
         "--out",
         tmp.path().to_str().unwrap(),
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
     // One encounter without a nominal NMAC: the ratio is undefined and says so.
     assert!(out.contains("no nominal events"), "{out}");
@@ -59,6 +54,25 @@ fn run_cli_reproduces_the_integration_outcome() {
     assert_eq!(summary["encounters"], 1);
     assert_eq!(summary["failed"], 0);
     assert_eq!(summary["config"]["see"], "own");
+    summary
+}
+
+#[test]
+fn run_cli_reproduces_the_integration_outcome() {
+    let Some(dir) = reference::dir() else { return };
+    let enc = dir.join("degas-oracles/integration-test/encounter.json");
+    let conf = dir.join("daidalus-v2.0.1/DEGAS_noncoop.conf");
+    let tables = dir.join("degas-target-area");
+    let extra = ["--daa-config", conf.to_str().unwrap(), "--area-tables", tables.to_str().unwrap()];
+    let summary = check_integration_outcome(&enc, &extra);
+    assert_eq!(summary["daa_config"], conf.display().to_string());
+}
+
+#[test]
+fn run_cli_defaults_to_the_builtin_daa_configuration() {
+    let Some(enc) = reference::path("degas-oracles/integration-test/encounter.json") else { return };
+    let summary = check_integration_outcome(&enc, &[]);
+    assert_eq!(summary["daa_config"], "builtin:noncoop");
 }
 
 #[test]

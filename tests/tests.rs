@@ -4,6 +4,7 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod daa_builtin;
 mod daa_cli;
 mod daidalus_scenarios;
 mod daidalus_vectors;

@@ -9,7 +9,8 @@ use std::time::Instant;
 
 use anyhow::{Context, bail};
 use seebeseen::acquisition::{HazardParams, ObserverConfig, PostAcquisition, Scan};
-use seebeseen::daa::conf_file;
+use seebeseen::daa::builtin::BUILTIN_NONCOOP_LABEL;
+use seebeseen::daa::{Config as DaaConfig, conf_file};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
 use seebeseen::io::atomic_write;
 use seebeseen::look::{AreaLookup, PoleRows};
@@ -72,9 +73,10 @@ pub struct Args {
     /// Intruder airframe (ICAO designator). Default as for --ownship.
     #[arg(long, value_name = "TYPE")]
     intruder: Option<String>,
-    /// DAIDALUS v2.0.1 configuration file (e.g. DEGAS_noncoop.conf).
+    /// DAIDALUS v2.0.1 configuration file; default: the built-in DEGAS noncoop configuration
+    /// (`builtin:noncoop`, equal to DEGAS_noncoop.conf).
     #[arg(long, value_name = "FILE.conf")]
-    daa_config: PathBuf,
+    daa_config: Option<PathBuf>,
     /// Meteorological visual range R, nmi (> 0).
     #[arg(long, value_name = "R", default_value_t = 20.0)]
     visual_range_nmi: f64,
@@ -250,7 +252,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
     let own_type = args.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
     let int_type = args.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
-    let daa = conf_file::read(&args.daa_config)?;
+    let (daa, daa_label) = match &args.daa_config {
+        Some(p) => (conf_file::read(p)?, p.display().to_string()),
+        None => (DaaConfig::builtin_noncoop(), BUILTIN_NONCOOP_LABEL.to_string()),
+    };
     let trigger = match args.trigger {
         TriggerArg::Visual => TriggerMode::Visual,
         TriggerArg::DaaAlert => TriggerMode::DaaAlert,
@@ -324,6 +329,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "ownship_type": own_type,
         "intruder_type": int_type,
         "area_tables": lib.source_label(),
+        "daa_config": daa_label,
         "encounters": encs.len(),
         "succeeded": result.outcomes.len(),
         "failed": result.failures.len(),

@@ -32,6 +32,7 @@ pub mod alerter;
 pub mod alerting;
 pub mod almost;
 pub mod bands;
+pub mod builtin;
 pub mod conf_file;
 pub mod config;
 
