@@ -22,4 +22,5 @@ mod degas_pilot;
 mod oracle_csv;
 mod risk_ratio;
 mod sim_cli;
+mod sim_shared;
 mod sim_sweep;

@@ -14,8 +14,9 @@ use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotI
 
 use super::SimError;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{Surveillance, alert_impossible, evaluate, max_horizontal_threshold_ft};
+use super::daa_tick::{Surveillance, evaluate, max_horizontal_threshold_ft, raw_alert};
 use super::encounter::{SimEncounter, row_at};
+use super::track::NominalTrack;
 
 /// Steps per 1 Hz tick.
 pub const STEPS_PER_TICK: usize = 10;
@@ -147,9 +148,28 @@ fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), Si
     }
 }
 
-fn pose(s: &AircraftState, r: &StateRates) -> Option<Pose> {
+pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Pose> {
     let att = Attitude { psi_rad: s.psi_rad, theta_rad: s.theta_rad, phi_rad: s.phi_rad };
     Pose::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
+}
+
+/// Each observer's look over one step (geometry at the interval midpoint, [`Look::between`]):
+/// `[ownship at intruder, intruder at ownship]`, `None` when a pose is non-finite or the look
+/// is not `needed`.
+pub(super) fn looks_between(
+    before: &[Option<Pose>; 2],
+    after: &[Option<Pose>; 2],
+    needed: [bool; 2],
+) -> [Option<Look>; 2] {
+    [0, 1].map(|i| {
+        let j = 1 - i;
+        match (needed[i], before[i], after[i], before[j], after[j]) {
+            (true, Some(o0), Some(o1), Some(t0), Some(t1)) => {
+                Some(Look::between(&Pose::midpoint(&o0, &o1), &Pose::midpoint(&t0, &t1)))
+            }
+            _ => None,
+        }
+    })
 }
 
 /// Flies `enc` once. `sink` receives every recorded 10 Hz step in order.
@@ -161,6 +181,37 @@ pub fn run(
     cfg: &SimConfig,
     enc: &SimEncounter,
     mode: RunMode,
+    sink: impl FnMut(&StepRecord),
+) -> Result<RunSummary, SimError> {
+    run_with(cfg, enc, mode, None, true, sink)
+}
+
+/// [`run`] reusing the nominal track of `enc` (from [`NominalTrack::fly`]): bit-identical
+/// records and summary, but while neither aircraft flies a pilot command the states, the
+/// observer geometry and the raw DAIDALUS alerts are taken from the track instead of being
+/// recomputed (the trajectory equals the nominal one until the first maneuver). Only the
+/// observers, the alert filters and the pilots run then; a run in which nobody maneuvers never
+/// integrates. Errors as [`run`], plus [`SimError::Config`] when the track belongs to another
+/// encounter, dynamics or DAIDALUS configuration.
+pub fn run_on_track(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    mode: RunMode,
+    track: &NominalTrack,
+    sink: impl FnMut(&StepRecord),
+) -> Result<RunSummary, SimError> {
+    track.check(cfg, enc)?;
+    run_with(cfg, enc, mode, Some(track), true, sink)
+}
+
+/// The loop. `track`: reuse a nominal track while not diverged; `observers`: run the visual
+/// observers (off only to fly the observer-free nominal track).
+pub(super) fn run_with(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    mode: RunMode,
+    track: Option<&NominalTrack>,
+    observers: bool,
     mut sink: impl FnMut(&StepRecord),
 ) -> Result<RunSummary, SimError> {
     let visual = cfg.trigger == TriggerMode::Visual;
@@ -176,7 +227,7 @@ pub fn run(
         if visual && responds && cfg.visual[i].is_none() {
             return Err(SimError::Config(format!("visual trigger needs a visual model for aircraft {i}")));
         }
-        let observer = match &cfg.visual[i] {
+        let observer = match cfg.visual[i].as_ref().filter(|_| observers) {
             Some(v) => {
                 let streams = ObserverStreams::keyed(cfg.seed, enc.id, i as u64);
                 let p = AcquisitionProcess::new(&v.observer, 0.0, streams)
@@ -210,6 +261,8 @@ pub fn run(
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
     let mut latched = false;
     let max_dthr_ft = if cfg.daa_prefilter { max_horizontal_threshold_ft(&cfg.daa) } else { None };
+    // States equal the track's until the first step flown with a pilot command.
+    let mut diverged = track.is_none();
     for n in 0..=n_steps {
         let t_s = n as f64 * DT_S;
         if n % STEPS_PER_TICK == 0 {
@@ -218,7 +271,9 @@ pub fn run(
                 let j = 1 - i;
                 let own = Surveillance { state: states[i], rates: rates[i] };
                 let other = Surveillance { state: states[j], rates: rates[j] };
-                tick(cfg, enc, &mut agents[i], i, k, &own, &other, max_dthr_ft, &mut summary)?;
+                let known = track.filter(|_| !diverged).and_then(|t| t.raw_alert(k, i));
+                let raw = RawAlert { max_dthr_ft, known };
+                tick(cfg, enc, &mut agents[i], i, k, &own, &other, raw, &mut summary)?;
             }
         }
         let held = (n / STEPS_PER_TICK).checked_sub(1);
@@ -253,28 +308,44 @@ pub fn run(
         let m = n + 1;
         let t_m = m as f64 * DT_S;
         let held_m = (m / STEPS_PER_TICK).checked_sub(1);
-        let before = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
-        for (i, a) in agents.iter_mut().enumerate() {
-            let script = &enc.aircraft[i].script;
-            let nominal = a.cursor.command_at(script, t_m);
-            let out = held_m.and_then(|k| a.ticks.get(k)).copied().unwrap_or_default();
-            let c = if out.maneuver { out.cmd } else { nominal };
-            rates[i] = dyn_.step(&mut states[i], &c);
-            check_finite(enc.id, t_m, i, &states[i])?;
-            if a.responds {
-                let c = a.shadow_cursor.command_at(script, t_m);
-                dyn_.step(&mut a.shadow, &c);
+        let outs = [0, 1].map(|i| held_m.and_then(|k| agents[i].ticks.get(k)).copied().unwrap_or_default());
+        let looks = match track.filter(|t| !diverged && !outs[0].maneuver && !outs[1].maneuver && m < t.len()) {
+            Some(t) => {
+                // Both aircraft fly their scripts: the nominal step (identical arithmetic).
+                for (i, a) in agents.iter_mut().enumerate() {
+                    let s = t.surveillance(m, i);
+                    (states[i], rates[i]) = (s.state, s.rates);
+                    if a.responds {
+                        a.shadow = s.state;
+                    }
+                }
+                t.looks(m)
             }
-        }
-        let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
+            None => {
+                diverged = true;
+                let before = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
+                for (i, a) in agents.iter_mut().enumerate() {
+                    let script = &enc.aircraft[i].script;
+                    let nominal = a.cursor.command_at(script, t_m);
+                    let c = if outs[i].maneuver { outs[i].cmd } else { nominal };
+                    rates[i] = dyn_.step(&mut states[i], &c);
+                    check_finite(enc.id, t_m, i, &states[i])?;
+                    if a.responds {
+                        let c = a.shadow_cursor.command_at(script, t_m);
+                        dyn_.step(&mut a.shadow, &c);
+                    }
+                }
+                let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
+                let needed = [agents[0].observer.is_some(), agents[1].observer.is_some()];
+                looks_between(&before, &after, needed)
+            }
+        };
         for i in 0..2 {
-            let j = 1 - i;
             let agent = &mut agents[i];
             let Some((proc_, area)) = agent.observer.as_mut() else { continue };
-            let (Some(o0), Some(o1), Some(t0), Some(t1)) = (before[i], after[i], before[j], after[j]) else {
+            let Some(look) = looks[i] else {
                 return Err(SimError::NonFinite { id: enc.id, t_s: t_m, aircraft: i, field: "pose", value: f64::NAN });
             };
-            let look = Look::between(&Pose::midpoint(&o0, &o1), &Pose::midpoint(&t0, &t1));
             let a_ft2 = area.area_ft2(look.view_az_deg, look.view_el_deg);
             let out = proc_.step(&look, a_ft2).map_err(|e| SimError::Observer {
                 id: enc.id,
@@ -306,6 +377,15 @@ pub fn run(
     Ok(summary)
 }
 
+/// How a tick obtains its raw alert.
+#[derive(Clone, Copy)]
+struct RawAlert {
+    /// Prefilter threshold (ft), when enabled.
+    max_dthr_ft: Option<f64>,
+    /// The alert already computed on the nominal track (`Some(None)`: no alerter 1).
+    known: Option<Option<u8>>,
+}
+
 /// One aircraft's 1 Hz tick k (§1 steps 2–5).
 #[allow(clippy::too_many_arguments)]
 fn tick(
@@ -316,7 +396,7 @@ fn tick(
     k: usize,
     own: &Surveillance,
     other: &Surveillance,
-    max_dthr_ft: Option<f64>,
+    alert: RawAlert,
     summary: &mut RunSummary,
 ) -> Result<(), SimError> {
     if !a.responds {
@@ -324,13 +404,10 @@ fn tick(
     }
     let t_s = k as f64;
     let sdr = false;
-    let skip = max_dthr_ft.is_some_and(|d| alert_impossible(own, other, d));
-    let (raw, _) = if skip {
-        (0, None)
-    } else {
-        evaluate(&cfg.daa, own, other, false, sdr)
-            .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?
-    };
+    let raw = alert
+        .known
+        .unwrap_or_else(|| raw_alert(&cfg.daa, own, other, alert.max_dthr_ft))
+        .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?;
     if raw > 0 && summary.t_first_raw_alert_s[i].is_none() {
         summary.t_first_raw_alert_s[i] = Some(t_s);
     }

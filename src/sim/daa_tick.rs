@@ -98,3 +98,13 @@ pub fn evaluate(
     let g = process(&codes, single_dir_recovery, hd.preferred_up);
     Some((alert, Guidance::from_flat(&g).ok()))
 }
+
+/// Raw alert a_k of alerter 1 (no guidance), skipping the evaluation when the prefilter
+/// (threshold `max_dthr_ft`, see [`alert_impossible`]) rules every level out. `None` when the
+/// configuration has no alerter 1.
+pub fn raw_alert(cfg: &Config, own: &Surveillance, intr: &Surveillance, max_dthr_ft: Option<f64>) -> Option<u8> {
+    if max_dthr_ft.is_some_and(|d| alert_impossible(own, intr, d)) {
+        return Some(0);
+    }
+    evaluate(cfg, own, intr, false, false).map(|(a, _)| a)
+}

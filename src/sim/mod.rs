@@ -30,14 +30,16 @@ mod closed_loop;
 mod config;
 mod daa_tick;
 mod encounter;
+mod track;
 
 pub use closed_loop::{
     AircraftStep, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT, StepRecord, run,
-    to_dynamics,
+    run_on_track, to_dynamics,
 };
 pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
-pub use daa_tick::{Surveillance, alert_impossible, evaluate, max_horizontal_threshold_ft, user_states};
+pub use daa_tick::{Surveillance, alert_impossible, evaluate, max_horizontal_threshold_ft, raw_alert, user_states};
 pub use encounter::{SimAircraft, SimEncounter, row_at};
+pub use track::NominalTrack;
 
 /// Why a run could not be completed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -15,7 +15,7 @@ use crate::metrics::{
     AcquisitionOutcome, AcquisitionStep, AcquisitionTracker, PairedOutcome, RunOutcome, RunTracker, TrackSample,
     WellClearThresholds,
 };
-use crate::sim::{RunMode, RunSummary, SimConfig, SimEncounter, SimError, StepRecord, run};
+use crate::sim::{NominalTrack, RunMode, RunSummary, SimConfig, SimEncounter, SimError, StepRecord, run, run_on_track};
 
 /// One encounter with its importance weight.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,19 +108,22 @@ pub fn track_sample(r: &StepRecord, i: usize) -> TrackSample {
     }
 }
 
-/// One run reduced to its outcome.
-pub fn run_metrics(
-    cfg: &SimConfig,
-    enc: &SimEncounter,
-    mode: RunMode,
-    thresholds: WellClearThresholds,
-) -> Result<RunResult, SimError> {
-    let mut tracker = RunTracker::new(thresholds);
-    let mut acq = [AcquisitionTracker::new(), AcquisitionTracker::new()];
-    let summary = run(cfg, enc, mode, |r| {
+/// Reduces the records of one run: [`RunTracker`] (ownship flags) and one
+/// [`AcquisitionTracker`] per observer.
+struct Reducer {
+    tracker: RunTracker,
+    acq: [AcquisitionTracker; 2],
+}
+
+impl Reducer {
+    fn new(thresholds: WellClearThresholds) -> Self {
+        Reducer { tracker: RunTracker::new(thresholds), acq: [AcquisitionTracker::new(), AcquisitionTracker::new()] }
+    }
+
+    fn step(&mut self, r: &StepRecord) {
         let (own, int) = (track_sample(r, 0), track_sample(r, 1));
-        tracker.step(&own, &int, r.aircraft[0].avoid_flag, r.aircraft[0].maneuver_flag);
-        for (i, t) in acq.iter_mut().enumerate() {
+        self.tracker.step(&own, &int, r.aircraft[0].avoid_flag, r.aircraft[0].maneuver_flag);
+        for (i, t) in self.acq.iter_mut().enumerate() {
             if let Some(o) = r.aircraft[i].observer {
                 t.step(&AcquisitionStep {
                     t_s: r.t_s,
@@ -134,12 +137,141 @@ pub fn run_metrics(
                 });
             }
         }
-    })?;
-    Ok(RunResult { outcome: tracker.finish(), acquisition: [acq[0].finish(), acq[1].finish()], summary })
+    }
+
+    fn finish(&self, summary: RunSummary) -> RunResult {
+        RunResult { outcome: self.tracker.finish(), acquisition: [self.acq[0].finish(), self.acq[1].finish()], summary }
+    }
 }
 
-/// Nominal and mitigated runs of one encounter.
+/// One run reduced to its outcome (flown from scratch).
+pub fn run_metrics(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    mode: RunMode,
+    thresholds: WellClearThresholds,
+) -> Result<RunResult, SimError> {
+    let mut red = Reducer::new(thresholds);
+    let summary = run(cfg, enc, mode, |r| red.step(r))?;
+    Ok(red.finish(summary))
+}
+
+/// The configuration-independent nominal run of one encounter (contracts.md §1): the nominal
+/// track ([`NominalTrack`]: states, observer geometry, raw alerts of both aircraft) and its
+/// observer-free outcome. It depends only on the encounter, the dynamics, the DAIDALUS
+/// configuration, StopConditions and the well-clear thresholds — not on R, β, scan, FOV,
+/// delay, pilot, `see` or airframe areas — so one nominal run serves every configuration of a
+/// study that shares those.
+#[derive(Debug, Clone)]
+pub struct NominalRun {
+    track: NominalTrack,
+    thresholds: WellClearThresholds,
+    /// Separation, well-clear and ownship alert fields of the nominal run (no alerts and no
+    /// maneuvers: DAIDALUS is not part of the nominal run). Equals `run_encounter(..).nominal.outcome`.
+    pub outcome: RunOutcome,
+}
+
+impl NominalRun {
+    /// The nominal track.
+    pub fn track(&self) -> &NominalTrack {
+        &self.track
+    }
+
+    /// The well-clear thresholds of [`NominalRun::outcome`].
+    pub fn thresholds(&self) -> WellClearThresholds {
+        self.thresholds
+    }
+}
+
+/// Flies the nominal run of `enc` once (contracts.md §1). `cfg` supplies the dynamics, the
+/// DAIDALUS configuration, `daa_prefilter` and `stop_conditions`; its visual, pilot and
+/// response settings are not used.
+pub fn run_nominal(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    thresholds: WellClearThresholds,
+) -> Result<NominalRun, SimError> {
+    let track = NominalTrack::fly(cfg, enc)?;
+    let mut tracker = RunTracker::new(thresholds);
+    for n in 0..track.len() {
+        let (o, i) = (track.surveillance(n, 0), track.surveillance(n, 1));
+        let t_s = n as f64 * crate::dynamics::DT_S;
+        let sample = |s: crate::sim::Surveillance| TrackSample {
+            t_s,
+            n_ft: s.state.n_ft,
+            e_ft: s.state.e_ft,
+            h_ft: s.state.h_ft,
+            vn_ftps: s.rates.n_dot_ftps,
+            ve_ftps: s.rates.e_dot_ftps,
+            vh_ftps: s.rates.h_dot_ftps,
+        };
+        tracker.step(&sample(o), &sample(i), false, false);
+    }
+    Ok(NominalRun { track, thresholds, outcome: tracker.finish() })
+}
+
+fn run_on(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    mode: RunMode,
+    nominal: &NominalRun,
+    thresholds: WellClearThresholds,
+) -> Result<RunResult, SimError> {
+    let mut red = Reducer::new(thresholds);
+    let summary = run_on_track(cfg, enc, mode, &nominal.track, |r| red.step(r))?;
+    Ok(red.finish(summary))
+}
+
+/// The nominal run of `cfg` with its observers (what would have been seen), replayed on the
+/// stored track: equals `run_metrics(cfg, enc, RunMode::Nominal, thresholds)` exactly.
+pub fn nominal_result(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    nominal: &NominalRun,
+    thresholds: WellClearThresholds,
+) -> Result<RunResult, SimError> {
+    run_on(cfg, enc, RunMode::Nominal, nominal, thresholds)
+}
+
+/// The mitigated run of `cfg` (contracts.md §1): equals
+/// `run_metrics(cfg, enc, RunMode::Mitigated, thresholds)` (and so the mitigated result of
+/// [`run_encounter`]) exactly. Until the first step flown with a pilot command the stored
+/// nominal states, observer geometry and raw alerts are reused, so only the observers, alert
+/// filters and pilots run; if nobody maneuvers, nothing is re-flown.
+///
+/// Errors: those of [`crate::sim::run`], and [`SimError::Config`] when `nominal` belongs to
+/// another encounter or was flown with other dynamics / DAIDALUS parameters.
+pub fn run_mitigated(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    nominal: &NominalRun,
+    thresholds: WellClearThresholds,
+) -> Result<RunResult, SimError> {
+    run_on(cfg, enc, RunMode::Mitigated, nominal, thresholds)
+}
+
+/// Nominal and mitigated runs of one encounter (one shared nominal track).
 pub fn run_encounter(
+    cfg: &SimConfig,
+    enc: &WeightedEncounter,
+    thresholds: WellClearThresholds,
+) -> Result<EncounterOutcome, SimError> {
+    let e = &enc.encounter;
+    if !(enc.weight.is_finite() && enc.weight >= 0.0) {
+        return Err(SimError::Encounter { id: e.id, reason: format!("weight {} (expected finite ≥ 0)", enc.weight) });
+    }
+    let nom = run_nominal(cfg, e, thresholds)?;
+    Ok(EncounterOutcome {
+        id: e.id,
+        weight: enc.weight,
+        nominal: nominal_result(cfg, e, &nom, thresholds)?,
+        mitigated: run_mitigated(cfg, e, &nom, thresholds)?,
+    })
+}
+
+/// [`run_encounter`] without the shared nominal track: both runs flown from scratch with
+/// [`run_metrics`] (the reference the shared path is tested against).
+pub fn run_encounter_unshared(
     cfg: &SimConfig,
     enc: &WeightedEncounter,
     thresholds: WellClearThresholds,
