@@ -21,6 +21,7 @@
 //! | [`daa`] | DAIDALUS v2.0.1-compatible detectors, alerting, bands; DEGAS guidance and alert filter |
 //! | [`sim`] | closed loop: dynamics, 1 Hz DAA → alert filter → pilot → formatter, visual observers |
 //! | [`sweep`] | paired nominal / mitigated runs over an encounter set (rayon), failures recorded |
+//! | [`study`] | experiment files, grids, encounter-major sweeps with shards, resume and merge, results directory |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
@@ -36,6 +37,7 @@ pub mod metrics;
 pub mod pilot;
 pub mod rng;
 pub mod sim;
+pub mod study;
 pub mod sweep;
 pub mod tables;
 pub mod units;

@@ -37,6 +37,25 @@ const MAP: &[(&str, &[&str])] = &[
             "io",
         ],
     ),
+    (
+        "study",
+        &[
+            "sweep",
+            "sim",
+            "metrics",
+            "encounter",
+            "acquisition",
+            "look",
+            "tables",
+            "daa",
+            "pilot",
+            "dynamics",
+            "math",
+            "units",
+            "rng",
+            "io",
+        ],
+    ),
     ("report", &["sweep", "metrics", "io", "units"]),
 ];
 

@@ -22,3 +22,5 @@ mod oracle_csv;
 mod risk_ratio;
 mod sim_cli;
 mod sim_sweep;
+mod study;
+mod study_cli;

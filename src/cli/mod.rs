@@ -8,7 +8,10 @@ use clap::{Parser, Subcommand};
 mod acquire;
 mod daa;
 mod encounters;
+mod merge;
 mod run;
+mod study;
+mod sweep;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -32,6 +35,12 @@ enum Command {
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
     Run(run::Args),
+    /// Run an experiment file (grid of configurations) into a results directory; resumable, shardable.
+    Sweep(sweep::Args),
+    /// Combine the shard directories of a sharded sweep into the results files.
+    Merge(merge::Args),
+    /// The study's whole experiment (64 configurations, embedded) and its report.
+    Study(study::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -43,6 +52,9 @@ pub fn main() -> ExitCode {
         Command::Encounters(args) => encounters::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
+        Command::Sweep(args) => sweep::run(args),
+        Command::Merge(args) => merge::run(args),
+        Command::Study(args) => study::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

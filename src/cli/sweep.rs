@@ -1,0 +1,108 @@
+//! `seebeseen sweep EXPERIMENT.toml --out DIR [--shard I/N] [--threads T] [--no-report] [--quiet]`:
+//! runs (or resumes) an experiment into a results directory (docs/study.md, contracts §2–3).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, bail};
+use seebeseen::study::{Experiment, prepare};
+
+/// Arguments of `seebeseen sweep`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Experiment file (TOML, docs/study.md), e.g. configs/study.toml.
+    #[arg(value_name = "EXPERIMENT.toml")]
+    experiment: PathBuf,
+    /// Results directory (created; rerunning the same command resumes).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Run only shard I of N (0-based, 0 ≤ I < N) into DIR/shard-I-of-N; default from
+    /// SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT when both are set. Combine with `seebeseen merge DIR`.
+    #[arg(long, value_name = "I/N")]
+    shard: Option<String>,
+    /// Worker threads (0 = all cores). Results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Do not write the report after an unsharded run.
+    #[arg(long)]
+    no_report: bool,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Parses `I/N` (0-based).
+pub fn parse_shard(s: &str) -> anyhow::Result<(u64, u64)> {
+    let parsed =
+        s.split_once('/').and_then(|(i, n)| Some((i.trim().parse::<u64>().ok()?, n.trim().parse::<u64>().ok()?)));
+    match parsed {
+        Some((i, n)) if n >= 1 && i < n => Ok((i, n)),
+        _ => bail!("--shard {s}: expected I/N with 0 ≤ I < N (0-based shard index, shard count ≥ 1)"),
+    }
+}
+
+/// `--shard`, else the Slurm array variables when both are set.
+pub fn shard_or_slurm(arg: Option<&str>) -> anyhow::Result<Option<(u64, u64)>> {
+    if let Some(s) = arg {
+        return parse_shard(s).map(Some);
+    }
+    match (std::env::var("SLURM_ARRAY_TASK_ID"), std::env::var("SLURM_ARRAY_TASK_COUNT")) {
+        (Ok(i), Ok(n)) => {
+            parse_shard(&format!("{i}/{n}")).map(Some).context("from SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT")
+        }
+        _ => Ok(None),
+    }
+}
+
+/// Writes the report of a finished results directory.
+pub fn report(dir: &Path) -> anyhow::Result<()> {
+    // TODO(lead): call `seebeseen::report::write_report(dir)` once the report module is on main.
+    let _ = dir;
+    Ok(())
+}
+
+/// Runs a validated experiment (shared by `sweep` and `study`).
+pub fn execute(
+    exp: &Experiment,
+    exp_path: &Path,
+    out: &Path,
+    shard: Option<(u64, u64)>,
+    threads: usize,
+    no_report: bool,
+    quiet: bool,
+) -> anyhow::Result<()> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+    let prepared = prepare(exp, exp_path)?;
+    let total = prepared.encounters(shard);
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(total) };
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} encounters × configurations of their set, {per_sec}, eta {eta}",
+    ) {
+        bar.set_style(style);
+    }
+    let stats = pool.install(|| prepared.run(out, shard, &|n| bar.inc(n)))?;
+    bar.finish_and_clear();
+    eprintln!(
+        "seebeseen: {} configurations, {} encounters in {:.1} s ({} chunks computed, {} reused) → {}",
+        prepared.configurations().len(),
+        stats.encounters,
+        stats.wall_s,
+        stats.chunks_computed,
+        stats.chunks_reused,
+        stats.work_dir.display()
+    );
+    match shard {
+        Some((_, n)) => {
+            eprintln!("seebeseen: shard done; after all {n} shards run `seebeseen merge {}`", out.display())
+        }
+        None if !no_report => report(out)?,
+        None => {}
+    }
+    Ok(())
+}
+
+/// Runs `seebeseen sweep`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let exp = Experiment::read(&args.experiment)?;
+    let shard = shard_or_slurm(args.shard.as_deref())?;
+    execute(&exp, &args.experiment, &args.out, shard, args.threads, args.no_report, args.quiet)
+}

@@ -1,0 +1,169 @@
+//! Grid expansion: per encounter set, the Cartesian product of the axes (fixed parameters as
+//! one-value axes) → [`Configuration`]s with stable slug ids such as `fw-r3-b8500-weighted`
+//! (the set prefix, then every axis with two or more values, in the column order).
+
+use serde::{Deserialize, Serialize};
+
+use super::experiment::{BUILTIN_AREA_SOURCE, Experiment};
+
+/// One point of the grid: everything that distinguishes a mitigated run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Configuration {
+    /// Unique slug (`configurations.csv` `config_id`, file name under `encounters/`).
+    pub id: String,
+    /// Index of its encounter set in the experiment.
+    pub set: usize,
+    /// Encounter-set name.
+    pub encounter_set: String,
+    /// Area-table source name.
+    pub area_source: String,
+    /// Ownship airframe (ICAO).
+    pub ownship: String,
+    /// Intruder airframe (ICAO).
+    pub intruder: String,
+    /// R, nmi.
+    pub visual_range_nmi: f64,
+    /// β, sr⁻¹·s⁻¹.
+    pub beta_per_sr_s: f64,
+    /// Scan pattern name.
+    pub scan: String,
+    /// Field-of-view name.
+    pub fov: String,
+    /// Response delay, s.
+    pub delay_s: f64,
+    /// Pilot mode.
+    pub pilot: String,
+    /// Who sees.
+    pub see: String,
+    /// Post-acquisition behaviour.
+    pub post_acquisition: String,
+}
+
+fn num_axis(axis: &Option<Vec<f64>>, fixed: Option<f64>, default: f64) -> Vec<f64> {
+    axis.clone().unwrap_or_else(|| vec![fixed.unwrap_or(default)])
+}
+
+fn name_axis(axis: &Option<Vec<String>>, fixed: &Option<String>, default: &str) -> Vec<String> {
+    axis.clone().unwrap_or_else(|| vec![fixed.clone().unwrap_or_else(|| default.to_string())])
+}
+
+/// Number formatting in slugs: Rust `{}` of f64 (`3`, `2.5`, `4250`).
+fn num(v: f64) -> String {
+    format!("{v}")
+}
+
+/// Expands the grid. `airframes[i]` are set i's default [ownship, intruder] types (its own keys
+/// or the class defaults); `[fixed]`/`[axes]` airframes override them.
+pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration> {
+    let f = &exp.fixed;
+    let a = &exp.axes;
+    let ranges = num_axis(&a.visual_range_nmi, f.visual_range_nmi, 3.0);
+    let betas = num_axis(&a.beta_per_sr_s, f.beta_per_sr_s, 17000.0);
+    let delays = num_axis(&a.delay_s, f.delay_s, 10.0);
+    let scans = name_axis(&a.scan, &f.scan, "weighted");
+    let fovs = name_axis(&a.fov, &f.fov, "study");
+    let sources = name_axis(&a.area_source, &f.area_source, BUILTIN_AREA_SOURCE);
+    let pilots = name_axis(&a.pilot, &f.pilot, "stochastic");
+    let sees = name_axis(&a.see, &f.see, "both");
+    let posts = name_axis(&a.post_acquisition, &f.post_acquisition, "latch");
+    let mut out = Vec::new();
+    for (si, set) in exp.encounter_sets.iter().enumerate() {
+        if a.encounter_set.as_ref().is_some_and(|list| !list.contains(&set.name)) {
+            continue;
+        }
+        let owns = a.ownship.clone().unwrap_or_else(|| vec![f.ownship.clone().unwrap_or(airframes[si][0].clone())]);
+        let ints = a.intruder.clone().unwrap_or_else(|| vec![f.intruder.clone().unwrap_or(airframes[si][1].clone())]);
+        // Axis order = column order; the last axis varies fastest.
+        let dims = [
+            sources.len(),
+            owns.len(),
+            ints.len(),
+            ranges.len(),
+            betas.len(),
+            scans.len(),
+            fovs.len(),
+            delays.len(),
+            pilots.len(),
+            sees.len(),
+            posts.len(),
+        ];
+        let mut k = [0usize; 11];
+        loop {
+            let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
+            let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], &scans[k[5]], &fovs[k[6]], delays[k[7]]);
+            let (pilot, see, post) = (&pilots[k[8]], &sees[k[9]], &posts[k[10]]);
+            let parts = [
+                format!("area-{src}"),
+                format!("own-{own}"),
+                format!("int-{int}"),
+                format!("r{}", num(r)),
+                format!("b{}", num(b)),
+                scan.clone(),
+                format!("fov-{fov}"),
+                format!("d{}", num(d)),
+                pilot.clone(),
+                format!("see-{see}"),
+                post.clone(),
+            ];
+            let mut id = exp.short(si).to_string();
+            for (p, n) in parts.iter().zip(dims) {
+                if n > 1 {
+                    id.push('-');
+                    id.push_str(p);
+                }
+            }
+            out.push(Configuration {
+                id,
+                set: si,
+                encounter_set: set.name.clone(),
+                area_source: src.clone(),
+                ownship: own.clone(),
+                intruder: int.clone(),
+                visual_range_nmi: r,
+                beta_per_sr_s: b,
+                scan: scan.clone(),
+                fov: fov.clone(),
+                delay_s: d,
+                pilot: pilot.clone(),
+                see: see.clone(),
+                post_acquisition: post.clone(),
+            });
+            // Odometer step.
+            let mut axis = dims.len();
+            loop {
+                if axis == 0 {
+                    break;
+                }
+                axis -= 1;
+                k[axis] += 1;
+                if k[axis] < dims[axis] {
+                    break;
+                }
+                k[axis] = 0;
+            }
+            if k.iter().all(|&x| x == 0) {
+                break;
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn study_grid_has_64_configurations_with_unique_slugs() {
+        let exp = Experiment::parse(crate::study::STUDY_TOML, std::path::Path::new("study.toml")).unwrap();
+        let af = vec![["c172".to_string(), "c172".to_string()], ["r22".to_string(), "r22".to_string()]];
+        let g = expand(&exp, &af);
+        assert_eq!(g.len(), 64);
+        let ids: std::collections::BTreeSet<_> = g.iter().map(|c| c.id.clone()).collect();
+        assert_eq!(ids.len(), 64);
+        assert_eq!(g[0].id, "fw-r2-b4250-uniform");
+        assert_eq!(g[1].id, "fw-r2-b4250-weighted");
+        assert_eq!(g[63].id, "rw-r5-b17000-weighted");
+        assert_eq!(g[63].ownship, "r22");
+    }
+}

@@ -1,0 +1,61 @@
+//! Study sweeps (issue 7): an experiment file → a grid of configurations → paired nominal /
+//! mitigated runs over deterministic encounter sets → the results directory of
+//! `contracts.md` §2 (`configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`,
+//! `manifest.json`, `experiment.toml`, `timing.json`).
+//!
+//! - [`experiment`]: the TOML schema (unit-suffixed keys, unknown keys rejected with a
+//!   suggestion), validation before any work, normalisation and the experiment hash.
+//! - [`grid`]: axes → [`Configuration`]s with stable slug ids (`fw-r3-b8500-weighted`).
+//! - [`scenario`]: a configuration → [`crate::sim::SimConfig`]; encounter sets, area sources,
+//!   DAIDALUS configuration.
+//! - [`runner`]: the encounter-major loop. Each encounter is generated from (seed, id), flown
+//!   once nominal and once mitigated per configuration of its set; rayon over encounters;
+//!   checkpoint chunks (atomic) so a rerun resumes; shards `I/N` run contiguous id ranges.
+//! - [`merge`]: shard directories → the same files as an unsharded run, byte for byte.
+//!
+//! All configurations share the seed, so they see the same encounters and the same pilot and
+//! acquisition random numbers (common random numbers): differences between configurations are
+//! not blurred by sampling noise. The bootstrap of configuration c is keyed by (seed, c's id).
+//! Spec: `avoidance.md` §5.4 (ratios), `encounters.md` (sets); docs: `docs/study.md`.
+
+pub mod chunks;
+pub mod experiment;
+pub mod grid;
+pub mod merge;
+pub mod results;
+pub mod runner;
+pub mod scenario;
+
+pub use experiment::{AreaSourceSpec, Axes, Experiment, Fixed, GeneratorKind, SetSpec};
+pub use grid::{Configuration, expand};
+pub use merge::{MergeStats, merge};
+pub use results::{CONFIGURATION_COLUMNS, ENCOUNTER_COLUMNS, Plan};
+pub use runner::{Prepared, RunStats, prepare, work_dir};
+pub use scenario::{Scenario, default_airframe};
+
+use crate::io::Location;
+
+/// The study's experiment (`configs/study.toml`), embedded for `seebeseen study`.
+pub const STUDY_TOML: &str = include_str!("../../configs/study.toml");
+
+/// Encounters per set of the `--quick` preset (same grid).
+pub const QUICK_ENCOUNTERS_PER_SET: u64 = 200;
+
+/// Why a study cannot run.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// A bad experiment file, directory or checkpoint, with its location.
+    #[error("{location}: {message}")]
+    Invalid {
+        /// File, line, key.
+        location: Location,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+    /// An input (encounter config, model, tables, DAIDALUS file) could not be set up.
+    #[error("{0}")]
+    Setup(String),
+    /// Writing results.
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+}

@@ -1,0 +1,277 @@
+//! The results directory (contracts §2): per-encounter rows, per-configuration ratios
+//! recomputed from them, `configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`,
+//! `manifest.json`. Numbers are Rust `{}` of f64 (shortest round-trip form), `NaN` when undefined;
+//! booleans 0/1. Everything here is deterministic.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use super::StudyError;
+use super::grid::Configuration;
+use crate::io::atomic_write;
+use crate::metrics::{BootstrapConfig, PairedOutcome, RunOutcome, bootstrap_ci, risk_ratio};
+use crate::rng::{fnv1a64, splitmix64};
+use crate::sweep::RunResult;
+
+/// `encounters/<config_id>.csv` header.
+pub const ENCOUNTER_COLUMNS: &str = "encounter_id,weight,nom_nmac,mit_nmac,nom_hmd_ft,nom_vmd_ft,nom_tca_s,mit_hmd_ft,\
+mit_vmd_ft,mit_tca_s,nom_lowc,mit_lowc,own_acquired,own_t_acq_s,int_acquired,int_t_acq_s,own_t_maneuver_s,\
+int_t_maneuver_s";
+
+/// `configurations.csv` header.
+pub const CONFIGURATION_COLUMNS: &str = "config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,\
+beta_per_sr_s,scan,fov,delay_s,pilot,see,post_acquisition,n_encounters,n_failed,n_nominal_nmac,n_mitigated_nmac,rr,\
+rr_unresolved,rr_induced,rr_sigma,rr_ci_lo,rr_ci_hi,unresolved_ci_lo,unresolved_ci_hi,induced_ci_lo,induced_ci_hi,\
+lowc_ratio,p_acq_own,p_acq_int";
+
+/// One encounter set as run (manifest entry).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SetPlan {
+    /// Set name.
+    pub name: String,
+    /// Id prefix.
+    pub short: String,
+    /// `synthetic` or `mit-ll`.
+    pub source: String,
+    /// Model files (name, sha256).
+    pub model_files: Vec<(String, String)>,
+    /// Encounters (ids 1..=count).
+    pub count: u64,
+    /// sha256 of the resolved encounter config.
+    pub config_sha256: String,
+}
+
+/// Everything the final files need besides the rows (`chunks/plan.json`; identical in every
+/// shard of one experiment).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    /// sha256 of the normalised experiment TOML.
+    pub experiment_sha256: String,
+    /// Experiment seed.
+    pub seed: u64,
+    /// Bootstrap resamples.
+    pub bootstrap_resamples: usize,
+    /// Encounters per chunk.
+    pub chunk_encounters: u64,
+    /// Sets.
+    pub sets: Vec<SetPlan>,
+    /// Area sources (name, label).
+    pub area_sources: Vec<(String, String)>,
+    /// The grid.
+    pub configurations: Vec<Configuration>,
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or_else(|| "NaN".to_string(), |v| v.to_string())
+}
+
+/// One `encounters/<config_id>.csv` row (no newline).
+pub fn encounter_row(id: u64, weight: f64, nominal: &RunOutcome, mitigated: &RunResult) -> String {
+    let (n, m) = (&nominal.common, &mitigated.outcome.common);
+    let [own, int] = &mitigated.acquisition;
+    format!(
+        "{id},{weight},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        u8::from(n.nmac),
+        u8::from(m.nmac),
+        n.hmd_ft,
+        n.vmd_ft,
+        n.tca_s,
+        m.hmd_ft,
+        m.vmd_ft,
+        m.tca_s,
+        u8::from(nominal.well_clear.lowc),
+        u8::from(mitigated.outcome.well_clear.lowc),
+        u8::from(own.acquired),
+        opt(own.t_acquisitions_s.first().copied()),
+        u8::from(int.acquired),
+        opt(int.t_acquisitions_s.first().copied()),
+        opt(own.t_first_maneuver_s),
+        opt(int.t_first_maneuver_s),
+    )
+}
+
+/// The fields of a row the ratios need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct RowFacts {
+    weight: f64,
+    nom_nmac: bool,
+    mit_nmac: bool,
+    nom_lowc: bool,
+    mit_lowc: bool,
+    own_before_tca: bool,
+    int_before_tca: bool,
+}
+
+fn facts(row: &str) -> Result<RowFacts, String> {
+    let f: Vec<&str> = row.split(',').collect();
+    if f.len() != 18 {
+        return Err(format!("row with {} fields (expected 18): {row}", f.len()));
+    }
+    let num = |i: usize| f[i].parse::<f64>().map_err(|_| format!("field {i} `{}` is not a number", f[i]));
+    let flag = |i: usize| match f[i] {
+        "0" => Ok(false),
+        "1" => Ok(true),
+        x => Err(format!("field {i} `{x}` is not 0/1")),
+    };
+    let tca = num(6)?;
+    Ok(RowFacts {
+        weight: num(1)?,
+        nom_nmac: flag(2)?,
+        mit_nmac: flag(3)?,
+        nom_lowc: flag(10)?,
+        mit_lowc: flag(11)?,
+        own_before_tca: num(13)? < tca,
+        int_before_tca: num(15)? < tca,
+    })
+}
+
+/// The bootstrap seed of a configuration: keyed by the experiment seed and the configuration
+/// id only (never by shard or thread).
+pub fn bootstrap_seed(seed: u64, config_id: &str) -> u64 {
+    splitmix64(seed ^ fnv1a64(config_id.as_bytes()))
+}
+
+/// A `configurations.csv` row from the configuration's rows.
+fn configuration_row(plan: &Plan, c: &Configuration, rows: &[String], n_failed: usize) -> Result<String, String> {
+    let facts: Vec<RowFacts> = rows.iter().map(|r| facts(r)).collect::<Result<_, _>>()?;
+    let pairs = |m: fn(&RowFacts) -> bool, n: fn(&RowFacts) -> bool| -> Vec<PairedOutcome> {
+        facts.iter().map(|f| PairedOutcome { weight: f.weight, mitigated: m(f), nominal: n(f) }).collect()
+    };
+    let nmac = pairs(|f| f.mit_nmac, |f| f.nom_nmac);
+    let unresolved = pairs(|f| f.mit_nmac && f.nom_nmac, |f| f.nom_nmac);
+    let induced = pairs(|f| f.mit_nmac && !f.nom_nmac, |f| f.nom_nmac);
+    let boot = BootstrapConfig {
+        resamples: plan.bootstrap_resamples,
+        seed: bootstrap_seed(plan.seed, &c.id),
+        ..Default::default()
+    };
+    let ci = |p: &[PairedOutcome]| bootstrap_ci(p, &boot).map_or((f64::NAN, f64::NAN), |ci| (ci.lo, ci.hi));
+    let est = risk_ratio(&nmac).ok();
+    let (rr_lo, rr_hi, un_lo, un_hi, in_lo, in_hi) = if est.is_some() {
+        let (a, b) = ci(&nmac);
+        let (c2, d) = ci(&unresolved);
+        let (e, f) = ci(&induced);
+        (a, b, c2, d, e, f)
+    } else {
+        (f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN)
+    };
+    let lowc = risk_ratio(&pairs(|f| f.mit_lowc, |f| f.nom_lowc)).map_or(f64::NAN, |e| e.ratio);
+    let sw: f64 = facts.iter().map(|f| f.weight).sum();
+    let p_acq = |sel: fn(&RowFacts) -> bool| {
+        if sw > 0.0 { facts.iter().filter(|f| sel(f)).map(|f| f.weight).sum::<f64>() / sw } else { f64::NAN }
+    };
+    // `+ 0.0` turns the −0 of empty f64 sums into 0.
+    let g = |f: fn(&crate::metrics::RatioEstimate) -> f64| est.as_ref().map_or(f64::NAN, f) + 0.0;
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
+        c.id,
+        c.encounter_set,
+        c.area_source,
+        c.ownship,
+        c.intruder,
+        c.visual_range_nmi,
+        c.beta_per_sr_s,
+        c.scan,
+        c.fov,
+        c.delay_s,
+        c.pilot,
+        c.see,
+        c.post_acquisition,
+        facts.len(),
+        n_failed,
+        facts.iter().filter(|f| f.nom_nmac).count(),
+        facts.iter().filter(|f| f.mit_nmac).count(),
+    );
+    let _ = write!(
+        s,
+        "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        g(|e| e.ratio),
+        g(|e| e.unresolved),
+        g(|e| e.induced),
+        g(|e| e.sigma),
+        rr_lo + 0.0,
+        rr_hi + 0.0,
+        un_lo + 0.0,
+        un_hi + 0.0,
+        in_lo + 0.0,
+        in_hi + 0.0,
+        lowc + 0.0,
+        p_acq(|f| f.own_before_tca) + 0.0,
+        p_acq(|f| f.int_before_tca) + 0.0,
+    );
+    Ok(s)
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+}
+
+/// Writes the §2 files (except `experiment.toml`, `timing.json`) into `out` from the rows of
+/// every configuration (`rows[k]` = configuration k's rows in id order) and the failures
+/// (config id, encounter id, reason). Returns the number of failure rows.
+pub fn write_results(
+    out: &Path,
+    plan: &Plan,
+    rows: &[Vec<String>],
+    failures: &[super::chunks::Failure],
+    nominal_runs: u64,
+) -> Result<usize, StudyError> {
+    let enc_dir = out.join("encounters");
+    std::fs::create_dir_all(&enc_dir).map_err(|e| crate::io::with_path(e, &enc_dir))?;
+    let lines: Vec<Result<String, String>> = plan
+        .configurations
+        .par_iter()
+        .zip(rows.par_iter())
+        .map(|(c, r)| {
+            let n_failed = failures.iter().filter(|f| f.0 == c.id).count();
+            configuration_row(plan, c, r, n_failed).map_err(|m| format!("configuration {}: {m}", c.id))
+        })
+        .collect();
+    let mut conf = format!("{CONFIGURATION_COLUMNS}\n");
+    for l in lines {
+        conf.push_str(&l.map_err(StudyError::Setup)?);
+        conf.push('\n');
+    }
+    for (c, r) in plan.configurations.iter().zip(rows) {
+        let mut s = String::with_capacity(ENCOUNTER_COLUMNS.len() + 1 + r.iter().map(|x| x.len() + 1).sum::<usize>());
+        s.push_str(ENCOUNTER_COLUMNS);
+        s.push('\n');
+        for x in r {
+            s.push_str(x);
+            s.push('\n');
+        }
+        atomic_write(&enc_dir.join(format!("{}.csv", c.id)), s.as_bytes())?;
+    }
+    atomic_write(&out.join("configurations.csv"), conf.as_bytes())?;
+    let mut fail = String::from("config_id,encounter_id,reason\n");
+    for (c, e, r) in failures {
+        let _ = writeln!(fail, "{c},{e},{}", csv_field(r));
+    }
+    atomic_write(&out.join("failures.csv"), fail.as_bytes())?;
+    let manifest = serde_json::json!({
+        "tool": "seebeseen",
+        "version": env!("CARGO_PKG_VERSION"),
+        "experiment_sha256": plan.experiment_sha256,
+        "seed": plan.seed,
+        "bootstrap_resamples": plan.bootstrap_resamples,
+        "encounter_sets": plan.sets.iter().map(|s| serde_json::json!({
+            "name": s.name,
+            "source": s.source,
+            "model_files": s.model_files.iter().map(|(p, h)| serde_json::json!({"path": p, "sha256": h})).collect::<Vec<_>>(),
+            "count": s.count,
+            "config_sha256": s.config_sha256,
+        })).collect::<Vec<_>>(),
+        "area_sources": plan.area_sources.iter().map(|(n, l)| serde_json::json!({"name": n, "label": l})).collect::<Vec<_>>(),
+        "configurations": plan.configurations.len(),
+        "nominal_runs": nominal_runs,
+        "failures": failures.len(),
+    });
+    let text = serde_json::to_string_pretty(&manifest).map_err(|e| StudyError::Setup(e.to_string()))?;
+    atomic_write(&out.join("manifest.json"), format!("{text}\n").as_bytes())?;
+    Ok(failures.len())
+}

@@ -1,0 +1,348 @@
+//! The encounter-major runner: per set and chunk, every encounter is generated from (seed, id)
+//! (so a shard generates only its own ids), flown ONCE nominal, then once mitigated per
+//! configuration of its set; rayon over encounters (results independent of the thread count).
+//! Chunks are written atomically and reused on a rerun; an unsharded run then assembles the
+//! results directory, a sharded run stops after its chunks (`seebeseen merge` assembles).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::StudyError;
+use super::chunks::{Chunk, Failure, chunk_path, chunk_ranges, shard_range};
+use super::experiment::Experiment;
+use super::grid::{Configuration, expand};
+use super::results::{Plan, SetPlan, encounter_row, write_results};
+use super::scenario::{AreaSources, ResolvedSet, Scenario, daa_config, resolve_set};
+use crate::encounter::Workspace;
+use crate::io::{Location, atomic_write, sha256_hex, with_path};
+use crate::metrics::WellClearThresholds;
+use crate::sim::{RunMode, SimConfig, SimEncounter};
+use crate::sweep::run_metrics;
+
+/// An experiment with every file loaded and every check passed: ready to run.
+#[derive(Debug)]
+pub struct Prepared {
+    /// The experiment.
+    pub experiment: Experiment,
+    /// Normalised TOML (`experiment.toml`).
+    pub toml: String,
+    /// The plan (hash, sets, sources, grid).
+    pub plan: Plan,
+    sets: Vec<ResolvedSet>,
+    sims: Vec<SimConfig>,
+    nominal: SimConfig,
+}
+
+/// What a run did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunStats {
+    /// Directory written (DIR or DIR/shard-I-of-N).
+    pub work_dir: PathBuf,
+    /// Chunks computed in this invocation.
+    pub chunks_computed: usize,
+    /// Chunks reused from an earlier (interrupted) invocation.
+    pub chunks_reused: usize,
+    /// Encounters of this run (all sets, this shard).
+    pub encounters: u64,
+    /// Wall time, s.
+    pub wall_s: f64,
+    /// Start time, UTC.
+    pub started_utc: String,
+}
+
+/// Resolves files (encounter models, area tables, DAIDALUS config) and the grid; fails before
+/// any work when something is missing. `exp_path` locates relative paths and names messages.
+pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, StudyError> {
+    let base = exp_path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let toml = experiment.to_toml()?;
+    let hash = sha256_hex(toml.as_bytes());
+    let sets: Vec<ResolvedSet> =
+        experiment.encounter_sets.iter().map(|s| resolve_set(s, exp_path, &base)).collect::<Result<_, _>>()?;
+    let airframes: Vec<[String; 2]> = sets.iter().map(|s| s.airframes.clone()).collect();
+    let configurations = expand(experiment, &airframes);
+    let daa = daa_config(experiment, &base)?;
+    let mut areas = AreaSources::load(experiment, &configurations, &base)?;
+    let mut sims = Vec::with_capacity(configurations.len());
+    for c in &configurations {
+        let own = areas.lookup(&c.area_source, &c.ownship)?;
+        let int = areas.lookup(&c.area_source, &c.intruder)?;
+        sims.push(
+            Scenario::of(c, experiment.seed)
+                .sim_config(daa.clone(), own, int)
+                .map_err(|e| StudyError::Setup(format!("configuration {}: {e}", c.id)))?,
+        );
+    }
+    // The nominal run does not depend on the configuration (no operator, observers cannot
+    // change trajectories): fly it once, without observers.
+    let mut nominal = SimConfig::degas_integration_test(daa);
+    nominal.seed = experiment.seed;
+    let plan = Plan {
+        experiment_sha256: hash,
+        seed: experiment.seed,
+        bootstrap_resamples: experiment.bootstrap_resamples,
+        chunk_encounters: experiment.chunk_encounters,
+        sets: experiment
+            .encounter_sets
+            .iter()
+            .zip(&sets)
+            .enumerate()
+            .map(|(i, (spec, r))| SetPlan {
+                name: spec.name.clone(),
+                short: experiment.short(i).to_string(),
+                source: r.source.to_string(),
+                model_files: r.model_files.clone(),
+                count: spec.count,
+                config_sha256: r.config_sha256.clone(),
+            })
+            .collect(),
+        area_sources: areas.labels(),
+        configurations,
+    };
+    Ok(Prepared { experiment: experiment.clone(), toml, plan, sets, sims, nominal })
+}
+
+/// The work directory of a shard (`DIR/shard-I-of-N`) or DIR itself.
+pub fn work_dir(out: &Path, shard: Option<(u64, u64)>) -> PathBuf {
+    match shard {
+        Some((i, n)) => out.join(format!("shard-{i}-of-{n}")),
+        None => out.to_path_buf(),
+    }
+}
+
+/// Creates `dir` or checks it holds this experiment (`experiment.toml` equal), then writes
+/// `experiment.toml` and `chunks/plan.json`.
+pub fn claim_dir(dir: &Path, toml: &str, plan: &Plan) -> Result<(), StudyError> {
+    std::fs::create_dir_all(dir.join("chunks")).map_err(|e| with_path(e, dir))?;
+    let exp_file = dir.join("experiment.toml");
+    match std::fs::read_to_string(&exp_file) {
+        Ok(old) if old == toml => {}
+        Ok(old) => {
+            return Err(StudyError::Invalid {
+                location: Location::file(&exp_file),
+                message: format!(
+                    "this directory holds a different experiment (sha256 {}; this run is {}): use another --out or remove it",
+                    sha256_hex(old.as_bytes()),
+                    plan.experiment_sha256
+                ),
+            });
+        }
+        Err(_) => {
+            let foreign = std::fs::read_dir(dir)
+                .map_err(|e| with_path(e, dir))?
+                .filter_map(Result::ok)
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .find(|n| n != "chunks" && !n.starts_with("shard-") && !n.starts_with(".tmp"));
+            if let Some(n) = foreign {
+                return Err(StudyError::Invalid {
+                    location: Location::file(dir),
+                    message: format!(
+                        "not empty (found `{n}`) and holds no experiment.toml: expected an empty directory or seebeseen results"
+                    ),
+                });
+            }
+            atomic_write(&exp_file, toml.as_bytes())?;
+        }
+    }
+    // Temporary files of a killed run (never renamed over a checkpoint) are removed.
+    let chunks = dir.join("chunks");
+    for e in std::fs::read_dir(&chunks).map_err(|e| with_path(e, &chunks))?.filter_map(Result::ok) {
+        let n = e.file_name().to_string_lossy().into_owned();
+        if n.starts_with('.') && n.contains(".tmp.") {
+            std::fs::remove_file(e.path()).map_err(|err| with_path(err, &e.path()))?;
+        }
+    }
+    let plan_text = serde_json::to_string_pretty(plan).map_err(|e| StudyError::Setup(e.to_string()))?;
+    atomic_write(&dir.join("chunks/plan.json"), plan_text.as_bytes())?;
+    Ok(())
+}
+
+impl Prepared {
+    /// Configuration indices of set `s`.
+    fn configs_of(&self, s: usize) -> Vec<usize> {
+        (0..self.plan.configurations.len()).filter(|&k| self.plan.configurations[k].set == s).collect()
+    }
+
+    /// Encounters this shard runs (all sets).
+    pub fn encounters(&self, shard: Option<(u64, u64)>) -> u64 {
+        let (i, n) = shard.unwrap_or((0, 1));
+        self.plan.sets.iter().map(|s| shard_range(s.count, i, n).count() as u64).sum()
+    }
+
+    /// The grid.
+    pub fn configurations(&self) -> &[Configuration] {
+        &self.plan.configurations
+    }
+
+    /// One encounter: rows (or failure reasons) for every configuration `ks` of set `s`.
+    fn encounter(&self, s: usize, ks: &[usize], id: u64, ws: &mut Workspace) -> Vec<Result<String, String>> {
+        let fail_all = |m: String| vec![Err(m); ks.len()];
+        let rec = match self.sets[s].generator.one(self.plan.seed, id, ws) {
+            Ok((r, _)) => r,
+            Err(e) => return fail_all(format!("encounter generation: {e}")),
+        };
+        if !(rec.weight.is_finite() && rec.weight >= 0.0) {
+            return fail_all(format!("weight {} (expected finite ≥ 0)", rec.weight));
+        }
+        let enc = match SimEncounter::from_record(&rec) {
+            Ok(e) => e,
+            Err(e) => return fail_all(e.to_string()),
+        };
+        let th = WellClearThresholds::DEFAULT;
+        let nominal = match run_metrics(&self.nominal, &enc, RunMode::Nominal, th) {
+            Ok(r) => r.outcome,
+            Err(e) => return fail_all(format!("nominal run: {e}")),
+        };
+        ks.iter()
+            .map(|&k| {
+                run_metrics(&self.sims[k], &enc, RunMode::Mitigated, th)
+                    .map(|m| encounter_row(id, rec.weight, &nominal, &m))
+                    .map_err(|e| format!("mitigated run: {e}"))
+            })
+            .collect()
+    }
+
+    fn compute_chunk(&self, s: usize, ks: &[usize], lo: u64, hi: u64, progress: &(dyn Fn(u64) + Sync)) -> Chunk {
+        let per: Vec<Vec<Result<String, String>>> = (lo..=hi)
+            .into_par_iter()
+            .map_init(Workspace::default, |ws, id| {
+                let r = self.encounter(s, ks, id, ws);
+                progress(1);
+                r
+            })
+            .collect();
+        let mut chunk = Chunk {
+            rows: ks.iter().map(|&k| (self.plan.configurations[k].id.clone(), Vec::new())).collect(),
+            failures: Vec::new(),
+        };
+        for (id, results) in (lo..=hi).zip(per) {
+            for (j, r) in results.into_iter().enumerate() {
+                match r {
+                    Ok(row) => chunk.rows[j].1.push(row),
+                    Err(m) => chunk.failures.push((chunk.rows[j].0.clone(), id, m)),
+                }
+            }
+        }
+        chunk
+    }
+
+    /// Runs (or resumes) this shard's chunks into [`work_dir`]; an unsharded run then writes the
+    /// results files. `progress(n)` is called as encounters finish (reused chunks at once).
+    pub fn run(
+        &self,
+        out: &Path,
+        shard: Option<(u64, u64)>,
+        progress: &(dyn Fn(u64) + Sync),
+    ) -> Result<RunStats, StudyError> {
+        let start = Instant::now();
+        let started_utc = utc_now();
+        let dir = work_dir(out, shard);
+        if shard.is_some() {
+            std::fs::create_dir_all(out).map_err(|e| with_path(e, out))?;
+            if let Ok(old) = std::fs::read_to_string(out.join("experiment.toml")) {
+                if old != self.toml {
+                    return Err(StudyError::Invalid {
+                        location: Location::file(out.join("experiment.toml")),
+                        message: "this directory holds a different experiment: use another --out or remove it".into(),
+                    });
+                }
+            }
+        }
+        claim_dir(&dir, &self.toml, &self.plan)?;
+        let (i, n) = shard.unwrap_or((0, 1));
+        let (mut computed, mut reused) = (0, 0);
+        for (s, set) in self.plan.sets.iter().enumerate() {
+            let ks = self.configs_of(s);
+            let ids: Vec<&str> = ks.iter().map(|&k| self.plan.configurations[k].id.as_str()).collect();
+            for (lo, hi) in chunk_ranges(shard_range(set.count, i, n), self.plan.chunk_encounters) {
+                let path = chunk_path(&dir, &set.short, lo, hi);
+                if Chunk::read(&path, &self.plan.experiment_sha256, &set.short, lo, hi, &ids)?.is_some() {
+                    reused += 1;
+                    progress(hi - lo + 1);
+                    continue;
+                }
+                let chunk = self.compute_chunk(s, &ks, lo, hi, progress);
+                atomic_write(&path, chunk.to_text(&self.plan.experiment_sha256, &set.short, lo, hi).as_bytes())?;
+                computed += 1;
+            }
+        }
+        if shard.is_none() {
+            let (rows, failures) = assemble(&self.plan, &[(dir.clone(), (0, 1))])?;
+            write_results(&dir, &self.plan, &rows, &failures, self.encounters(None))?;
+        }
+        let stats = RunStats {
+            work_dir: dir,
+            chunks_computed: computed,
+            chunks_reused: reused,
+            encounters: self.encounters(shard),
+            wall_s: start.elapsed().as_secs_f64(),
+            started_utc,
+        };
+        write_timing(&stats.work_dir, &stats, rayon::current_num_threads())?;
+        Ok(stats)
+    }
+}
+
+/// Reads every chunk of the given (work dir, shard) pairs into per-configuration rows (id order)
+/// and the failures (sorted by configuration, then encounter id).
+pub fn assemble(plan: &Plan, shards: &[(PathBuf, (u64, u64))]) -> Result<(Vec<Vec<String>>, Vec<Failure>), StudyError> {
+    let mut rows: Vec<Vec<String>> = vec![Vec::new(); plan.configurations.len()];
+    let mut failures = Vec::new();
+    for (s, set) in plan.sets.iter().enumerate() {
+        let ks: Vec<usize> = (0..plan.configurations.len()).filter(|&k| plan.configurations[k].set == s).collect();
+        let ids: Vec<&str> = ks.iter().map(|&k| plan.configurations[k].id.as_str()).collect();
+        for (dir, (i, n)) in shards {
+            for (lo, hi) in chunk_ranges(shard_range(set.count, *i, *n), plan.chunk_encounters) {
+                let path = chunk_path(dir, &set.short, lo, hi);
+                let chunk =
+                    Chunk::read(&path, &plan.experiment_sha256, &set.short, lo, hi, &ids)?.ok_or_else(|| {
+                        StudyError::Invalid {
+                            location: Location::file(&path),
+                            message: "checkpoint missing or incomplete: rerun the same command (it resumes)".into(),
+                        }
+                    })?;
+                for (j, (_, r)) in chunk.rows.into_iter().enumerate() {
+                    rows[ks[j]].extend(r);
+                }
+                failures.extend(chunk.failures);
+            }
+        }
+    }
+    let order = |id: &str| plan.configurations.iter().position(|c| c.id == id).unwrap_or(usize::MAX);
+    failures.sort_by_key(|(c, e, _)| (order(c), *e));
+    Ok((rows, failures))
+}
+
+/// Current UTC time as `YYYY-MM-DDTHH:MM:SSZ`.
+pub fn utc_now() -> String {
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as i64;
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    // Civil from days (H. Hinnant's algorithm).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+/// `timing.json` (not deterministic).
+pub fn write_timing(dir: &Path, stats: &RunStats, threads: usize) -> Result<(), StudyError> {
+    let t = serde_json::json!({
+        "wall_s": stats.wall_s,
+        "threads": threads,
+        "encounters": stats.encounters,
+        "encounters_per_s": stats.encounters as f64 / stats.wall_s.max(1e-9),
+        "started_utc": stats.started_utc,
+        "chunks_computed": stats.chunks_computed,
+        "chunks_reused": stats.chunks_reused,
+    });
+    let text = serde_json::to_string_pretty(&t).map_err(|e| StudyError::Setup(e.to_string()))?;
+    atomic_write(&dir.join("timing.json"), format!("{text}\n").as_bytes())?;
+    Ok(())
+}

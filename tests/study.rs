@@ -1,0 +1,319 @@
+//! Study sweeps (issue 7 items 1, 2, 7): bad experiment files are rejected before any work with
+//! exact messages; merged shards equal an unsharded run byte for byte; a run resumes after
+//! chunks are lost, recomputing only those; results do not depend on the thread count; the
+//! qualitative trends hold (RR falls as R or β grows). Inputs: built-in synthetic encounter
+//! sets, built-in area tables, `DEGAS_noncoop.conf` from the reference folder.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use crate::util::reference;
+use seebeseen::study::{Experiment, STUDY_TOML, merge, prepare};
+
+/// A small valid experiment: 2 synthetic sets × R {2, 5} (4 configurations).
+pub fn small_toml(daa: &Path, count: u64, chunk: u64) -> String {
+    format!(
+        r#"name = "small"
+seed = 5
+bootstrap_resamples = 100
+chunk_encounters = {chunk}
+daa_config = "{}"
+
+[fixed]
+beta_per_sr_s = 17000.0
+scan = "weighted"
+
+[axes]
+visual_range_nmi = [2.0, 5.0]
+
+[[encounter_set]]
+name = "fixed-wing"
+short = "fw"
+generator = "synthetic"
+encounter_config = "fixed-wing"
+count = {count}
+
+[[encounter_set]]
+name = "rotary-wing"
+short = "rw"
+generator = "synthetic"
+encounter_config = "rotary-wing"
+count = {count}
+"#,
+        daa.display()
+    )
+}
+
+/// The results files of a directory (everything except timing.json, chunks/ and shard-*/).
+pub fn results_tree(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    for name in ["experiment.toml", "manifest.json", "configurations.csv", "failures.csv"] {
+        out.insert(name.to_string(), std::fs::read(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}")));
+    }
+    for e in std::fs::read_dir(dir.join("encounters")).unwrap() {
+        let p = e.unwrap().path();
+        out.insert(format!("encounters/{}", p.file_name().unwrap().to_string_lossy()), std::fs::read(&p).unwrap());
+    }
+    out
+}
+
+pub fn daa_conf() -> Option<PathBuf> {
+    reference::path("daidalus-v2.0.1/DEGAS_noncoop.conf")
+}
+
+fn parse_err(text: &str) -> String {
+    match Experiment::parse(text, Path::new("exp.toml")) {
+        Ok(_) => panic!("accepted:\n{text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_experiment_files_are_rejected_with_exact_messages() {
+    let base = small_toml(Path::new("/x/DEGAS_noncoop.conf"), 10, 5);
+    assert!(Experiment::parse(&base, Path::new("exp.toml")).is_ok());
+    let with = |from: &str, to: &str| {
+        assert!(base.contains(from), "{from}");
+        base.replacen(from, to, 1)
+    };
+    let cases: Vec<(String, &str)> = vec![
+        (
+            with("beta_per_sr_s = 17000.0", "visual_range = 3.0"),
+            "exp.toml: line 8: unknown key `visual_range`; did you mean `visual_range_nmi`? (keys carry their unit; expected one of `visual_range_nmi`,",
+        ),
+        (
+            with("visual_range_nmi = [2.0, 5.0]", "beta = [2.0, 5.0]"),
+            "exp.toml: line 12: unknown key `beta`; did you mean `beta_per_sr_s`?",
+        ),
+        (
+            with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = []"),
+            "exp.toml: line 12: field axes.visual_range_nmi: empty axis (expected at least one value)",
+        ),
+        (
+            with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [2.0, 3.0, 2.0]"),
+            "exp.toml: line 12: field axes.visual_range_nmi: duplicate value 2 (expected distinct values)",
+        ),
+        (
+            with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [0.0, 5.0]"),
+            "exp.toml: line 12: field axes.visual_range_nmi: 0 (expected a finite visual range > 0 nmi)",
+        ),
+        (
+            with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [2.0]\nbeta_per_sr_s = [4250.0]"),
+            "exp.toml: line 13: field axes.beta_per_sr_s: `beta_per_sr_s` is set in both [fixed] and [axes] (contradictory: keep one)",
+        ),
+        (
+            with("scan = \"weighted\"", "scan = \"weigthed\""),
+            "exp.toml: line 9: field fixed.scan: `weigthed` (expected one of none, uniform, weighted)",
+        ),
+        (
+            with("count = 10\n", "count = 0\n"),
+            "exp.toml: line 19: field encounter_set[0].count: 0 (expected 1 ..= 1e9 encounters)",
+        ),
+        (
+            with("name = \"rotary-wing\"", "name = \"fixed-wing\""),
+            "exp.toml: line 22: field encounter_set[1].name: duplicate set name `fixed-wing`",
+        ),
+        (
+            with("encounter_config = \"fixed-wing\"", "encounter_config = \"fixed-wing\"\nmodel_dir = \"models\""),
+            "exp.toml: line 19: field encounter_set[0].model_dir: given for a synthetic set (contradictory: model files are used only with generator = \"mit-ll\")",
+        ),
+        (
+            with("scan = \"weighted\"", "scan = \"weighted\"\narea_source = \"degas\""),
+            "exp.toml: line 10: field fixed.area_source: `degas` is not a declared area source (expected `seebeseen` or a [[area_source]] name)",
+        ),
+        (with("seed = 5", "seed = \"five\""), "exp.toml: line 2: invalid type: string \"five\", expected u64"),
+        (
+            with("bootstrap_resamples = 100", "bootstrap_resamples = 0"),
+            "exp.toml: line 3: field bootstrap_resamples: 0 (expected ≥ 1; 1000 or more for study-grade CIs)",
+        ),
+        (
+            with("generator = \"synthetic\"", "generator = \"mitll\""),
+            "exp.toml: line 17: unknown variant `mitll`, expected `synthetic` or `mit-ll`",
+        ),
+        (
+            base.split("[[encounter_set]]").next().unwrap().to_string(),
+            "exp.toml: field encounter_set: no [[encounter_set]] declared (expected at least one)",
+        ),
+        (
+            with("scan = \"weighted\"", "scan = \"weighted\"\ndelay_s = -1.0"),
+            "exp.toml: line 10: field fixed.delay_s: -1 (expected a finite delay ≥ 0 s)",
+        ),
+    ];
+    for (text, want) in &cases {
+        let got = parse_err(text);
+        assert!(got.starts_with(want), "\n got: {got}\nwant: {want}");
+    }
+    assert!(cases.len() >= 8);
+}
+
+#[test]
+fn unknown_airframes_and_missing_files_fail_before_any_work() {
+    let base = small_toml(Path::new("/nonexistent/DEGAS_noncoop.conf"), 10, 5);
+    let dir = tempfile::tempdir().unwrap();
+    let exp = Experiment::parse(&base, Path::new("exp.toml")).unwrap();
+    let e = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err().to_string();
+    assert!(e.starts_with("daa_config: /nonexistent/DEGAS_noncoop.conf"), "{e}");
+    let Some(daa) = daa_conf() else { return };
+    let text = small_toml(&daa, 10, 5).replace("scan = \"weighted\"", "scan = \"weighted\"\nownship = \"zz99\"");
+    let exp = Experiment::parse(&text, Path::new("exp.toml")).unwrap();
+    let e = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err().to_string();
+    assert!(e.contains("unknown aircraft type \"zz99\""), "{e}");
+    let text = small_toml(&daa, 10, 5).replace("encounter_config = \"fixed-wing\"", "encounter_config = \"nope.toml\"");
+    let exp = Experiment::parse(&text, Path::new("exp.toml")).unwrap();
+    let e = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err().to_string();
+    assert!(e.contains("encounter set `fixed-wing`") && e.contains("nope.toml"), "{e}");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
+}
+
+#[test]
+fn the_study_file_is_the_64_configuration_grid() {
+    let exp = Experiment::parse(STUDY_TOML, Path::new("configs/study.toml")).unwrap();
+    assert_eq!(exp.encounter_sets.len(), 2);
+    assert!(exp.encounter_sets.iter().all(|s| s.count == 10_000));
+    // Normalising is idempotent and the normalised text parses to the same experiment.
+    let text = exp.to_toml().unwrap();
+    let again = Experiment::parse(&text, Path::new("experiment.toml")).unwrap();
+    assert_eq!(again, exp.normalised());
+    assert_eq!(again.to_toml().unwrap(), text);
+}
+
+#[test]
+fn merged_shards_equal_the_unsharded_run_and_threads_do_not_matter() {
+    let Some(daa) = daa_conf() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let exp_path = tmp.path().join("exp.toml");
+    let exp = Experiment::parse(&small_toml(&daa, 14, 4), &exp_path).unwrap();
+    let p = prepare(&exp, &exp_path).unwrap();
+    let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+    let one = tmp.path().join("one");
+    let s1 = pool(1).install(|| p.run(&one, None, &|_| {})).unwrap();
+    assert_eq!((s1.chunks_computed, s1.chunks_reused), (8, 0));
+    let two = tmp.path().join("two");
+    pool(2).install(|| p.run(&two, None, &|_| {})).unwrap();
+    let reference_tree = results_tree(&one);
+    assert_eq!(reference_tree, results_tree(&two), "1 vs 2 threads");
+    assert_eq!(reference_tree.len(), 4 + 4);
+    let sharded = tmp.path().join("sharded");
+    for i in [2, 0, 1] {
+        let s = pool(2).install(|| p.run(&sharded, Some((i, 3)), &|_| {})).unwrap();
+        assert_eq!(s.work_dir, sharded.join(format!("shard-{i}-of-3")));
+        assert!(!sharded.join("configurations.csv").exists(), "a shard writes only its own directory");
+    }
+    let m = merge(&sharded).unwrap();
+    assert_eq!((m.shards, m.configurations), (3, 4));
+    assert_eq!(reference_tree, results_tree(&sharded), "merge(shards) = unsharded");
+    // Table sanity: 14 encounters per configuration, ratios recomputed, header as the contract.
+    let conf = String::from_utf8(reference_tree["configurations.csv"].clone()).unwrap();
+    assert!(conf.starts_with("config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,beta_per_sr_s,scan,fov,delay_s,pilot,see,"));
+    let ids: Vec<&str> = conf.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(ids, ["fw-r2", "fw-r5", "rw-r2", "rw-r5"]);
+    for l in conf.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        assert_eq!(f[13].parse::<usize>().unwrap() + f[14].parse::<usize>().unwrap(), 14, "{l}");
+    }
+    // A missing shard is named.
+    std::fs::remove_dir_all(sharded.join("shard-1-of-3")).unwrap();
+    let e = merge(&sharded).unwrap_err().to_string();
+    assert!(e.ends_with("shard-1-of-3: missing (expected all 3 shards 0..2; run that shard first)"), "{e}");
+}
+
+#[test]
+fn a_rerun_resumes_recomputing_only_lost_chunks_and_guards_the_experiment() {
+    let Some(daa) = daa_conf() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let exp_path = tmp.path().join("exp.toml");
+    let exp = Experiment::parse(&small_toml(&daa, 12, 4), &exp_path).unwrap();
+    let p = prepare(&exp, &exp_path).unwrap();
+    let out = tmp.path().join("out");
+    let first = p.run(&out, None, &|_| {}).unwrap();
+    assert_eq!((first.chunks_computed, first.chunks_reused), (6, 0));
+    let before = results_tree(&out);
+    // Simulate a kill: one chunk never written, another cut short.
+    std::fs::remove_file(out.join("chunks/fw-5-8.txt")).unwrap();
+    let cut = out.join("chunks/rw-9-12.txt");
+    let text = std::fs::read_to_string(&cut).unwrap();
+    std::fs::write(&cut, &text[..text.len() / 2]).unwrap();
+    std::fs::remove_file(out.join("configurations.csv")).unwrap();
+    let counted = std::sync::atomic::AtomicU64::new(0);
+    let again = p.run(&out, None, &|n| _ = counted.fetch_add(n, std::sync::atomic::Ordering::Relaxed)).unwrap();
+    assert_eq!((again.chunks_computed, again.chunks_reused), (2, 4));
+    assert_eq!(counted.into_inner(), 24, "progress counts reused encounters too");
+    assert_eq!(before, results_tree(&out));
+    let timing: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("timing.json")).unwrap()).unwrap();
+    assert_eq!(timing["chunks_computed"], 2);
+    assert_eq!(timing["chunks_reused"], 4);
+    // Another experiment in the same directory is refused, naming the file.
+    let other = Experiment::parse(&small_toml(&daa, 12, 4).replace("seed = 5", "seed = 6"), &exp_path).unwrap();
+    let e = prepare(&other, &exp_path).unwrap().run(&out, None, &|_| {}).unwrap_err().to_string();
+    assert!(
+        e.starts_with(&format!(
+            "{}: this directory holds a different experiment (sha256 ",
+            out.join("experiment.toml").display()
+        )),
+        "{e}"
+    );
+    // A non-empty directory without an experiment is refused too.
+    let foreign = tmp.path().join("foreign");
+    std::fs::create_dir_all(&foreign).unwrap();
+    std::fs::write(foreign.join("notes.txt"), "mine").unwrap();
+    let e = p.run(&foreign, None, &|_| {}).unwrap_err().to_string();
+    assert!(e.ends_with("not empty (found `notes.txt`) and holds no experiment.toml: expected an empty directory or seebeseen results"), "{e}");
+}
+
+#[test]
+fn risk_ratio_falls_as_visual_range_or_search_effectiveness_grows() {
+    let Some(daa) = daa_conf() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    // Designed conflicts (|HMD| < 450 ft, |VMD| < 90 ft) between two large airframes, so most
+    // nominal runs are NMACs and acquisitions come early enough for maneuvers to matter.
+    let fw = seebeseen::study::scenario::BUILTIN_ENCOUNTER_CONFIGS[0].1;
+    let conflicts = fw
+        .replace("hmd_edges_ft = [-2000.0, -500.0, 500.0, 2000.0]", "hmd_edges_ft = [-450.0, 0.0, 450.0]")
+        .replace("hmd_proportions = [1.0, 1.0, 1.0]", "hmd_proportions = [1.0, 1.0]")
+        .replace("vmd_edges_ft = [-450.0, -100.0, 100.0, 450.0]", "vmd_edges_ft = [-90.0, 0.0, 90.0]")
+        .replace("vmd_proportions = [1.0, 1.0, 1.0]", "vmd_proportions = [1.0, 1.0]");
+    assert_ne!(conflicts, fw);
+    std::fs::write(tmp.path().join("conflicts.toml"), conflicts).unwrap();
+    let text = format!(
+        r#"name = "trends"
+seed = 3
+bootstrap_resamples = 200
+daa_config = "{}"
+[fixed]
+scan = "weighted"
+post_acquisition = "track-while-in-fov"
+ownship = "b744"
+intruder = "b744"
+[axes]
+visual_range_nmi = [2.0, 5.0]
+beta_per_sr_s = [4250.0, 17000.0]
+[[encounter_set]]
+name = "conflicts"
+short = "c"
+generator = "synthetic"
+encounter_config = "conflicts.toml"
+count = 150
+"#,
+        daa.display()
+    );
+    let exp_path = tmp.path().join("exp.toml");
+    let p = prepare(&Experiment::parse(&text, &exp_path).unwrap(), &exp_path).unwrap();
+    let out = tmp.path().join("out");
+    p.run(&out, None, &|_| {}).unwrap();
+    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
+    let rr: BTreeMap<String, (f64, usize)> = conf
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[0].to_string(), (f[17].parse().unwrap(), f[15].parse().unwrap()))
+        })
+        .collect();
+    println!("{rr:?}");
+    assert!(rr.values().all(|&(_, nominal)| nominal >= 100), "enough nominal NMACs");
+    let r = |k: &str| rr[k].0;
+    assert!(r("c-r2-b4250") > r("c-r2-b17000"), "β helps at R = 2");
+    assert!(r("c-r5-b4250") > r("c-r5-b17000"), "β helps at R = 5");
+    assert!(r("c-r2-b4250") > r("c-r5-b4250"), "R helps at β = 4250");
+    assert!(r("c-r2-b17000") > r("c-r5-b17000"), "R helps at β = 17000");
+}
