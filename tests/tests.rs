@@ -24,3 +24,5 @@ mod risk_ratio;
 mod sim_cli;
 mod sim_shared;
 mod sim_sweep;
+mod study;
+mod study_cli;
