@@ -136,3 +136,27 @@ fn aircraft_samples_follow_section_1_7() {
     assert!((means[0] - rows(11.5)).abs() < 3.0, "Markov rows {} vs {}", means[0], rows(11.5));
     assert!((means[1] - rows(23.8)).abs() < 4.0, "HEAD-compat rows {} vs {}", means[1], rows(23.8));
 }
+
+/// §1.7 step 2: with quantisation on, level aircraft (initial ḣ = 0) start on a multiple of
+/// 500 ft within 250 ft of the unquantised draw, everything else is unchanged (same stream).
+#[test]
+fn altitude_quantisation_applies_to_level_aircraft_only() {
+    let Some(m) = model("uncor_1200only_fwse_v1p2.txt") else { return };
+    let plain = BayesSampler::new(m, 1, 4, layers(), DbnSemantics::Markov, ZeroColumnPolicy::Redraw).unwrap();
+    let quant = plain.clone().with_quantized_altitude(true);
+    let (mut level, mut other) = (0, 0);
+    for i in 0..400 {
+        let a = plain.sample(&mut substream(5, i, Purpose("test/quantise"), 0), 60).unwrap();
+        let b = quant.sample(&mut substream(5, i, Purpose("test/quantise"), 0), 60).unwrap();
+        assert_eq!(a.script, b.script);
+        if a.script.rows()[0].dh_ftps == 0.0 {
+            level += 1;
+            assert_eq!(b.initial.h_ft % 500.0, 0.0, "{}", b.initial.h_ft);
+            assert!((b.initial.h_ft - a.initial.h_ft).abs() <= 250.0);
+        } else {
+            other += 1;
+            assert_eq!(a.initial, b.initial);
+        }
+    }
+    assert!(level > 50 && other > 50, "level {level}, climbing/descending {other}");
+}

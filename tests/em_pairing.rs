@@ -177,3 +177,56 @@ fn at_cpa_filter_mode_checks_only_the_closest_approach() {
     }
     assert!(below_somewhere, "whole-encounter behaviour would never go below 2000 ft");
 }
+
+/// The pre-flight VMD screen (src/encounter/screen.rs) changes nothing: the same encounters
+/// (records byte for byte, trial counts included) with the screen on and off, for both sets.
+#[test]
+fn vmd_screen_does_not_change_encounters() {
+    let Some(models) = reference::path("em-model-manned-bayes/model") else { return };
+    for (file, n) in [("fixed-wing.toml", 150u64), ("rotary-wing.toml", 60)] {
+        let p = configs_dir().join(file);
+        let mut cfg = EncounterConfig::read(&p).unwrap_or_else(|e| panic!("{e}"));
+        let on = cfg.resolve(&p, std::slice::from_ref(&models), None).unwrap().generate(3, 1..=n, &|| {}).unwrap();
+        cfg.vmd_screen = seebeseen::encounter::VmdScreen::Off;
+        let off = cfg.resolve(&p, std::slice::from_ref(&models), None).unwrap().generate(3, 1..=n, &|| {}).unwrap();
+        let json = |r: &Vec<seebeseen::encounter::EncounterRecord>| serde_json::to_string(r).unwrap();
+        assert_eq!(json(&on.0), json(&off.0), "{file}");
+        assert!(
+            on.1.vmd > 0 && on.1.vmd + on.1.filter == off.1.vmd + off.1.filter,
+            "{file}: {:?} vs {:?}",
+            on.1,
+            off.1
+        );
+    }
+}
+
+/// The empirical basis of the VMD screen's bound: on real fwse and rotorcraft aircraft flown
+/// to tCPA = 180 s at ≥ 60 kt throughout (slower ones are never screened), the height error
+/// of the commanded-rate prediction stays below the lag budget B + 10 ft (the screen uses
+/// 3·B + 100 ft per aircraft pair).
+#[test]
+fn vmd_screen_lag_budget_bounds_the_height_error() {
+    use seebeseen::encounter::{BayesSampler, DbnSemantics, EncounterModel, ZeroColumnPolicy, screen_script};
+    use seebeseen::rng::{Purpose, substream};
+    let layers = vec![[50.0, 500.0], [500.0, 1200.0], [1200.0, 3000.0], [3000.0, 5000.0]];
+    for name in ["uncor_1200only_fwse_v1p2.txt", "uncor_1200only_rotorcraft_v1p2.txt"] {
+        let Some(p) = reference::path(&format!("em-model-manned-bayes/model/{name}")) else { return };
+        let m = EncounterModel::read(&p).unwrap();
+        let s = BayesSampler::new(m, 1, 4, layers.clone(), DbnSemantics::Markov, ZeroColumnPolicy::Redraw).unwrap();
+        let (mut worst, mut track, mut screened) = (0.0f64, Vec::new(), 0);
+        for i in 0..1500 {
+            let a = s.sample(&mut substream(21, i, Purpose("test/screen"), 0), 220).unwrap();
+            let sc = screen_script(&a, None, 1800, 2200);
+            fly(&PointMass::em_core(), &a.initial, &a.script, 1800, &mut track);
+            let err = (track[1800].h_ft - sc.h_cpa_pred_ft).abs();
+            if sc.lag_budget_ft.is_infinite() {
+                continue; // slower than 60 kt before tCPA: never screened
+            }
+            screened += 1;
+            let ratio = err / (sc.lag_budget_ft + 10.0);
+            worst = worst.max(ratio);
+        }
+        eprintln!("{name}: {screened} of 1500 aircraft screenable, worst error / (B + 10 ft) = {worst:.3}");
+        assert!(worst < 1.0 && screened > 500, "{name}: {worst}, {screened}");
+    }
+}

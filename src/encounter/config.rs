@@ -9,6 +9,7 @@ use super::model_file::EncounterModel;
 use super::pairing::{AircraftFilter, FilterMode, PairingConfig, TcaCheck};
 use super::sample::{AircraftModel, SyntheticModel};
 use super::sampling::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
+use super::screen::VmdScreen;
 use super::weight::{Bins, EllipticArgument};
 use crate::io::{Located, Location};
 use crate::math::Real;
@@ -77,9 +78,22 @@ pub struct AircraftConfig {
     /// All-zero count column policy ("redraw", "first-bin", "hold").
     #[serde(default)]
     pub zero_column: ZeroColumnPolicy,
+    /// Round the initial height of level aircraft (initial ḣ = 0) to 500 ft, ties (remainder
+    /// = 250 ft) down (spec §1.7 step 2; the tool's `quantize…Alt500`, off by default).
+    /// Model files only.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub quantize_alt_500: bool,
     /// Parameters of the synthetic model (used when `model = "synthetic"`).
     #[serde(default)]
     pub synthetic: Option<SyntheticModel>,
+}
+
+fn is_default_screen(s: &VmdScreen) -> bool {
+    *s == VmdScreen::default()
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 fn one() -> usize {
@@ -136,6 +150,9 @@ pub struct EncounterConfig {
     /// Trials per encounter before stopping with an error.
     #[serde(default = "max_trials")]
     pub max_trials: u64,
+    /// Pre-flight VMD screen: "bounded" (default) or "off" (docs/encounters.md, Performance).
+    #[serde(default, skip_serializing_if = "is_default_screen")]
+    pub vmd_screen: VmdScreen,
     /// Ownship.
     pub ownship: AircraftConfig,
     /// Intruder.
@@ -195,6 +212,7 @@ impl EncounterConfig {
             max_speed_kt: Some(250.0),
             dbn: DbnSemantics::Markov,
             zero_column: ZeroColumnPolicy::Redraw,
+            quantize_alt_500: false,
             synthetic: Some(SyntheticModel::default()),
         };
         Self {
@@ -214,6 +232,7 @@ impl EncounterConfig {
             tca_margin_s: 1.0,
             elliptic: EllipticArgument::Exact,
             max_trials: 20_000,
+            vmd_screen: VmdScreen::Bounded,
             ownship: ac("ownship"),
             intruder: ac("intruder"),
         }
@@ -282,6 +301,13 @@ impl EncounterConfig {
                 }
             }
             if ac.model == SYNTHETIC {
+                if ac.quantize_alt_500 {
+                    return Err(bad(
+                        &key("quantize_alt_500"),
+                        "true with the synthetic model (expected false: quantisation applies to model files only)"
+                            .into(),
+                    ));
+                }
                 let s = ac.synthetic.clone().unwrap_or_default();
                 s.validate().map_err(|m| bad(&key("synthetic"), m))?;
                 models.push(AircraftModel::Synthetic(s));
@@ -323,7 +349,8 @@ impl EncounterConfig {
                     ac.dbn,
                     ac.zero_column,
                 )
-                .map_err(|e| bad(&key("model"), e.to_string()))?;
+                .map_err(|e| bad(&key("model"), e.to_string()))?
+                .with_quantized_altitude(ac.quantize_alt_500);
                 models.push(AircraftModel::Bayes(Box::new(s)));
             }
             filters.push(f);
@@ -343,6 +370,7 @@ impl EncounterConfig {
             tca_check: self.tca_check,
             tca_margin_s: self.tca_margin_s,
             max_trials: self.max_trials,
+            vmd_screen: self.vmd_screen,
         };
         let mut it = models.into_iter();
         let (Some(m0), Some(m1)) = (it.next(), it.next()) else {

@@ -23,6 +23,7 @@ mod model_file;
 mod pairing;
 mod sample;
 mod sampling;
+mod screen;
 mod stats;
 mod weight;
 
@@ -35,6 +36,10 @@ pub use pairing::{
     Rejections, TcaCheck, Workspace, generate_one,
 };
 pub use sample::{AircraftModel, AircraftSample, SampleError, SyntheticModel, u01_open};
-pub use sampling::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
+pub use sampling::{BayesSampler, DbnSemantics, ZeroColumnPolicy, quantize_alt_500_ft};
+pub use screen::{
+    ScriptScreen, VMD_SCREEN_FACTOR, VMD_SCREEN_MIN_SPEED_FTPS, VMD_SCREEN_SLACK_FT, VmdScreen, screen_script,
+    vmd_surely_outside,
+};
 pub use stats::{Histogram, Stats};
 pub use weight::{Bins, EllipticArgument, elliptic_e, hmd_weight, vrelnorm_ftps};

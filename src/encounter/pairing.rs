@@ -7,6 +7,7 @@ use rand::Rng;
 
 use super::format::{AircraftRecord, EncounterRecord, Outcome};
 use super::sample::{AircraftModel, AircraftSample, SampleError, u01_open};
+use super::screen::{VmdScreen, screen_script, vmd_surely_outside};
 use super::weight::{Bins, EllipticArgument, hmd_weight, vrelnorm_ftps};
 use crate::dynamics::{AircraftState, DT_S, PointMass, ScriptCursor};
 use crate::math::Real;
@@ -94,6 +95,8 @@ pub struct PairingConfig {
     pub tca_margin_s: Real,
     /// Trials per encounter before giving up.
     pub max_trials: u64,
+    /// Pre-flight VMD screen (screen.rs).
+    pub vmd_screen: VmdScreen,
 }
 
 /// Rejection counts by reason (one encounter or a whole run).
@@ -198,14 +201,31 @@ pub fn generate_one(
         let sample = |k: usize, rng: &mut Stream| {
             models[k].sample_if(rng, cfg.duration_s, &ok(k)).map_err(|source| PairingError::Sample { id, source })
         };
+        // Pre-flight screens (screen.rs): exact speed track, conservative VMD bound.
+        let (n_cpa, n_end) = (10 * cfg.t_cpa_s as usize, 10 * cfg.duration_s as usize);
+        let screen = |k: usize, a: &AircraftSample| screen_script(a, whole.then_some(&cfg.filters[k]), n_cpa, n_end);
         let Some(own) = sample(0, &mut own_rng)? else {
             rejections.filter += 1;
             continue;
         };
+        let own_screen = screen(0, &own);
+        if !own_screen.speed_ok {
+            rejections.filter += 1;
+            continue;
+        }
         let Some(int) = sample(1, &mut int_rng)? else {
             rejections.filter += 1;
             continue;
         };
+        let int_screen = screen(1, &int);
+        if !int_screen.speed_ok {
+            rejections.filter += 1;
+            continue;
+        }
+        if cfg.vmd_screen == VmdScreen::Bounded && vmd_surely_outside(&cfg.vmd, &own_screen, &int_screen) {
+            rejections.vmd += 1;
+            continue;
+        }
         let mut rng = substream(seed, id, PURPOSE_PAIR, trial);
         match try_trial(cfg, [&own, &int], &mut rng, ws) {
             Trial::Accepted(mut rec) => {

@@ -50,6 +50,8 @@ pub struct BayesSampler {
     idx_ctrl: [usize; 3],
     /// Transition index of each control's `(t+1)` variable.
     next_ctrl: [usize; 3],
+    /// Round level initial altitudes to 500 ft (tool `quantize…Alt500`, §1.7 step 2).
+    quantize_alt_500: bool,
 }
 
 /// Maximum redraws of one aircraft before giving up.
@@ -117,7 +119,17 @@ impl BayesSampler {
             idx_v: idx[3],
             idx_ctrl: [idx[4], idx[5], idx[6]],
             next_ctrl,
+            quantize_alt_500: false,
         })
+    }
+
+    /// Enables the optional 500-ft altitude quantisation of level aircraft (spec §1.7 step 2,
+    /// the tool's `quantizeOwnshipAlt500` / `quantizeIntruderAlt500`; off by default as in
+    /// every shipped config): when the initial vertical rate is exactly 0 (zero bin), the
+    /// initial height is rounded with [`quantize_alt_500_ft`].
+    pub fn with_quantized_altitude(mut self, on: bool) -> Self {
+        self.quantize_alt_500 = on;
+        self
     }
 
     /// The model.
@@ -204,7 +216,7 @@ impl BayesSampler {
                 trans.tables[j].as_ref().ok_or_else(|| SampleError::Model("transition variable without counts".into()))
             })
             .collect::<Result<_, _>>()?;
-        let fixed_cols: Vec<usize> = tables.iter().map(|t| t.column(&xt)).collect();
+        let fixed_cols: [usize; 3] = std::array::from_fn(|k| tables[k].column(&xt));
         // Initial continuous values.
         let v_kt = self.value(self.idx_v, x0[self.idx_v], rng);
         let mut vals = [0.0; 3];
@@ -212,7 +224,10 @@ impl BayesSampler {
             vals[k] = self.value(self.idx_ctrl[k], x0[self.idx_ctrl[k]], rng);
         }
         let layer = self.alt_layers_ft[x0[self.idx_l]];
-        let h_ft = layer[0] + rng.random::<Real>() * (layer[1] - layer[0]);
+        let mut h_ft = layer[0] + rng.random::<Real>() * (layer[1] - layer[0]);
+        if self.quantize_alt_500 && vals[1] == 0.0 {
+            h_ft = quantize_alt_500_ft(h_ft);
+        }
         // §1.7 step 3: the vertical rate must stay below the airspeed (initial values).
         if v_kt * 1.68781 <= vals[1].abs() / S_PER_MIN {
             return Ok(Draw::Redraw);
@@ -225,13 +240,16 @@ impl BayesSampler {
         rows.push(control_row(0.0, &vals));
         let rates: [Real; 3] = std::array::from_fn(|k| self.model.resample_rates[self.idx_ctrl[k]]);
         let mut new_bins = [0usize; 3];
+        // Markov columns are a pure function of xt: recomputed only after xt changed.
+        let mut cols = fixed_cols;
+        let mut dirty = false;
         for t in 1..duration_s {
+            if dirty && self.dbn == DbnSemantics::Markov {
+                cols = std::array::from_fn(|k| tables[k].column(&xt));
+                dirty = false;
+            }
             for k in 0..3 {
-                let col = match self.dbn {
-                    DbnSemantics::Markov => tables[k].column(&xt),
-                    DbnSemantics::HeadCompat => fixed_cols[k],
-                };
-                new_bins[k] = match draw(tables[k], col, rng) {
+                new_bins[k] = match draw(tables[k], cols[k], rng) {
                     Some(b) => b,
                     None => match self.zero_column {
                         ZeroColumnPolicy::Redraw => return Ok(Draw::Redraw),
@@ -248,6 +266,7 @@ impl BayesSampler {
                     vals[k] = self.value(var, new_bins[k], rng);
                     changed = true;
                 }
+                dirty |= xt[var] != new_bins[k] || xt[self.next_ctrl[k]] != new_bins[k];
                 xt[var] = new_bins[k];
                 xt[self.next_ctrl[k]] = new_bins[k];
             }
@@ -265,6 +284,15 @@ enum Draw {
     Sample(Box<AircraftSample>),
     Rejected,
     Redraw,
+}
+
+/// Rounds a height to a multiple of 500 ft (spec §1.7 step 2): with the remainder
+/// `ρ = h − 500·⌊h/500⌋ ∈ [0, 500)`, h rounds **up** when ρ > 250 ft and down otherwise, so an
+/// exact tie (ρ = 250 ft) rounds down. Heights in ft; any finite h (negative heights follow the
+/// same floor-based rule).
+pub fn quantize_alt_500_ft(h_ft: Real) -> Real {
+    let base = 500.0 * (h_ft / 500.0).floor();
+    if h_ft - base > 250.0 { base + 500.0 } else { base }
 }
 
 /// `[t_s, dh_ftps, dpsi_radps, dv_ftps2]` from (vdot kt/s, hdot ft/min, psidot deg/s).
@@ -288,6 +316,39 @@ fn draw(t: &CountTable, j: usize, rng: &mut Stream) -> Option<usize> {
 mod tests {
     use super::*;
     use crate::rng::{Purpose, stream};
+
+    #[test]
+    fn altitude_quantisation_ties_round_down() {
+        for (h, q) in [
+            (0.0, 0.0),
+            (250.0, 0.0),
+            (250.000_000_001, 500.0),
+            (749.0, 500.0),
+            (750.0, 500.0),
+            (750.5, 1000.0),
+            (1000.0, 1000.0),
+            (1249.999, 1000.0),
+            (1250.0, 1000.0),
+            (1250.001, 1500.0),
+            (4999.0, 5000.0),
+            (3123.4, 3000.0),
+            (-100.0, 0.0),
+            (-300.0, -500.0),
+        ] {
+            assert_eq!(quantize_alt_500_ft(h), q, "h = {h}");
+        }
+    }
+
+    proptest::proptest! {
+        /// The result is a multiple of 500 ft within 250 ft of the input.
+        #[test]
+        fn quantised_altitude_is_nearest_multiple(h in -1e4f64..2e4) {
+            let q = quantize_alt_500_ft(h);
+            proptest::prop_assert_eq!(q % 500.0, 0.0);
+            proptest::prop_assert!((q - h).abs() <= 250.0);
+            proptest::prop_assert!((q - h).abs() < 250.0 || q < h);
+        }
+    }
 
     #[test]
     fn draw_follows_counts_and_skips_empty_bins() {
