@@ -98,3 +98,62 @@ fn run_cli_rejects_an_unknown_airframe() {
     assert!(err.starts_with("seebeseen: ") && err.contains("zz99"), "{err}");
     assert!(!tmp.path().join("summary.json").exists());
 }
+
+fn trace(args: &[&str]) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_seebeseen")).arg("trace").args(args).output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into())
+}
+
+#[test]
+fn trace_cli_writes_both_runs_at_10_hz() {
+    let Some(enc) = reference::path("degas-oracles/integration-test/encounter.json") else { return };
+    let list = seebeseen::encounter::read_scripted(&enc).unwrap();
+    let id = list[0].id.to_string();
+    let tmp = tempfile::tempdir().unwrap();
+    let base = ["--encounters", enc.to_str().unwrap(), "--trigger", "daa-alert", "--pilot", "deterministic"];
+    let mut args = base.to_vec();
+    args.extend(["--see", "own", "--id", &id, "--out", tmp.path().to_str().unwrap()]);
+    let (code, err) = trace(&args);
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(tmp.path().join("trace.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert_eq!(
+        header,
+        "run,t_s,own_n_ft,own_e_ft,own_h_ft,own_psi_deg,int_n_ft,int_e_ft,int_h_ft,int_psi_deg,range_ft,\
+         own_in_view,int_in_view,own_acquired,int_acquired,own_maneuvering,int_maneuvering"
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let nominal = rows.iter().filter(|r| r[0] == "nominal").count();
+    let mitigated: Vec<_> = rows.iter().filter(|r| r[0] == "mitigated").collect();
+    assert_eq!((nominal, mitigated.len()), (1801, 1801));
+    // Nominal rows first, 10 Hz; the ownship maneuvers from 97.0 s (the oracle's tManeuver).
+    assert!(rows[..1801].iter().all(|r| r[0] == "nominal" && r[15] == "0"));
+    let first = mitigated.iter().find(|r| r[15] == "1").unwrap();
+    assert_eq!(first[1], "97.0");
+    assert_eq!(mitigated[10][1], "1.0");
+    for r in &rows {
+        let psi: f64 = r[5].parse().unwrap();
+        assert!((0.0..360.0).contains(&psi));
+    }
+    // An unknown id names the id range.
+    let mut args = base.to_vec();
+    args.extend(["--id", "999", "--out", tmp.path().to_str().unwrap()]);
+    let (code, err) = trace(&args);
+    assert_eq!(code, 2);
+    assert!(err.contains("no encounter with id 999") && err.contains("ids"), "{err}");
+}
+
+#[test]
+fn run_cli_rejects_a_bad_field_of_view() {
+    let Some(enc) = reference::path("degas-oracles/integration-test/encounter.json") else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    for (fov, want) in
+        [("120,80,15", "3 values"), ("120,80,15,x", "DOWN \"x\" is not a number"), ("200,80,15,17", "LEFT 200")]
+    {
+        let (code, _, err) =
+            run(&["--encounters", enc.to_str().unwrap(), "--fov", fov, "--out", tmp.path().to_str().unwrap()]);
+        assert_eq!(code, 2, "{fov}");
+        assert!(err.contains(want) && err.contains("LEFT,RIGHT,UP,DOWN"), "{fov}: {err}");
+    }
+}

@@ -121,10 +121,14 @@ fn run_mitigated_on_a_shared_nominal_equals_flying_from_scratch() {
         cfgs.len()
     );
     assert!(maneuvering > 50 && quiet > 50, "both paths must be exercised: {maneuvering} / {quiet}");
-    // run_encounter (shared track) equals the unshared reference.
-    for e in encs.iter().take(20) {
+    // run_encounter (shared track, nominal derived when nobody maneuvers) equals the unshared
+    // reference.
+    for e in encs.iter().take(25) {
         let w = WeightedEncounter { encounter: e.clone(), weight: 2.5 };
-        assert_eq!(run_encounter(&cfgs[0], &w, th).unwrap(), run_encounter_unshared(&cfgs[0], &w, th).unwrap());
+        for (c, cfg) in cfgs.iter().enumerate() {
+            let (got, want) = (run_encounter(cfg, &w, th).unwrap(), run_encounter_unshared(cfg, &w, th).unwrap());
+            assert_eq!(got, want, "encounter {} config {c}", e.id);
+        }
     }
 }
 

@@ -10,6 +10,7 @@ mod daa;
 mod encounters;
 mod run;
 mod tables;
+mod trace;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
 /// DAIDALUS-compatible avoidance, weighted NMAC risk ratios).
@@ -32,6 +33,8 @@ enum Command {
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
     Run(run::Args),
+    /// The 10 Hz nominal and mitigated trajectories of one encounter as CSV (trace.csv).
+    Trace(trace::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -43,6 +46,7 @@ pub fn main() -> ExitCode {
         Command::Encounters(args) => encounters::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
+        Command::Trace(args) => trace::run_trace(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

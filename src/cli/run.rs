@@ -8,7 +8,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, bail};
-use seebeseen::acquisition::{HazardParams, ObserverConfig, PostAcquisition, Scan};
+use seebeseen::acquisition::{FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
 use seebeseen::daa::builtin::BUILTIN_NONCOOP_LABEL;
 use seebeseen::daa::{Config as DaaConfig, conf_file};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
@@ -60,13 +60,13 @@ pub enum SeeArg {
     Both,
 }
 
-/// Arguments of `seebeseen run`.
+/// The scenario flags shared by `seebeseen run` and `seebeseen trace`.
 #[derive(Debug, clap::Args, serde::Serialize)]
-pub struct Args {
+pub struct Scenario {
     /// Encounter file: seebeseen JSONL (`seebeseen encounters generate`) or a DEGAS scripted
     /// encounter JSON (`*.json`, weight 1 each).
     #[arg(long, value_name = "FILE")]
-    encounters: PathBuf,
+    pub encounters: PathBuf,
     /// Ownship airframe (ICAO designator). Default: c172 for fixed-wing classes, r22 for rotorcraft.
     #[arg(long, value_name = "TYPE")]
     ownship: Option<String>,
@@ -86,6 +86,10 @@ pub struct Args {
     /// Scan pattern: none, uniform or weighted (expected-value mode).
     #[arg(long, value_name = "SCAN", default_value = "none")]
     scan: String,
+    /// Field of view of the left seat (right seat mirrored), degrees in the observer's body
+    /// frame: LEFT,RIGHT (0–180) and UP,DOWN (0–90) of the nose. Default: the study's.
+    #[arg(long, value_name = "L,R,U,D", default_value = "120,80,15,17")]
+    fov: String,
     /// Response delay from acquisition to the pilot trigger, s (≥ 0).
     #[arg(long, value_name = "S", default_value_t = 10.0)]
     delay_s: f64,
@@ -107,6 +111,15 @@ pub struct Args {
     /// Run seed (pilot and acquisition streams, bootstrap).
     #[arg(long, default_value_t = 1)]
     seed: u64,
+}
+
+/// Arguments of `seebeseen run`.
+#[derive(Debug, clap::Args, serde::Serialize)]
+pub struct Args {
+    /// The scenario.
+    #[command(flatten)]
+    #[serde(flatten)]
+    scenario: Scenario,
     /// Bootstrap resamples for the confidence intervals.
     #[arg(long, default_value_t = 1000)]
     resamples: usize,
@@ -118,9 +131,37 @@ pub struct Args {
     out: PathBuf,
 }
 
-type Classes = Vec<[Option<String>; 2]>;
+/// `--fov LEFT,RIGHT,UP,DOWN` (degrees) → the field of view, validated.
+pub fn parse_fov(text: &str) -> anyhow::Result<FieldOfView> {
+    let expected = "expected four numbers LEFT,RIGHT,UP,DOWN in degrees (left and right 0–180, up and down 0–90), \
+                    e.g. 120,80,15,17";
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [l, r, u, d] = parts[..] else {
+        bail!("--fov {text:?}: {} values; {expected}", parts.len());
+    };
+    let num = |name: &str, v: &str, max: f64| -> anyhow::Result<f64> {
+        let x: f64 =
+            v.parse().map_err(|_| anyhow::anyhow!("--fov {text:?}: {name} {v:?} is not a number; {expected}"))?;
+        if !(x.is_finite() && (0.0..=max).contains(&x)) {
+            bail!("--fov {text:?}: {name} {x} is outside 0–{max}°; {expected}");
+        }
+        Ok(x)
+    };
+    let fov = FieldOfView {
+        left_deg: num("LEFT", l, 180.0)?,
+        right_deg: num("RIGHT", r, 180.0)?,
+        up_deg: num("UP", u, 90.0)?,
+        down_deg: num("DOWN", d, 90.0)?,
+    };
+    fov.validate().with_context(|| format!("--fov {text:?}"))?;
+    Ok(fov)
+}
 
-fn load_encounters(path: &Path) -> anyhow::Result<(Vec<WeightedEncounter>, Classes)> {
+/// Per encounter: the aircraft classes of the file (JSONL), `None` for scripted files.
+pub type Classes = Vec<[Option<String>; 2]>;
+
+/// Reads a JSONL or DEGAS scripted encounter file (non-empty).
+pub fn load_encounters(path: &Path) -> anyhow::Result<(Vec<WeightedEncounter>, Classes)> {
     let scripted = path.extension().is_some_and(|e| e == "json");
     let mut encs = Vec::new();
     let mut classes = Vec::new();
@@ -243,24 +284,38 @@ fn report_json(r: Result<RiskRatioReport, seebeseen::metrics::RiskRatioError>) -
     }
 }
 
-/// Runs `seebeseen run`.
-pub fn run(args: Args) -> anyhow::Result<()> {
-    if !(args.delay_s.is_finite() && args.delay_s >= 0.0) {
-        bail!("--delay-s {}: expected a finite number ≥ 0", args.delay_s);
+/// The closed-loop configuration of a scenario and its labels.
+pub struct Built {
+    /// The configuration.
+    pub cfg: SimConfig,
+    /// Ownship airframe.
+    pub own_type: String,
+    /// Intruder airframe.
+    pub int_type: String,
+    /// DAIDALUS configuration (`builtin:noncoop` or the file path).
+    pub daa_label: String,
+    /// Area-table source.
+    pub area_label: String,
+}
+
+/// Builds the [`SimConfig`] of a scenario (airframe defaults from the file's classes).
+pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
+    if !(sc.delay_s.is_finite() && sc.delay_s >= 0.0) {
+        bail!("--delay-s {}: expected a finite number ≥ 0", sc.delay_s);
     }
-    let (encs, classes) = load_encounters(&args.encounters)?;
+    let fov = parse_fov(&sc.fov)?;
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
-    let own_type = args.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
-    let int_type = args.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
-    let (daa, daa_label) = match &args.daa_config {
+    let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
+    let int_type = sc.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
+    let (daa, daa_label) = match &sc.daa_config {
         Some(p) => (conf_file::read(p)?, p.display().to_string()),
         None => (DaaConfig::builtin_noncoop(), BUILTIN_NONCOOP_LABEL.to_string()),
     };
-    let trigger = match args.trigger {
+    let trigger = match sc.trigger {
         TriggerArg::Visual => TriggerMode::Visual,
         TriggerArg::DaaAlert => TriggerMode::DaaAlert,
     };
-    let params = match args.pilot {
+    let params = match sc.pilot {
         PilotMode::Stochastic => PilotParams::stochastic(),
         PilotMode::Deterministic => PilotParams::deterministic(true),
     };
@@ -268,7 +323,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if trigger == TriggerMode::Visual {
         pilot = pilot.with_trigger(Trigger::Visual);
     }
-    let lib = match &args.area_tables {
+    let lib = match &sc.area_tables {
         Some(p) => AirframeLibrary::from_path(p)?,
         None => AirframeLibrary::builtin()?,
     };
@@ -276,16 +331,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Ok(Arc::new(AreaLookup::new(lib.get(t).with_context(|| format!("airframe {t}"))?, PoleRows::RowMean)))
     };
     let observer = ObserverConfig {
-        hazard: HazardParams {
-            beta_per_sr_s: args.beta,
-            visual_range_nmi: args.visual_range_nmi,
-            ..Default::default()
-        },
-        scan: Scan::from_names(&args.scan, "expected", 2.0)?,
-        post: if args.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
+        hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
+        fov,
+        scan: Scan::from_names(&sc.scan, "expected", 2.0)?,
+        post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
         ..ObserverConfig::default()
     };
-    let see = match args.see {
+    let see = match sc.see {
         SeeArg::None => See::None,
         SeeArg::Own => See::Own,
         SeeArg::Int => See::Int,
@@ -295,14 +347,21 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     cfg.pilot = pilot;
     cfg.trigger = trigger;
     cfg.see = see;
-    cfg.response_delay_s = args.delay_s;
+    cfg.response_delay_s = sc.delay_s;
     cfg.track_loss = TrackLoss::HoldLastManeuver;
-    cfg.seed = args.seed;
+    cfg.seed = sc.seed;
     // Ownship observes the intruder's airframe and vice versa.
     cfg.visual = [
         Some(VisualSetup { observer: observer.clone(), target_area: lookup(&int_type)? }),
         Some(VisualSetup { observer, target_area: lookup(&own_type)? }),
     ];
+    Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string() })
+}
+
+/// Runs `seebeseen run`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let (encs, classes) = load_encounters(&args.scenario.encounters)?;
+    let Built { cfg, own_type, int_type, daa_label, area_label } = build_config(&args.scenario, &classes)?;
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads).build()?;
     let bar = indicatif::ProgressBar::new(encs.len() as u64);
@@ -314,7 +373,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let result: SweepResult = pool.install(|| run_all(&cfg, &encs, WellClearThresholds::DEFAULT, || bar.inc(1)));
     bar.finish_and_clear();
     let secs = start.elapsed().as_secs_f64();
-    let boot = BootstrapConfig { resamples: args.resamples, seed: args.seed, ..Default::default() };
+    let boot = BootstrapConfig { resamples: args.resamples, seed: args.scenario.seed, ..Default::default() };
     let rr = report_json(evaluate(&result.nmac_pairs(), &boot));
     let lowc = report_json(evaluate(&result.lowc_pairs(), &boot));
     let mut failures = String::from("id,reason\n");
@@ -324,11 +383,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let summary = json!({
         "tool": "seebeseen run",
         "version": env!("CARGO_PKG_VERSION"),
-        "seed": args.seed,
+        "seed": args.scenario.seed,
         "config": serde_json::to_value(&args)?,
         "ownship_type": own_type,
         "intruder_type": int_type,
-        "area_tables": lib.source_label(),
+        "area_tables": area_label,
         "daa_config": daa_label,
         "encounters": encs.len(),
         "succeeded": result.outcomes.len(),

@@ -13,8 +13,9 @@ use crate::math::Attitude;
 use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
 
 use super::SimError;
+use super::alert_window::AlertWindow;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{Surveillance, evaluate, max_horizontal_threshold_ft, raw_alert};
+use super::daa_tick::{Surveillance, guidance, raw_alert};
 use super::encounter::{SimEncounter, row_at};
 use super::track::NominalTrack;
 
@@ -260,7 +261,8 @@ pub(super) fn run_with(
     let mut summary = RunSummary::default();
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
     let mut latched = false;
-    let max_dthr_ft = if cfg.daa_prefilter { max_horizontal_threshold_ft(&cfg.daa) } else { None };
+    let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
+    let mut last_poses: Option<[Option<Pose>; 2]> = None;
     // States equal the track's until the first step flown with a pilot command.
     let mut diverged = track.is_none();
     for n in 0..=n_steps {
@@ -272,7 +274,7 @@ pub(super) fn run_with(
                 let own = Surveillance { state: states[i], rates: rates[i] };
                 let other = Surveillance { state: states[j], rates: rates[j] };
                 let known = track.filter(|_| !diverged).and_then(|t| t.raw_alert(k, i));
-                let raw = RawAlert { max_dthr_ft, known };
+                let raw = RawAlert { window: window.as_ref(), known };
                 tick(cfg, enc, &mut agents[i], i, k, &own, &other, raw, &mut summary)?;
             }
         }
@@ -319,11 +321,13 @@ pub(super) fn run_with(
                         a.shadow = s.state;
                     }
                 }
+                last_poses = None;
                 t.looks(m)
             }
             None => {
                 diverged = true;
-                let before = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
+                let before =
+                    last_poses.take().unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]);
                 for (i, a) in agents.iter_mut().enumerate() {
                     let script = &enc.aircraft[i].script;
                     let nominal = a.cursor.command_at(script, t_m);
@@ -337,7 +341,9 @@ pub(super) fn run_with(
                 }
                 let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
                 let needed = [agents[0].observer.is_some(), agents[1].observer.is_some()];
-                looks_between(&before, &after, needed)
+                let looks = looks_between(&before, &after, needed);
+                last_poses = Some(after);
+                looks
             }
         };
         for i in 0..2 {
@@ -379,9 +385,9 @@ pub(super) fn run_with(
 
 /// How a tick obtains its raw alert.
 #[derive(Clone, Copy)]
-struct RawAlert {
-    /// Prefilter threshold (ft), when enabled.
-    max_dthr_ft: Option<f64>,
+struct RawAlert<'w> {
+    /// The exact prefilter, when enabled.
+    window: Option<&'w AlertWindow>,
     /// The alert already computed on the nominal track (`Some(None)`: no alerter 1).
     known: Option<Option<u8>>,
 }
@@ -396,7 +402,7 @@ fn tick(
     k: usize,
     own: &Surveillance,
     other: &Surveillance,
-    alert: RawAlert,
+    alert: RawAlert<'_>,
     summary: &mut RunSummary,
 ) -> Result<(), SimError> {
     if !a.responds {
@@ -406,7 +412,7 @@ fn tick(
     let sdr = false;
     let raw = alert
         .known
-        .unwrap_or_else(|| raw_alert(&cfg.daa, own, other, alert.max_dthr_ft))
+        .unwrap_or_else(|| raw_alert(&cfg.daa, own, other, alert.window))
         .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?;
     if raw > 0 && summary.t_first_raw_alert_s[i].is_none() {
         summary.t_first_raw_alert_s[i] = Some(t_s);
@@ -420,11 +426,8 @@ fn tick(
     a.triggered |= trigger_now;
     // Guidance is only read at decisions, and no decision happens before the first trigger
     // (the maneuver sub-block's counters stay at zero), so it is computed from then on.
-    let guidance = if a.triggered {
-        evaluate(&cfg.daa, own, other, true, sdr).and_then(|(_, g)| g).unwrap_or_default()
-    } else {
-        Guidance::default()
-    };
+    let guidance =
+        if a.triggered { guidance(&cfg.daa, own, other, sdr).unwrap_or_default() } else { Guidance::default() };
     let tracking = a.observer.as_ref().is_some_and(|(p, _)| p.tracking());
     let valid = !(cfg.trigger == TriggerMode::Visual
         && cfg.track_loss == TrackLoss::HoldLastManeuver

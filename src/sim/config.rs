@@ -99,8 +99,9 @@ pub struct SimConfig {
     pub visual: [Option<VisualSetup>; 2],
     /// DEGAS StopConditions (range 5 nmi, |Δh| 5000 ft, latched) — default on.
     pub stop_conditions: bool,
-    /// Skip the DAIDALUS alerting call when the linear-projection horizontal miss distance is
-    /// beyond every level's DTHR (exact; see `sim::alert_impossible`). Default on.
+    /// Skip the DAIDALUS alerting call when the linear relative track cannot violate any
+    /// level's volume within its alerting time (exact time-window bound, `sim::AlertWindow`).
+    /// Default on.
     pub daa_prefilter: bool,
     /// Run seed (pilot and acquisition streams are keyed by (seed, encounter id, aircraft)).
     pub seed: u64,

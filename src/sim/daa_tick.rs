@@ -8,6 +8,8 @@ use crate::dynamics::{AircraftState, StateRates};
 use crate::pilot::Guidance;
 use crate::units::degas::{FT_PER_NMI, FTPS_PER_KT};
 
+use super::alert_window::AlertWindow;
+
 /// Surveillance of one aircraft at step n: position y(n) and the state-rate velocity
 /// f(y(n−1)) = (pos(n) − pos(n−1))/dt (§1 step 1).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -99,12 +101,25 @@ pub fn evaluate(
     Some((alert, Guidance::from_flat(&g).ok()))
 }
 
-/// Raw alert a_k of alerter 1 (no guidance), skipping the evaluation when the prefilter
-/// (threshold `max_dthr_ft`, see [`alert_impossible`]) rules every level out. `None` when the
-/// configuration has no alerter 1.
-pub fn raw_alert(cfg: &Config, own: &Surveillance, intr: &Surveillance, max_dthr_ft: Option<f64>) -> Option<u8> {
-    if max_dthr_ft.is_some_and(|d| alert_impossible(own, intr, d)) {
+/// Raw alert a_k of alerter 1 (no guidance), skipping the evaluation when the exact
+/// time-window prefilter ([`AlertWindow`]) rules every level out. `None` when the configuration
+/// has no alerter 1.
+pub fn raw_alert(cfg: &Config, own: &Surveillance, intr: &Surveillance, window: Option<&AlertWindow>) -> Option<u8> {
+    if window.is_some_and(|w| w.alert_impossible(own, intr)) {
         return Some(0);
     }
     evaluate(cfg, own, intr, false, false).map(|(a, _)| a)
+}
+
+/// The processed guidance G_k alone (what `evaluate(.., true, ..)` returns, without the alert
+/// level). `None` when the configuration has no alerter 1 or G is malformed.
+pub fn guidance(cfg: &Config, own: &Surveillance, intr: &Surveillance, single_dir_recovery: bool) -> Option<Guidance> {
+    let (o, i) = user_states(own, intr);
+    let e = Evaluation::new(cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).ok()?;
+    let hd = e.hdir_bands();
+    let al = e.alt_bands();
+    let trk_deg = o.vx_kt.atan2(o.vy_kt).to_degrees().rem_euclid(360.0);
+    let codes = degas_codes(&to_units(&hd.bands, si::DEG), &to_units(&al.bands, si::FT), trk_deg, o.sz_ft);
+    let g = process(&codes, single_dir_recovery, hd.preferred_up);
+    Guidance::from_flat(&g).ok()
 }

@@ -26,18 +26,22 @@
 //! downstream, e.g. the metrics `RunTracker` in the sweep module) and a [`RunSummary`].
 //! DEGAS StopConditions (5 nmi / 5000 ft cylinder, latched) end a run early when enabled.
 
+mod alert_window;
 mod closed_loop;
 mod config;
 mod daa_tick;
 mod encounter;
 mod track;
 
+pub use alert_window::AlertWindow;
 pub use closed_loop::{
     AircraftStep, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT, StepRecord, run,
     run_on_track, to_dynamics,
 };
 pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
-pub use daa_tick::{Surveillance, alert_impossible, evaluate, max_horizontal_threshold_ft, raw_alert, user_states};
+pub use daa_tick::{
+    Surveillance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert, user_states,
+};
 pub use encounter::{SimAircraft, SimEncounter, row_at};
 pub use track::NominalTrack;
 

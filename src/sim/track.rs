@@ -12,9 +12,10 @@ use crate::dynamics::PointMass;
 use crate::look::Look;
 
 use super::SimError;
+use super::alert_window::AlertWindow;
 use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, looks_between, pose, run_with};
 use super::config::SimConfig;
-use super::daa_tick::{Surveillance, max_horizontal_threshold_ft, raw_alert};
+use super::daa_tick::{Surveillance, raw_alert};
 use super::encounter::SimEncounter;
 
 /// See the module documentation. Built by [`NominalTrack::fly`], used by
@@ -47,11 +48,11 @@ impl NominalTrack {
         for m in 1..steps.len() {
             looks.push(looks_between(&poses[m - 1], &poses[m], [true, true]));
         }
-        let max_dthr_ft = if cfg.daa_prefilter { max_horizontal_threshold_ft(&cfg.daa) } else { None };
+        let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
         let raw = steps
             .iter()
             .step_by(STEPS_PER_TICK)
-            .map(|s| [0, 1].map(|i| raw_alert(&cfg.daa, &s[i], &s[1 - i], max_dthr_ft)))
+            .map(|s| [0, 1].map(|i| raw_alert(&cfg.daa, &s[i], &s[1 - i], window.as_ref())))
             .collect();
         Ok(NominalTrack { id: enc.id, dynamics: cfg.dynamics, daa: cfg.daa.clone(), steps, looks, raw, summary })
     }

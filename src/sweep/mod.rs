@@ -113,15 +113,22 @@ pub fn track_sample(r: &StepRecord, i: usize) -> TrackSample {
 struct Reducer {
     tracker: RunTracker,
     acq: [AcquisitionTracker; 2],
+    /// Some record had a ManeuverFlag set (either aircraft).
+    maneuvered: bool,
 }
 
 impl Reducer {
     fn new(thresholds: WellClearThresholds) -> Self {
-        Reducer { tracker: RunTracker::new(thresholds), acq: [AcquisitionTracker::new(), AcquisitionTracker::new()] }
+        Reducer {
+            tracker: RunTracker::new(thresholds),
+            acq: [AcquisitionTracker::new(), AcquisitionTracker::new()],
+            maneuvered: false,
+        }
     }
 
     fn step(&mut self, r: &StepRecord) {
         let (own, int) = (track_sample(r, 0), track_sample(r, 1));
+        self.maneuvered |= r.aircraft[0].maneuver_flag || r.aircraft[1].maneuver_flag;
         self.tracker.step(&own, &int, r.aircraft[0].avoid_flag, r.aircraft[0].maneuver_flag);
         for (i, t) in self.acq.iter_mut().enumerate() {
             if let Some(o) = r.aircraft[i].observer {
@@ -210,16 +217,17 @@ pub fn run_nominal(
     Ok(NominalRun { track, thresholds, outcome: tracker.finish() })
 }
 
+/// The run on the track and whether any aircraft maneuvered in it.
 fn run_on(
     cfg: &SimConfig,
     enc: &SimEncounter,
     mode: RunMode,
     nominal: &NominalRun,
     thresholds: WellClearThresholds,
-) -> Result<RunResult, SimError> {
+) -> Result<(RunResult, bool), SimError> {
     let mut red = Reducer::new(thresholds);
     let summary = run_on_track(cfg, enc, mode, &nominal.track, |r| red.step(r))?;
-    Ok(red.finish(summary))
+    Ok((red.finish(summary), red.maneuvered))
 }
 
 /// The nominal run of `cfg` with its observers (what would have been seen), replayed on the
@@ -230,7 +238,7 @@ pub fn nominal_result(
     nominal: &NominalRun,
     thresholds: WellClearThresholds,
 ) -> Result<RunResult, SimError> {
-    run_on(cfg, enc, RunMode::Nominal, nominal, thresholds)
+    run_on(cfg, enc, RunMode::Nominal, nominal, thresholds).map(|r| r.0)
 }
 
 /// The mitigated run of `cfg` (contracts.md §1): equals
@@ -247,7 +255,7 @@ pub fn run_mitigated(
     nominal: &NominalRun,
     thresholds: WellClearThresholds,
 ) -> Result<RunResult, SimError> {
-    run_on(cfg, enc, RunMode::Mitigated, nominal, thresholds)
+    run_on(cfg, enc, RunMode::Mitigated, nominal, thresholds).map(|r| r.0)
 }
 
 /// Nominal and mitigated runs of one encounter (one shared nominal track).
@@ -261,12 +269,28 @@ pub fn run_encounter(
         return Err(SimError::Encounter { id: e.id, reason: format!("weight {} (expected finite ≥ 0)", enc.weight) });
     }
     let nom = run_nominal(cfg, e, thresholds)?;
-    Ok(EncounterOutcome {
-        id: e.id,
-        weight: enc.weight,
-        nominal: nominal_result(cfg, e, &nom, thresholds)?,
-        mitigated: run_mitigated(cfg, e, &nom, thresholds)?,
-    })
+    let (mitigated, maneuvered) = run_on(cfg, e, RunMode::Mitigated, &nom, thresholds)?;
+    // Nobody maneuvered: the mitigated run replayed the nominal track with the same observers
+    // (same geometry, same streams), so the nominal run's observer outcome is the same; only
+    // the DAIDALUS / pilot facts of the loop summary differ (not part of the nominal run).
+    let nominal = if !maneuvered && mitigated.summary.steps == nom.track.len() {
+        let t = nom.track.summary();
+        RunResult {
+            outcome: nom.outcome,
+            acquisition: mitigated.acquisition.clone(),
+            summary: RunSummary {
+                steps: t.steps,
+                t_end_s: t.t_end_s,
+                stopped_early: t.stopped_early,
+                acquisitions: mitigated.summary.acquisitions.clone(),
+                decisions: [0, 0],
+                t_first_raw_alert_s: [None, None],
+            },
+        }
+    } else {
+        nominal_result(cfg, e, &nom, thresholds)?
+    };
+    Ok(EncounterOutcome { id: e.id, weight: enc.weight, nominal, mitigated })
 }
 
 /// [`run_encounter`] without the shared nominal track: both runs flown from scratch with

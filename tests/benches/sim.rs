@@ -1,94 +1,181 @@
 //! Closed-loop speed (issue 6 "Performance"): `cargo bench --bench sim`.
 //!
-//! Inputs: the 100 DEGAS unit-test encounters (180 s each) and `DEGAS_noncoop.conf` from the
-//! reference folder (`SEEBESEEN_REFERENCE`, default `../shared/reference`), c172 and r22 area
-//! tables from `degas-target-area`. Each sample flies all 100 encounters.
+//! Inputs (no files needed): the built-in synthetic fixed-wing set (`EncounterConfig::
+//! builtin_synthetic`, seed 1, 220 s encounters), the built-in noncoop DAIDALUS configuration,
+//! the c172 area table of the built-in library for both aircraft (a uniform 150 ft² table when
+//! the library is not embedded). The study setting: both pilots see, stochastic pilot, visual
+//! trigger, R 3 nmi, β 8500, weighted scan, study FOV, 10 s delay.
 //!
-//! * `sweep_2_threads` — nominal + mitigated, both seeing, stochastic pilot, visual trigger,
-//!   2 worker threads: encounters/s on 2 cores = 100 / time.
-//! * breakdown on one thread: `nominal_dynamics` (both aircraft, no observers),
-//!   `nominal_observers` (+ two Andrews observers), `mitigated_visual` (+ DAIDALUS alerting each
-//!   tick for both aircraft, guidance after the trigger, pilot and formatter).
+//! * `sweep` (1 / 2 threads): `sweep::run_all` (nominal + mitigated per encounter, shared
+//!   nominal track) — encounters/s.
+//! * `sweep_unshared` (2 threads): both runs flown from scratch (`run_encounter_unshared`).
+//! * `study_loop` (1 / 2 threads): per encounter one `run_nominal` + 32 configurations
+//!   (R {2,3,4,5} nmi × β {4250,8500,12500,17000} × scan {none, weighted}) of `run_mitigated` —
+//!   encounters/s, each encounter counting once with its 32 configurations.
+//! * breakdown on one thread: `nominal_dynamics` (both aircraft, no observers, no DAIDALUS),
+//!   `nominal_observers` (+ two Andrews observers), `nominal_track` (dynamics + looks + raw
+//!   alerts of both aircraft), `mitigated_scratch` (the full mitigated loop), `mitigated_on_track`
+//!   (the mitigated run reusing the track).
 
-use std::path::PathBuf;
+use std::path::Path;
 use std::sync::Arc;
 
-use seebeseen::acquisition::ObserverConfig;
-use seebeseen::daa::conf_file;
-use seebeseen::encounter::read_scripted;
+use divan::counter::ItemsCount;
+use seebeseen::acquisition::{HazardParams, ObserverConfig, Scan};
+use seebeseen::daa::Config as DaaConfig;
+use seebeseen::encounter::EncounterConfig;
 use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::WellClearThresholds;
 use seebeseen::pilot::{PilotConfig, PilotParams, Trigger};
-use seebeseen::sim::{RunMode, See, SimConfig, SimEncounter, TriggerMode, VisualSetup, run};
-use seebeseen::sweep::{WeightedEncounter, run_all};
-use seebeseen::tables::AirframeLibrary;
+use seebeseen::sim::{
+    NominalTrack, RunMode, See, SimConfig, SimEncounter, TriggerMode, VisualSetup, run, run_on_track,
+};
+use seebeseen::sweep::{WeightedEncounter, run_all, run_encounter_unshared, run_mitigated, run_nominal};
+use seebeseen::tables::{AirframeLibrary, AreaTable, AzElGrid};
+
+const N: usize = 100;
 
 fn main() {
     divan::main();
 }
 
-fn reference() -> PathBuf {
-    std::env::var_os("SEEBESEEN_REFERENCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/reference"))
+fn area() -> Arc<AreaLookup> {
+    match AirframeLibrary::builtin().ok().and_then(|lib| lib.get("c172").ok().cloned()) {
+        Some(t) => Arc::new(AreaLookup::new(&t, PoleRows::RowMean)),
+        None => {
+            let g = AzElGrid::default();
+            let t = AreaTable::new(g, g.cells().map(|_| 150.0).collect()).expect("table");
+            Arc::new(AreaLookup::new(&t, PoleRows::RowMean))
+        }
+    }
 }
 
-fn setup(visual: bool) -> (SimConfig, Vec<WeightedEncounter>) {
-    let dir = reference();
-    let daa = conf_file::read(&dir.join("daidalus-v2.0.1/DEGAS_noncoop.conf")).expect("reference DAIDALUS conf");
-    let lib = AirframeLibrary::from_path(&dir.join("degas-target-area")).expect("reference area tables");
-    let area = |t: &str| Arc::new(AreaLookup::new(lib.get(t).expect("table"), PoleRows::RowMean));
-    let mut cfg = SimConfig::degas_integration_test(Arc::new(daa));
+fn study_config(r_nmi: f64, beta: f64, scan: &str, visual: bool) -> SimConfig {
+    let mut cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
     cfg.pilot = PilotConfig::new(PilotParams::stochastic()).with_trigger(Trigger::Visual);
     cfg.trigger = TriggerMode::Visual;
     cfg.see = See::Both;
     cfg.seed = 1;
     if visual {
+        let observer = ObserverConfig {
+            hazard: HazardParams { beta_per_sr_s: beta, visual_range_nmi: r_nmi, ..Default::default() },
+            scan: Scan::from_names(scan, "expected", 2.0).expect("scan"),
+            ..ObserverConfig::default()
+        };
+        let a = area();
         cfg.visual = [
-            Some(VisualSetup { observer: ObserverConfig::default(), target_area: area("c172") }),
-            Some(VisualSetup { observer: ObserverConfig::default(), target_area: area("c172") }),
+            Some(VisualSetup { observer: observer.clone(), target_area: a.clone() }),
+            Some(VisualSetup { observer, target_area: a }),
         ];
     }
-    let list = read_scripted(&dir.join("degas-oracles/unit-test-encounters/encounters.json")).expect("encounters");
-    let encs = list
+    cfg
+}
+
+fn encounters() -> Vec<WeightedEncounter> {
+    let g = EncounterConfig::builtin_synthetic().resolve(Path::new("builtin"), &[], None).expect("synthetic");
+    let (records, _) = g.generate(1, 1..=N as u64, &|| {}).expect("generate");
+    records
         .iter()
-        .map(|e| WeightedEncounter { encounter: SimEncounter::from_scripted(e).expect("encounter"), weight: 1.0 })
-        .collect();
-    (cfg, encs)
+        .map(|r| WeightedEncounter { encounter: SimEncounter::from_record(r).expect("encounter"), weight: r.weight })
+        .collect()
+}
+
+fn study_configs() -> Vec<SimConfig> {
+    let mut out = Vec::new();
+    for r in [2.0, 3.0, 4.0, 5.0] {
+        for beta in [4250.0, 8500.0, 12500.0, 17000.0] {
+            for scan in ["none", "weighted"] {
+                out.push(study_config(r, beta, scan, true));
+            }
+        }
+    }
+    out
 }
 
 fn fly_all(cfg: &SimConfig, encs: &[WeightedEncounter], mode: RunMode) -> usize {
-    let mut n = 0;
-    for e in encs {
-        n += run(cfg, &e.encounter, mode, |r| {
-            divan::black_box(r);
+    encs.iter().map(|e| run(cfg, &e.encounter, mode, |r| _ = divan::black_box(r)).map_or(0, |s| s.steps)).sum()
+}
+
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool")
+}
+
+#[divan::bench(args = [1, 2], sample_count = 5)]
+fn sweep(b: divan::Bencher, threads: usize) {
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    let pool = pool(threads);
+    b.counter(ItemsCount::new(N))
+        .bench(|| pool.install(|| run_all(&cfg, &encs, WellClearThresholds::DEFAULT, || {})).outcomes.len());
+}
+
+#[divan::bench(sample_count = 5)]
+fn sweep_unshared(b: divan::Bencher) {
+    use rayon::prelude::*;
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    let pool = pool(2);
+    b.counter(ItemsCount::new(N)).bench(|| {
+        pool.install(|| {
+            encs.par_iter().filter(|e| run_encounter_unshared(&cfg, e, WellClearThresholds::DEFAULT).is_ok()).count()
         })
-        .map_or(0, |s| s.steps);
-    }
-    n
+    });
 }
 
-#[divan::bench(sample_count = 10)]
-fn sweep_2_threads(b: divan::Bencher) {
-    let (cfg, encs) = setup(true);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().expect("pool");
-    b.bench(|| pool.install(|| run_all(&cfg, &encs, WellClearThresholds::DEFAULT, || {})).outcomes.len());
+#[divan::bench(args = [1, 2], sample_count = 3)]
+fn study_loop(b: divan::Bencher, threads: usize) {
+    use rayon::prelude::*;
+    let (cfgs, encs) = (study_configs(), encounters());
+    let th = WellClearThresholds::DEFAULT;
+    let pool = pool(threads);
+    b.counter(ItemsCount::new(N)).bench(|| {
+        pool.install(|| {
+            encs.par_iter()
+                .map(|e| {
+                    let Ok(nom) = run_nominal(&cfgs[0], &e.encounter, th) else { return 0 };
+                    cfgs.iter().filter(|c| run_mitigated(c, &e.encounter, &nom, th).is_ok()).count()
+                })
+                .sum::<usize>()
+        })
+    });
 }
 
-#[divan::bench(sample_count = 10)]
+#[divan::bench(sample_count = 5)]
 fn nominal_dynamics(b: divan::Bencher) {
-    let (cfg, encs) = setup(false);
-    b.bench(|| fly_all(&cfg, &encs, RunMode::Nominal));
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", false), encounters());
+    b.counter(ItemsCount::new(N)).bench(|| fly_all(&cfg, &encs, RunMode::Nominal));
 }
 
-#[divan::bench(sample_count = 10)]
+#[divan::bench(sample_count = 5)]
 fn nominal_observers(b: divan::Bencher) {
-    let (cfg, encs) = setup(true);
-    b.bench(|| fly_all(&cfg, &encs, RunMode::Nominal));
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    b.counter(ItemsCount::new(N)).bench(|| fly_all(&cfg, &encs, RunMode::Nominal));
 }
 
-#[divan::bench(sample_count = 10)]
-fn mitigated_visual(b: divan::Bencher) {
-    let (cfg, encs) = setup(true);
-    b.bench(|| fly_all(&cfg, &encs, RunMode::Mitigated));
+#[divan::bench(sample_count = 5)]
+fn nominal_track(b: divan::Bencher) {
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    b.counter(ItemsCount::new(N)).bench(|| {
+        encs.iter().filter_map(|e| NominalTrack::fly(&cfg, &e.encounter).ok()).map(|t| t.len()).sum::<usize>()
+    });
+}
+
+#[divan::bench(sample_count = 5)]
+fn mitigated_scratch(b: divan::Bencher) {
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    b.counter(ItemsCount::new(N)).bench(|| fly_all(&cfg, &encs, RunMode::Mitigated));
+}
+
+#[divan::bench(sample_count = 5)]
+fn mitigated_on_track(b: divan::Bencher) {
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    let tracks: Vec<NominalTrack> =
+        encs.iter().map(|e| NominalTrack::fly(&cfg, &e.encounter).expect("track")).collect();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        encs.iter()
+            .zip(&tracks)
+            .map(|(e, t)| {
+                run_on_track(&cfg, &e.encounter, RunMode::Mitigated, t, |r| _ = divan::black_box(r))
+                    .map_or(0, |s| s.steps)
+            })
+            .sum::<usize>()
+    });
 }
