@@ -13,6 +13,7 @@ mod run;
 mod study;
 mod sweep;
 mod tables;
+mod trace;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
 /// DAIDALUS-compatible avoidance, weighted NMAC risk ratios).
@@ -41,6 +42,8 @@ enum Command {
     Merge(merge::Args),
     /// The study's whole experiment (64 configurations, embedded) and its report.
     Study(study::Args),
+    /// The 10 Hz nominal and mitigated trajectories of one encounter as CSV (trace.csv).
+    Trace(trace::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -55,6 +58,7 @@ pub fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::Study(args) => study::run(args),
+        Command::Trace(args) => trace::run_trace(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
