@@ -21,6 +21,7 @@
 //! | [`daa`] | DAIDALUS v2.0.1-compatible detectors, alerting, bands; DEGAS guidance and alert filter |
 //! | [`sim`] | closed loop: dynamics, 1 Hz DAA → alert filter → pilot → formatter, visual observers |
 //! | [`sweep`] | paired nominal / mitigated runs over an encounter set (rayon), failures recorded |
+//! | [`report`] | figures (PNG/SVG, embedded font), report.html, summary.md, safety-case numbers |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
@@ -34,6 +35,7 @@ pub mod look;
 pub mod math;
 pub mod metrics;
 pub mod pilot;
+pub mod report;
 pub mod rng;
 pub mod sim;
 pub mod sweep;

@@ -125,7 +125,10 @@ fn acquire_rejects_bad_input() {
         ),
         (&["--area-ft2=-3", "--closing-kt", "380", "--tau-s", "12"], "--area-ft2 -3: expected a finite number > 0"),
         (&["--area-ft2", "35", "--closing-kt", "NaN", "--tau-s", "12"], "--closing-kt NaN"),
-        (&["--area-ft2", "35", "--closing-kt", "380", "--tau-s", "12", "--curve", "x.png"], "only CSV output"),
+        (
+            &["--area-ft2", "35", "--closing-kt", "380", "--tau-s", "12", "--curve", "x.pdf"],
+            "expected a file name ending in .csv or .png",
+        ),
     ];
     for (args, want) in cases {
         let (code, out, err) = acquire(args);

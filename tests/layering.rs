@@ -37,7 +37,7 @@ const MAP: &[(&str, &[&str])] = &[
             "io",
         ],
     ),
-    ("report", &["sweep", "metrics", "io", "units"]),
+    ("report", &["study", "sweep", "metrics", "io", "units"]),
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {

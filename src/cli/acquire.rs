@@ -54,8 +54,9 @@ pub struct Args {
     /// Searching pilots.
     #[arg(long, value_enum, default_value_t = Pilots::Left)]
     pilots: Pilots,
-    /// Write P versus time to go to this CSV file (columns tau_s,range_ft,cumulative_hazard,p_acq).
-    #[arg(long, value_name = "FILE.csv")]
+    /// Write P versus time to go to this file: `.csv` (columns tau_s,range_ft,cumulative_hazard,p_acq)
+    /// or `.png` (a plot, 1000 × 600 px).
+    #[arg(long, value_name = "FILE.csv|FILE.png")]
     curve: Option<PathBuf>,
 }
 
@@ -101,10 +102,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let lam = lambda_at(tau_s);
     let p = -(-lam).exp_m1();
     if let Some(path) = &args.curve {
-        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
-            bail!("--curve {}: only CSV output is built in (expected a file name ending in .csv)", path.display());
+        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("csv") => write_curve(path, r_start, v_ftps, tau_s, &lambda_at),
+            Some("png") => {
+                let title = format!(
+                    "P(acquisition), head-on: A = {a_ft2:.1} ft², {:.0} kt, R = {} nmi, β = {}",
+                    args.closing_kt, args.visual_range_nmi, beta_eff
+                );
+                write_curve_png(path, &title, r_start, v_ftps, tau_s, &lambda_at)
+            }
+            _ => bail!("--curve {}: expected a file name ending in .csv or .png", path.display()),
         }
-        write_curve(path, r_start, v_ftps, tau_s, &lambda_at).with_context(|| format!("writing {}", path.display()))?;
+        .with_context(|| format!("writing {}", path.display()))?;
     }
     let mut out = std::io::stdout().lock();
     writeln!(out, "a_ft2 {a_ft2:.3}")?;
@@ -113,6 +123,36 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     writeln!(out, "end_range_ft {:.1} ({:.4} nmi)", v_ftps * tau_s, v_ftps * tau_s / FT_PER_NMI)?;
     writeln!(out, "cumulative_hazard {lam:.6}")?;
     writeln!(out, "p_acq {p:.6}")?;
+    Ok(())
+}
+
+/// The curve of [`write_curve`] as a PNG plot (P vs time to go τ).
+fn write_curve_png(
+    path: &std::path::Path,
+    title: &str,
+    r_start_ft: f64,
+    v_ftps: f64,
+    tau_s: f64,
+    lambda_at: &dyn Fn(f64) -> f64,
+) -> anyhow::Result<()> {
+    use seebeseen::report::plot::{Chart, Figure, LegendCorner, XyChart, XySeries, write_png};
+    let tau_start = if r_start_ft.is_finite() { (r_start_ft / v_ftps).max(tau_s) } else { 10.0 * tau_s };
+    let points: Vec<(f64, f64)> = (0..=500)
+        .map(|k| {
+            let tau = tau_s + (tau_start - tau_s) * f64::from(k) / 500.0;
+            (tau, -(-lambda_at(tau)).exp_m1())
+        })
+        .collect();
+    let chart = XyChart {
+        title: title.to_string(),
+        x_label: "time to go τ (s)".into(),
+        y_label: "P(acquired before τ)".into(),
+        series: vec![XySeries::line("P(acquisition)", points, 0)],
+        x_range: Some((0.0, tau_start.max(tau_s + 1.0))),
+        y_range: Some((0.0, 1.0)),
+        legend: LegendCorner::UpperRight,
+    };
+    write_png(&Figure::single(Chart::Xy(chart), (1000, 600)), path)?;
     Ok(())
 }
 

@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod acquire;
 mod daa;
 mod encounters;
+mod report;
 mod run;
 mod tables;
 
@@ -32,6 +33,8 @@ enum Command {
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
     Run(run::Args),
+    /// Figures (PNG + SVG), report.html and summary.md for a study results directory.
+    Report(report::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -43,6 +46,7 @@ pub fn main() -> ExitCode {
         Command::Encounters(args) => encounters::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
+        Command::Report(args) => report::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,524 @@
+//! The study's figures (issue 7 item 3) from a results directory, as PNG and SVG:
+//!
+//! - Figures 2–5: per encounter set × scan (× area source when several), grouped bars of the
+//!   unresolved, induced and total risk ratio for every (R, β), with 95 % CI whiskers;
+//! - Figure 6: increase in RR with weighted vs uniform scan (RR_weighted − RR_uniform), per set;
+//! - Figure 7: fixed-wing minus rotary-wing RR (first set minus second), per scan;
+//! - P(acquisition) vs time to nominal CPA, weighted: per R at a fixed β and per β at a fixed R;
+//! - HMD/VMD scatter of nominal and mitigated NMACs with the NMAC boundary (500 ft, 100 ft).
+//!
+//! Missing axes (one set, one scan, no R = 3 nmi, no per-encounter file) skip the figures that
+//! need them and add a note; nothing here panics on a results directory.
+
+use std::path::{Path, PathBuf};
+
+use super::plot::{
+    BarChart, BarSeries, CategoryGroup, Chart, Figure, LegendCorner, Marker, PlotError, XyChart, XySeries, write_png,
+    write_svg,
+};
+use super::results::{ConfigurationRow, EncounterRow, ResultsDir};
+use crate::metrics::{NMAC_HORIZONTAL_FT, NMAC_VERTICAL_FT};
+
+/// A figure written to disk.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FigureFile {
+    /// File stem, e.g. `fig2-rr-fixed-wing-uniform`.
+    pub id: String,
+    /// Title.
+    pub title: String,
+    /// One-sentence caption (what is plotted, units).
+    pub caption: String,
+    /// PNG path.
+    pub png: PathBuf,
+    /// SVG path.
+    pub svg: PathBuf,
+    /// Size in pixels.
+    pub size_px: (u32, u32),
+}
+
+/// All figures plus notes on the ones skipped.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FigureSet {
+    /// Figures in report order.
+    pub figures: Vec<FigureFile>,
+    /// Skipped figures and why.
+    pub notes: Vec<String>,
+}
+
+/// Distinct values in order of first appearance.
+fn distinct<T: PartialEq + Clone>(it: impl IntoIterator<Item = T>) -> Vec<T> {
+    let mut out: Vec<T> = Vec::new();
+    for v in it {
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    out
+}
+
+/// Sorted distinct finite numbers.
+fn sorted_values(it: impl IntoIterator<Item = f64>) -> Vec<f64> {
+    let mut v: Vec<f64> = it.into_iter().filter(|x| x.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// Scans in display order: `uniform`, `weighted`, then others as they appear.
+fn ordered_scans(configs: &[ConfigurationRow]) -> Vec<String> {
+    let mut scans = distinct(configs.iter().map(|c| c.scan.clone()));
+    scans.sort_by_key(|s| match s.as_str() {
+        "uniform" => 0,
+        "weighted" => 1,
+        _ => 2,
+    });
+    scans
+}
+
+/// A file-name-safe slug.
+pub fn slug(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    out.trim_matches('-').to_string()
+}
+
+/// Number formatting for labels: `4250`, `2.5`.
+pub fn num(v: f64) -> String {
+    if v.fract() == 0.0 && v.abs() < 1e15 { format!("{v:.0}") } else { format!("{v}") }
+}
+
+/// The (R, β) grid of a slice of configurations: categories ordered by R then β.
+struct Grid {
+    rs: Vec<f64>,
+    betas: Vec<f64>,
+}
+
+impl Grid {
+    fn of(rows: &[&ConfigurationRow]) -> Self {
+        Grid {
+            rs: sorted_values(rows.iter().map(|r| r.visual_range_nmi)),
+            betas: sorted_values(rows.iter().map(|r| r.beta_per_sr_s)),
+        }
+    }
+    fn len(&self) -> usize {
+        self.rs.len() * self.betas.len()
+    }
+    fn categories(&self) -> Vec<String> {
+        self.rs.iter().flat_map(|_| self.betas.iter().map(|b| num(*b))).collect()
+    }
+    fn groups(&self) -> Vec<CategoryGroup> {
+        let nb = self.betas.len();
+        self.rs
+            .iter()
+            .enumerate()
+            .map(|(i, r)| CategoryGroup { label: format!("R = {} nmi", num(*r)), start: i * nb, end: (i + 1) * nb })
+            .collect()
+    }
+    /// Per category, `f` of the first row at that (R, β) (NaN when none).
+    fn values<'a>(&self, rows: &[&'a ConfigurationRow], f: impl Fn(&'a ConfigurationRow) -> f64) -> Vec<f64> {
+        self.rs
+            .iter()
+            .flat_map(|r| self.betas.iter().map(move |b| (*r, *b)))
+            .map(|(r, b)| find(rows, r, b).map_or(f64::NAN, &f))
+            .collect()
+    }
+}
+
+fn find<'a>(rows: &[&'a ConfigurationRow], r: f64, b: f64) -> Option<&'a ConfigurationRow> {
+    rows.iter().copied().find(|c| c.visual_range_nmi == r && c.beta_per_sr_s == b)
+}
+
+const X_GRID_LABEL: &str = "search effectiveness β (sr⁻¹ s⁻¹), grouped by visual range R";
+const BAR_SIZE: (u32, u32) = (1500, 620);
+
+fn ci_of(values: Vec<f64>, lo: Vec<f64>, hi: Vec<f64>) -> (Vec<f64>, Vec<Option<(f64, f64)>>) {
+    let ci = lo.iter().zip(&hi).map(|(&l, &h)| (l.is_finite() && h.is_finite()).then_some((l, h))).collect();
+    (values, ci)
+}
+
+struct Writer<'a> {
+    dir: &'a Path,
+    set: FigureSet,
+}
+
+impl Writer<'_> {
+    fn write(&mut self, id: String, title: String, caption: String, figure: Figure) -> Result<(), PlotError> {
+        let png = self.dir.join(format!("{id}.png"));
+        let svg = self.dir.join(format!("{id}.svg"));
+        write_png(&figure, &png)?;
+        write_svg(&figure, &svg)?;
+        self.set.figures.push(FigureFile { id, title, caption, png, svg, size_px: figure.size_px });
+        Ok(())
+    }
+}
+
+/// Writes every figure the results allow into `out_dir` (created if needed).
+pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, PlotError> {
+    std::fs::create_dir_all(out_dir).map_err(|source| PlotError::Io { path: out_dir.to_path_buf(), source })?;
+    let mut w = Writer { dir: out_dir, set: FigureSet::default() };
+    let configs = &results.configurations;
+    let sets = distinct(configs.iter().map(|c| c.encounter_set.clone()));
+    let scans = ordered_scans(configs);
+    let areas = distinct(configs.iter().map(|c| c.area_source.clone()));
+    // Figures 2–5.
+    let mut fig_no = 2;
+    let mut duplicated = false;
+    for area in &areas {
+        for set in &sets {
+            for scan in &scans {
+                let rows: Vec<&ConfigurationRow> = configs
+                    .iter()
+                    .filter(|c| &c.encounter_set == set && &c.scan == scan && &c.area_source == area)
+                    .collect();
+                if rows.is_empty() {
+                    continue;
+                }
+                let grid = Grid::of(&rows);
+                duplicated |= rows.len() > grid.len();
+                let (u, uci) = ci_of(
+                    grid.values(&rows, |c| c.rr_unresolved),
+                    grid.values(&rows, |c| c.unresolved_ci_lo),
+                    grid.values(&rows, |c| c.unresolved_ci_hi),
+                );
+                let (i, ici) = ci_of(
+                    grid.values(&rows, |c| c.rr_induced),
+                    grid.values(&rows, |c| c.induced_ci_lo),
+                    grid.values(&rows, |c| c.induced_ci_hi),
+                );
+                let (t, tci) = ci_of(
+                    grid.values(&rows, |c| c.rr),
+                    grid.values(&rows, |c| c.rr_ci_lo),
+                    grid.values(&rows, |c| c.rr_ci_hi),
+                );
+                let area_part = if areas.len() > 1 { format!(", {area} area tables") } else { String::new() };
+                let title = format!("Risk ratio: {set} encounters, {scan} scan{area_part}");
+                let chart = BarChart {
+                    title: title.clone(),
+                    categories: grid.categories(),
+                    groups: grid.groups(),
+                    x_label: X_GRID_LABEL.into(),
+                    y_label: "risk ratio".into(),
+                    series: vec![
+                        BarSeries { name: "unresolved".into(), values: u, ci: uci },
+                        BarSeries { name: "induced".into(), values: i, ci: ici },
+                        BarSeries { name: "total RR".into(), values: t, ci: tci },
+                    ],
+                };
+                let area_id = if areas.len() > 1 { format!("-{}", slug(area)) } else { String::new() };
+                let id = format!("fig{fig_no}-rr-{}-{}{area_id}", slug(set), slug(scan));
+                let caption = format!(
+                    "Unresolved, induced and total risk ratio (RR = P(NMAC | see and avoid) / P(NMAC | nominal)) \
+                     per (R, β) for the {set} set with {scan} scan; whiskers: 95 % bootstrap CI."
+                );
+                w.write(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))?;
+                fig_no += 1;
+            }
+        }
+    }
+    if duplicated {
+        w.set.notes.push(
+            "some (set, scan, R, β) cells hold several configurations (other axes vary): the bar figures show \
+             the first of each; the table lists all."
+                .into(),
+        );
+    }
+    let area0 = areas.first().cloned().unwrap_or_default();
+    let base: Vec<&ConfigurationRow> = configs.iter().filter(|c| c.area_source == area0).collect();
+    figure_6(&mut w, &base, &sets, &scans)?;
+    figure_7(&mut w, &base, &sets, &scans)?;
+    let pref_scan = if scans.iter().any(|s| s == "weighted") { "weighted".to_string() } else { scans[0].clone() };
+    for set in &sets {
+        let rows: Vec<&ConfigurationRow> =
+            base.iter().copied().filter(|c| &c.encounter_set == set && c.scan == pref_scan).collect();
+        acquisition_figure(&mut w, results, set, &pref_scan, &rows)?;
+        scatter_figure(&mut w, results, set, &pref_scan, &rows)?;
+    }
+    Ok(w.set)
+}
+
+fn figure_6(w: &mut Writer, base: &[&ConfigurationRow], sets: &[String], scans: &[String]) -> Result<(), PlotError> {
+    if !(scans.iter().any(|s| s == "uniform") && scans.iter().any(|s| s == "weighted")) {
+        w.set.notes.push("Figure 6 (weighted vs uniform scan) skipped: the sweep needs both scan models.".into());
+        return Ok(());
+    }
+    let grid = Grid::of(base);
+    let series = sets
+        .iter()
+        .map(|set| {
+            let of = |scan: &str| -> Vec<&ConfigurationRow> {
+                base.iter().copied().filter(|c| &c.encounter_set == set && c.scan == scan).collect()
+            };
+            let (wt, un) = (grid.values(&of("weighted"), |c| c.rr), grid.values(&of("uniform"), |c| c.rr));
+            let values = wt.iter().zip(&un).map(|(a, b)| a - b).collect::<Vec<_>>();
+            BarSeries { name: set.clone(), ci: vec![None; values.len()], values }
+        })
+        .collect();
+    let title = "Increase in risk ratio with weighted vs uniform scan".to_string();
+    let chart = BarChart {
+        title: title.clone(),
+        categories: grid.categories(),
+        groups: grid.groups(),
+        x_label: X_GRID_LABEL.into(),
+        y_label: "RR(weighted) − RR(uniform)".into(),
+        series,
+    };
+    let caption = "Difference of the point estimates RR(weighted scan) − RR(uniform scan) per (R, β) and \
+                   encounter set; positive = the weighted scan is worse."
+        .to_string();
+    w.write("fig6-rr-increase-weighted-vs-uniform".into(), title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))
+}
+
+/// The (minuend, subtrahend) sets of Figure 7: the fixed-wing and rotary-wing sets by name when
+/// present, else the first two.
+fn figure_7_sets(sets: &[String]) -> Option<(String, String)> {
+    let fw = sets.iter().find(|s| s.to_lowercase().contains("fixed"));
+    let rw = sets.iter().find(|s| {
+        let l = s.to_lowercase();
+        l.contains("rotor") || l.contains("rotary") || l.contains("heli")
+    });
+    match (fw, rw) {
+        (Some(a), Some(b)) if a != b => Some((a.clone(), b.clone())),
+        _ if sets.len() >= 2 => Some((sets[0].clone(), sets[1].clone())),
+        _ => None,
+    }
+}
+
+fn figure_7(w: &mut Writer, base: &[&ConfigurationRow], sets: &[String], scans: &[String]) -> Result<(), PlotError> {
+    let Some((a, b)) = figure_7_sets(sets) else {
+        w.set.notes.push("Figure 7 (fixed-wing minus rotary-wing) skipped: the sweep has one encounter set.".into());
+        return Ok(());
+    };
+    let grid = Grid::of(base);
+    let series = scans
+        .iter()
+        .map(|scan| {
+            let of = |set: &str| -> Vec<&ConfigurationRow> {
+                base.iter().copied().filter(|c| c.encounter_set == set && &c.scan == scan).collect()
+            };
+            let (va, vb) = (grid.values(&of(&a), |c| c.rr), grid.values(&of(&b), |c| c.rr));
+            let values = va.iter().zip(&vb).map(|(x, y)| x - y).collect::<Vec<_>>();
+            BarSeries { name: format!("{scan} scan"), ci: vec![None; values.len()], values }
+        })
+        .collect();
+    let title = format!("Risk ratio difference: {a} minus {b}");
+    let chart = BarChart {
+        title: title.clone(),
+        categories: grid.categories(),
+        groups: grid.groups(),
+        x_label: X_GRID_LABEL.into(),
+        y_label: format!("RR({a}) − RR({b})"),
+        series,
+    };
+    let caption = format!("Difference of the point estimates RR({a}) − RR({b}) per (R, β), one series per scan model.");
+    let id = format!("fig7-rr-difference-{}-minus-{}", slug(&a), slug(&b));
+    w.write(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))
+}
+
+/// Weighted P(the ownship pilot acquired the intruder at least τ s before nominal CPA), for
+/// each τ: Σ wᵢ·[acquiredᵢ ∧ (nom_tca_s − own_t_acq_s)ᵢ ≥ τ] / Σ wᵢ (encounters with a
+/// non-finite weight are skipped). Returns (τ s, P) pairs.
+pub fn acquisition_curve(rows: &[EncounterRow], taus_s: &[f64]) -> Vec<(f64, f64)> {
+    let valid: Vec<&EncounterRow> = rows.iter().filter(|r| r.weight.is_finite() && r.weight >= 0.0).collect();
+    let total: f64 = valid.iter().map(|r| r.weight).sum();
+    let mut lead: Vec<(f64, f64)> = valid
+        .iter()
+        .filter(|r| r.own_acquired)
+        .map(|r| (r.nom_tca_s - r.own_t_acq_s, r.weight))
+        .filter(|(t, _)| t.is_finite())
+        .collect();
+    lead.sort_by(|x, y| x.0.total_cmp(&y.0));
+    taus_s
+        .iter()
+        .map(|&tau| {
+            let acquired: f64 = lead.iter().filter(|(t, _)| *t >= tau).map(|(_, w)| w).sum();
+            (tau, if total > 0.0 { acquired / total } else { f64::NAN })
+        })
+        .collect()
+}
+
+/// The middle of a sorted list (the fixed value of the other axis): R = 3 nmi when present.
+fn fixed_value(values: &[f64], preferred: Option<f64>) -> Option<f64> {
+    if let Some(p) = preferred.filter(|p| values.contains(p)) {
+        return Some(p);
+    }
+    values.get(values.len().saturating_sub(1) / 2).copied()
+}
+
+fn acquisition_figure(
+    w: &mut Writer,
+    results: &ResultsDir,
+    set: &str,
+    scan: &str,
+    rows: &[&ConfigurationRow],
+) -> Result<(), PlotError> {
+    let grid = Grid::of(rows);
+    let (Some(r_fix), Some(b_fix)) = (fixed_value(&grid.rs, Some(3.0)), fixed_value(&grid.betas, Some(8500.0))) else {
+        return Ok(());
+    };
+    let mut panels = Vec::new();
+    let mut wanted: Vec<(&ConfigurationRow, String, usize, bool)> = Vec::new();
+    for (k, r) in grid.rs.iter().enumerate() {
+        if let Some(c) = find(rows, *r, b_fix) {
+            wanted.push((c, format!("R = {} nmi", num(*r)), k, true));
+        }
+    }
+    for (k, b) in grid.betas.iter().enumerate() {
+        if let Some(c) = find(rows, r_fix, *b) {
+            wanted.push((c, format!("β = {}", num(*b)), k, false));
+        }
+    }
+    let mut t_max: f64 = 10.0;
+    let mut curves: Vec<(String, Vec<EncounterRow>, usize)> = Vec::new();
+    let mut n_r = 0;
+    for (c, label, color, per_r) in wanted {
+        match results.encounters(&c.config_id) {
+            Ok(e) => {
+                for r in e.iter().filter(|r| r.own_acquired) {
+                    let lead = r.nom_tca_s - r.own_t_acq_s;
+                    if lead.is_finite() {
+                        t_max = t_max.max(lead.min(300.0));
+                    }
+                }
+                curves.push((label, e, color));
+                n_r += usize::from(per_r);
+            }
+            Err(e) => w.set.notes.push(format!("P(acquisition) curve for {} skipped: {e}", c.config_id)),
+        }
+    }
+    if curves.is_empty() {
+        return Ok(());
+    }
+    let t_end = (t_max / 10.0).ceil() * 10.0;
+    let taus: Vec<f64> = (0..=(t_end as usize)).map(|t| t as f64).collect();
+    let series_of = |cs: &[(String, Vec<EncounterRow>, usize)]| -> Vec<XySeries> {
+        cs.iter().map(|(l, e, c)| XySeries::line(l.clone(), acquisition_curve(e, &taus), *c)).collect()
+    };
+    let y_label = "P(ownship pilot acquired ≥ τ before CPA)".to_string();
+    let x_label = "time to nominal CPA τ (s)".to_string();
+    for (title, cs) in [
+        (format!("per visual range, β = {}", num(b_fix)), &curves[..n_r]),
+        (format!("per β (sr⁻¹ s⁻¹), R = {} nmi", num(r_fix)), &curves[n_r..]),
+    ] {
+        if cs.is_empty() {
+            continue;
+        }
+        panels.push(Chart::Xy(XyChart {
+            title,
+            x_label: x_label.clone(),
+            y_label: y_label.clone(),
+            series: series_of(cs),
+            x_range: Some((0.0, t_end)),
+            y_range: Some((0.0, 1.0)),
+            legend: LegendCorner::UpperRight,
+        }));
+    }
+    let title = format!("P(visual acquisition) vs time to CPA: {set} encounters, {scan} scan");
+    let cols = panels.len();
+    let figure = Figure { title: title.clone(), panels, cols, size_px: (1500, 620) };
+    let caption = format!(
+        "Weighted fraction of {set} encounters in which the ownship pilot acquired the intruder at least τ s \
+         before the nominal closest point of approach; left: per R at β = {}, right: per β at R = {} nmi.",
+        num(b_fix),
+        num(r_fix)
+    );
+    w.write(format!("fig-pacq-{}", slug(set)), title, caption, figure)
+}
+
+fn scatter_figure(
+    w: &mut Writer,
+    results: &ResultsDir,
+    set: &str,
+    scan: &str,
+    rows: &[&ConfigurationRow],
+) -> Result<(), PlotError> {
+    let grid = Grid::of(rows);
+    let (Some(r_fix), Some(b_fix)) = (fixed_value(&grid.rs, Some(3.0)), fixed_value(&grid.betas, Some(8500.0))) else {
+        return Ok(());
+    };
+    let Some(c) = find(rows, r_fix, b_fix) else { return Ok(()) };
+    let enc = match results.encounters(&c.config_id) {
+        Ok(e) => e,
+        Err(e) => {
+            w.set.notes.push(format!("NMAC scatter for {set} skipped: {e}"));
+            return Ok(());
+        }
+    };
+    let nominal: Vec<(f64, f64)> =
+        enc.iter().filter(|r| r.nom_nmac).map(|r| (r.nom_hmd_ft, r.nom_vmd_ft.abs())).collect();
+    let mitigated: Vec<(f64, f64)> =
+        enc.iter().filter(|r| r.mit_nmac).map(|r| (r.mit_hmd_ft, r.mit_vmd_ft.abs())).collect();
+    let (h, v) = (NMAC_HORIZONTAL_FT, NMAC_VERTICAL_FT);
+    let chart = XyChart {
+        title: format!("{set}, {scan} scan, R = {} nmi, β = {}", num(r_fix), num(b_fix)),
+        x_label: "horizontal miss distance HMD (ft)".into(),
+        y_label: "vertical miss distance |VMD| (ft)".into(),
+        series: vec![
+            XySeries::reference("NMAC boundary", vec![(h, 0.0), (h, v), (0.0, v)]),
+            XySeries::scatter(format!("nominal NMACs ({})", nominal.len()), nominal, Marker::Circle, 0),
+            XySeries::scatter(format!("mitigated NMACs ({})", mitigated.len()), mitigated, Marker::Cross, 1),
+        ],
+        x_range: Some((0.0, h * 1.3)),
+        y_range: Some((0.0, v * 1.5)),
+        legend: LegendCorner::UpperRight,
+    };
+    let title = format!("Miss distances of NMACs: {set} encounters");
+    let caption = format!(
+        "HMD and |VMD| at the closest approach of the nominal NMACs (nominal run) and of the mitigated NMACs \
+         (see-and-avoid run) for {}; NMAC = HMD < {} ft and |VMD| < {} ft.",
+        c.config_id,
+        num(h),
+        num(v)
+    );
+    let figure = Figure { title: String::new(), panels: vec![Chart::Xy(chart)], cols: 1, size_px: (900, 640) };
+    w.write(format!("fig-nmac-scatter-{}", slug(set)), title, caption, figure)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn enc(w: f64, acquired: bool, lead_s: f64) -> EncounterRow {
+        EncounterRow {
+            weight: w,
+            own_acquired: acquired,
+            nom_tca_s: 100.0,
+            own_t_acq_s: 100.0 - lead_s,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn acquisition_curve_is_a_weighted_upper_tail() {
+        let rows = [enc(1.0, true, 30.0), enc(3.0, true, 10.0), enc(4.0, false, f64::NAN), enc(f64::NAN, true, 50.0)];
+        let c = acquisition_curve(&rows, &[0.0, 10.0, 20.0, 30.0, 31.0]);
+        let p: Vec<f64> = c.iter().map(|x| x.1).collect();
+        assert_eq!(p, vec![0.5, 0.5, 0.125, 0.125, 0.0]);
+    }
+
+    #[test]
+    fn figure_7_prefers_fixed_wing_minus_rotary_wing() {
+        let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        assert_eq!(
+            figure_7_sets(&s(&["rotary-wing", "fixed-wing"])),
+            Some(("fixed-wing".into(), "rotary-wing".into()))
+        );
+        assert_eq!(figure_7_sets(&s(&["a", "b"])), Some(("a".into(), "b".into())));
+        assert_eq!(figure_7_sets(&s(&["a"])), None);
+    }
+
+    #[test]
+    fn slugs_and_numbers() {
+        assert_eq!(slug("Fixed Wing (MIT LL)"), "fixed-wing-mit-ll");
+        assert_eq!(num(4250.0), "4250");
+        assert_eq!(num(2.5), "2.5");
+        assert_eq!(fixed_value(&[2.0, 3.0, 4.0, 5.0], Some(3.0)), Some(3.0));
+        assert_eq!(fixed_value(&[4250.0, 12500.0, 17000.0], Some(8500.0)), Some(12500.0));
+        assert_eq!(fixed_value(&[], None), None);
+    }
+}

@@ -1,0 +1,83 @@
+//! Figures and the self-contained study report (issue 7 items 3–4), from a results directory
+//! written by the study runner (contracts §2).
+//!
+//! - [`plot`]: chart helpers (grouped bars with CI whiskers, lines, scatter), one style, PNG and
+//!   SVG from the same drawing code, the embedded DejaVu Sans font (no system fonts).
+//! - [`results`]: reader of `manifest.json`, `configurations.csv`, `encounters/<id>.csv`,
+//!   `failures.csv` with located errors (file, line, column).
+//! - [`figures`]: the study's Figures 2–7, P(acquisition) vs time to CPA, HMD/VMD scatter.
+//! - [`safety_case`]: P(MAC) = RR × P(MAC | NMAC) and the ASTM F3442 comparison at R = 3 nmi.
+//! - [`html`] / [`summary`]: `report.html` (self-contained) and `summary.md`.
+//! - [`trace_plot`]: plan view and altitude of one encounter from `trace.csv` (contracts §4).
+//!
+//! [`write_report`] does all of it: `DIR/report.html`, `DIR/summary.md`, `DIR/figures/*.png|svg`,
+//! every file written atomically.
+
+use std::path::{Path, PathBuf};
+
+pub mod figures;
+pub mod html;
+pub mod plot;
+pub mod results;
+pub mod safety_case;
+pub mod summary;
+mod text;
+pub mod trace_plot;
+
+pub use figures::{FigureFile, FigureSet};
+pub use plot::PlotError;
+pub use results::{ResultsDir, ResultsError};
+pub use safety_case::{SafetyCaseSummary, SafetyConstants, safety_case};
+
+/// Errors of [`write_report`].
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// The results directory is incomplete or malformed.
+    #[error(transparent)]
+    Results(#[from] ResultsError),
+    /// Drawing or writing a figure failed.
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+    /// Writing the report files failed.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// File.
+        path: PathBuf,
+        /// Cause.
+        source: std::io::Error,
+    },
+}
+
+/// The files written by [`write_report`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportFiles {
+    /// `DIR/report.html`.
+    pub html: PathBuf,
+    /// `DIR/summary.md`.
+    pub summary: PathBuf,
+    /// The figures (`DIR/figures/`).
+    pub figures: Vec<FigureFile>,
+    /// Figures skipped and why.
+    pub notes: Vec<String>,
+}
+
+/// Reads the results directory `dir` and writes `report.html`, `summary.md` and `figures/`
+/// into it (atomically, file by file).
+pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
+    let results = ResultsDir::read(dir)?;
+    let figures = figures::write_figures(&results, &dir.join("figures"))?;
+    let mut pngs = Vec::with_capacity(figures.figures.len());
+    for f in &figures.figures {
+        pngs.push(std::fs::read(&f.png).map_err(|source| ReportError::Io { path: f.png.clone(), source })?);
+    }
+    let safety = safety_case(&results.configurations, SafetyConstants::default());
+    let html_path = dir.join("report.html");
+    let page = html::render(&results, &figures, &pngs, &safety);
+    crate::io::atomic_write(&html_path, page.as_bytes())
+        .map_err(|source| ReportError::Io { path: html_path.clone(), source })?;
+    let summary_path = dir.join("summary.md");
+    let md = summary::render(&results, &figures, &safety);
+    crate::io::atomic_write(&summary_path, md.as_bytes())
+        .map_err(|source| ReportError::Io { path: summary_path.clone(), source })?;
+    Ok(ReportFiles { html: html_path, summary: summary_path, figures: figures.figures, notes: figures.notes })
+}
