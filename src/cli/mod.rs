@@ -9,6 +9,7 @@ mod acquire;
 mod daa;
 mod encounters;
 mod merge;
+mod report;
 mod run;
 mod study;
 mod sweep;
@@ -44,6 +45,8 @@ enum Command {
     Study(study::Args),
     /// The 10 Hz nominal and mitigated trajectories of one encounter as CSV (trace.csv).
     Trace(trace::Args),
+    /// Figures (PNG + SVG), report.html and summary.md for a study results directory.
+    Report(report::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -59,6 +62,7 @@ pub fn main() -> ExitCode {
         Command::Merge(args) => merge::run(args),
         Command::Study(args) => study::run(args),
         Command::Trace(args) => trace::run_trace(args),
+        Command::Report(args) => report::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
