@@ -114,3 +114,34 @@ fn cli_shards_merge_and_errors() {
         "seebeseen: --encounters-per-set 0: expected at least 1 encounter per set"
     );
 }
+
+#[test]
+fn study_runs_the_64_configurations_with_built_in_inputs_only() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("study");
+    let r = bin()
+        .args(["study", "--encounters-per-set", "3", "--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .env("SEEBESEEN_REFERENCE", "/nonexistent")
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
+    assert_eq!(conf.lines().count(), 1 + 64);
+    assert!(
+        conf.lines().nth(1).unwrap().starts_with("fw-r2-b4250-uniform,fixed-wing,seebeseen,c172,c172,2,4250,uniform,")
+    );
+    assert!(
+        conf.lines()
+            .last()
+            .unwrap()
+            .starts_with("rw-r5-b17000-weighted,rotary-wing,seebeseen,r22,r22,5,17000,weighted,")
+    );
+    let m: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(m["configurations"], 64);
+    assert_eq!(m["daa_config"], "builtin:noncoop");
+    assert_eq!(m["encounter_sets"][1]["source"], "synthetic");
+    assert_eq!(m["encounter_sets"][1]["count"], 3);
+    assert_eq!(std::fs::read_dir(out.join("encounters")).unwrap().count(), 64);
+    let exp = std::fs::read_to_string(out.join("experiment.toml")).unwrap();
+    assert!(exp.contains("count = 3"), "{exp}");
+}

@@ -60,6 +60,8 @@ pub struct Plan {
     pub sets: Vec<SetPlan>,
     /// Area sources (name, label).
     pub area_sources: Vec<(String, String)>,
+    /// DAIDALUS configuration label (`builtin:noncoop` or the file).
+    pub daa_config: String,
     /// The grid.
     pub configurations: Vec<Configuration>,
 }
@@ -267,6 +269,7 @@ pub fn write_results(
             "config_sha256": s.config_sha256,
         })).collect::<Vec<_>>(),
         "area_sources": plan.area_sources.iter().map(|(n, l)| serde_json::json!({"name": n, "label": l})).collect::<Vec<_>>(),
+        "daa_config": plan.daa_config,
         "configurations": plan.configurations.len(),
         "nominal_runs": nominal_runs,
         "failures": failures.len(),

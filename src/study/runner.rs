@@ -18,8 +18,8 @@ use super::scenario::{AreaSources, ResolvedSet, Scenario, daa_config, resolve_se
 use crate::encounter::Workspace;
 use crate::io::{Location, atomic_write, sha256_hex, with_path};
 use crate::metrics::WellClearThresholds;
-use crate::sim::{RunMode, SimConfig, SimEncounter};
-use crate::sweep::run_metrics;
+use crate::sim::{SimConfig, SimEncounter};
+use crate::sweep::{run_mitigated, run_nominal};
 
 /// An experiment with every file loaded and every check passed: ready to run.
 #[derive(Debug)]
@@ -62,7 +62,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
         experiment.encounter_sets.iter().map(|s| resolve_set(s, exp_path, &base)).collect::<Result<_, _>>()?;
     let airframes: Vec<[String; 2]> = sets.iter().map(|s| s.airframes.clone()).collect();
     let configurations = expand(experiment, &airframes);
-    let daa = daa_config(experiment, &base)?;
+    let (daa, daa_label) = daa_config(experiment, &base)?;
     let mut areas = AreaSources::load(experiment, &configurations, &base)?;
     let mut sims = Vec::with_capacity(configurations.len());
     for c in &configurations {
@@ -74,8 +74,8 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
                 .map_err(|e| StudyError::Setup(format!("configuration {}: {e}", c.id)))?,
         );
     }
-    // The nominal run does not depend on the configuration (no operator, observers cannot
-    // change trajectories): fly it once, without observers.
+    // The nominal run does not depend on the configuration (contracts §1): fly it once per
+    // encounter with the shared dynamics and DAIDALUS configuration.
     let mut nominal = SimConfig::degas_integration_test(daa);
     nominal.seed = experiment.seed;
     let plan = Plan {
@@ -98,6 +98,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
             })
             .collect(),
         area_sources: areas.labels(),
+        daa_config: daa_label,
         configurations,
     };
     Ok(Prepared { experiment: experiment.clone(), toml, plan, sets, sims, nominal })
@@ -190,14 +191,14 @@ impl Prepared {
             Err(e) => return fail_all(e.to_string()),
         };
         let th = WellClearThresholds::DEFAULT;
-        let nominal = match run_metrics(&self.nominal, &enc, RunMode::Nominal, th) {
-            Ok(r) => r.outcome,
+        let nominal = match run_nominal(&self.nominal, &enc, th) {
+            Ok(r) => r,
             Err(e) => return fail_all(format!("nominal run: {e}")),
         };
         ks.iter()
             .map(|&k| {
-                run_metrics(&self.sims[k], &enc, RunMode::Mitigated, th)
-                    .map(|m| encounter_row(id, rec.weight, &nominal, &m))
+                run_mitigated(&self.sims[k], &enc, &nominal, th)
+                    .map(|m| encounter_row(id, rec.weight, &nominal.outcome, &m))
                     .map_err(|e| format!("mitigated run: {e}"))
             })
             .collect()

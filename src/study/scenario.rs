@@ -11,6 +11,7 @@ use super::experiment::{BUILTIN_AREA_SOURCE, Experiment, GeneratorKind, SetSpec}
 use super::grid::Configuration;
 use crate::acquisition::{FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
 use crate::daa::Config as DaaConfig;
+use crate::daa::builtin::BUILTIN_NONCOOP_LABEL;
 use crate::daa::conf_file;
 use crate::encounter::{EncounterConfig, Generator, SYNTHETIC, SyntheticModel};
 use crate::look::{AreaLookup, PoleRows};
@@ -277,16 +278,15 @@ impl AreaSources {
     }
 }
 
-/// The DAIDALUS configuration: the file `daa_config` (relative to `base`) or the built-in one.
-pub fn daa_config(exp: &Experiment, base: &Path) -> Result<Arc<DaaConfig>, StudyError> {
+/// The DAIDALUS configuration and its label: the file `daa_config` (relative to `base`) or the
+/// built-in noncoop one (`builtin:noncoop`, equal to `DEGAS_noncoop.conf`).
+pub fn daa_config(exp: &Experiment, base: &Path) -> Result<(Arc<DaaConfig>, String), StudyError> {
     match &exp.daa_config {
         Some(p) => {
             let path = resolve_path(base, p);
-            Ok(Arc::new(conf_file::read(&path).map_err(|e| StudyError::Setup(format!("daa_config: {e}")))?))
+            let c = conf_file::read(&path).map_err(|e| StudyError::Setup(format!("daa_config: {e}")))?;
+            Ok((Arc::new(c), path.display().to_string()))
         }
-        // TODO(lead): switch to the built-in DEGAS_noncoop configuration once simfast's lands on main.
-        None => Err(StudyError::Setup(
-            "no built-in DAIDALUS configuration in this build: set daa_config = \"path/to/DEGAS_noncoop.conf\" in the experiment".into(),
-        )),
+        None => Ok((Arc::new(DaaConfig::builtin_noncoop()), BUILTIN_NONCOOP_LABEL.to_string())),
     }
 }
