@@ -36,6 +36,9 @@ pub fn parse_obj(text: &str, path: &Path) -> Result<Mesh, Located<MeshError>> {
 fn prescan(text: &str, path: &Path) -> Result<(), Located<MeshError>> {
     let total = text.lines().filter(|l| l.trim_start().starts_with("v ")).count();
     let mut count = 0usize;
+    // Texture-coordinate and normal records so far / in total (tobj overflows on bad indices).
+    let mut seen = [0usize; 2];
+    let totals = ["vt", "vn"].map(|k| text.lines().filter(|l| l.split_whitespace().next() == Some(k)).count());
     for (n, line) in text.lines().enumerate() {
         let at = |kind| Located::new(Location::file(path).at_line(n + 1), kind);
         let mut tok = line.split_whitespace();
@@ -54,9 +57,27 @@ fn prescan(text: &str, path: &Path) -> Result<(), Located<MeshError>> {
                 }
                 count += 1;
             }
+            Some("vt") => seen[0] += 1,
+            Some("vn") => seen[1] += 1,
             Some("f") => {
                 let mut k = 0;
                 for t in tok {
+                    for (j, part) in t.split('/').enumerate().skip(1) {
+                        let bad =
+                            || at(malformed(line, "vt/vn indices of records defined in the file (1..=n or -1..=-n)"));
+                        if j > 2 || (part.is_empty() && j == 1 && t.split('/').count() == 2) {
+                            return Err(bad());
+                        }
+                        if part.is_empty() {
+                            continue;
+                        }
+                        let i: i64 = part.parse().map_err(|_| bad())?;
+                        let ok = (i >= 1 && i as usize <= totals[j - 1])
+                            || (i < 0 && i.unsigned_abs() as usize <= seen[j - 1]);
+                        if !ok {
+                            return Err(bad());
+                        }
+                    }
                     let first = t.split('/').next().unwrap_or("");
                     let i: i64 = first
                         .parse()
@@ -113,5 +134,16 @@ mod tests {
         assert!(parse("v 0 0\n").unwrap_err().starts_with("m.obj: line 1: malformed record"));
         assert!(parse("v 0 0 0\nv 1 0 0\nf 1 2\n").unwrap_err().contains("line 3"));
         assert!(parse("v 0 0 0\nf a b c\n").unwrap_err().contains("integer vertex indices"));
+    }
+
+    #[test]
+    fn bad_texture_and_normal_indices_are_errors_not_panics() {
+        // fuzz/regressions/obj/tobj-normal-index-overflow.obj: tobj overflowed on `1/1/-6`.
+        let ok = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/-1/1 3//-1\n";
+        assert_eq!(parse(ok).unwrap().triangles.len(), 1);
+        for f in ["1/1/-6 2/1/1 3/1/1", "1/2 2/1 3/1", "1/1/1/1 2 3", "1/x 2 3", "1/ 2 3"] {
+            let e = parse(&format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf {f}\n")).unwrap_err();
+            assert!(e.starts_with("m.obj: line 6: malformed record") && e.contains("vt/vn indices"), "{f}: {e}");
+        }
     }
 }
