@@ -105,17 +105,24 @@ impl AtomicFile {
         tmp_name.push(name);
         tmp_name.push(format!(".tmp.{}.{}", std::process::id(), unique_suffix()));
         let tmp = dir.join(tmp_name);
-        let file = fs::File::create(&tmp).map_err(|e| with_path(e, &tmp))?;
+        // Errors name the target the user asked for, not the hidden temporary file.
+        let file = fs::File::create(&tmp).map_err(|e| with_path(e, target))?;
         Ok(Self { target: target.to_path_buf(), tmp, file: Some(io::BufWriter::new(file)) })
     }
 
-    /// Flushes, syncs and renames the temporary file over the target.
+    /// Flushes, syncs and renames the temporary file over the target. On failure (disk full,
+    /// I/O error) the temporary file is removed and any previous file at the target is kept.
     pub fn commit(mut self) -> io::Result<()> {
         let file = self.file.take().ok_or_else(|| io::Error::other("AtomicFile already committed"))?;
-        let file = file.into_inner().map_err(|e| with_path(e.into_error(), &self.tmp))?;
-        file.sync_all().map_err(|e| with_path(e, &self.tmp))?;
-        drop(file);
-        fs::rename(&self.tmp, &self.target).map_err(|e| with_path(e, &self.target))
+        let result = file
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .and_then(|f| f.sync_all())
+            .and_then(|()| fs::rename(&self.tmp, &self.target));
+        if result.is_err() {
+            let _ = fs::remove_file(&self.tmp);
+        }
+        result.map_err(|e| with_path(e, &self.target))
     }
 }
 
@@ -189,6 +196,20 @@ mod tests {
         assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 1, "temporary file left behind");
         atomic_write(&p, b"three").unwrap();
         assert_eq!(fs::read(&p).unwrap(), b"three");
+    }
+
+    #[test]
+    fn failed_commit_removes_the_temporary_and_names_the_target() {
+        let dir = tempfile::tempdir().unwrap();
+        // The rename fails: the target is a non-empty directory.
+        let target = dir.path().join("out");
+        fs::create_dir(&target).unwrap();
+        fs::write(target.join("keep"), b"x").unwrap();
+        let e = atomic_write(&target, b"data").unwrap_err().to_string();
+        assert!(e.starts_with(&format!("{}: ", target.display())), "{e}");
+        assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 1, "temporary file left behind");
+        let e = AtomicFile::create(&dir.path().join("missing/out.txt")).unwrap_err().to_string();
+        assert!(e.starts_with(&format!("{}: ", dir.path().join("missing/out.txt").display())), "{e}");
     }
 
     #[test]
