@@ -170,7 +170,9 @@ impl AirframeLibrary {
         }
         let io_err = |e: std::io::Error| LibraryError::Io { path: path.to_path_buf(), message: e.to_string() };
         let bytes = std::fs::read(path).map_err(io_err)?;
-        if bytes.starts_with(&super::PACK_MAGIC) {
+        let is_bin = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("bin"));
+        if bytes.starts_with(&super::PACK_MAGIC) || is_bin {
+            // A `.bin` without the magic is a corrupt or foreign pack, not a CSV table.
             return Self::from_pack_bytes(&bytes, path.display().to_string());
         }
         let stem = path.file_stem().map(|s| s.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
