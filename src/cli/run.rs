@@ -246,6 +246,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if !(args.delay_s.is_finite() && args.delay_s >= 0.0) {
         bail!("--delay-s {}: expected a finite number ≥ 0", args.delay_s);
     }
+    if args.visual_range_nmi.is_nan() || args.visual_range_nmi <= 0.0 {
+        bail!("--visual-range-nmi {}: expected a number > 0 (nmi)", args.visual_range_nmi);
+    }
+    if !(args.beta.is_finite() && args.beta >= 0.0) {
+        bail!("--beta {}: expected a finite number ≥ 0 (per sr per s)", args.beta);
+    }
     let (encs, classes) = load_encounters(&args.encounters)?;
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
     let own_type = args.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
@@ -276,7 +282,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             visual_range_nmi: args.visual_range_nmi,
             ..Default::default()
         },
-        scan: Scan::from_names(&args.scan, "expected", 2.0)?,
+        scan: Scan::from_names(&args.scan, "expected", 2.0).with_context(|| format!("--scan {:?}", args.scan))?,
         post: if args.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
         ..ObserverConfig::default()
     };
