@@ -4,6 +4,9 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod bad_input;
+mod bad_input_faults;
+mod bad_input_replay;
 mod daa_cli;
 mod daidalus_scenarios;
 mod daidalus_vectors;

@@ -9,6 +9,7 @@ mod acquire;
 mod daa;
 mod encounters;
 mod run;
+mod slurm;
 mod tables;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
@@ -32,6 +33,8 @@ enum Command {
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
     Run(run::Args),
+    /// Run a sweep on a Slurm cluster: an sbatch job array of shards plus a dependent merge job.
+    Slurm(slurm::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -43,6 +46,7 @@ pub fn main() -> ExitCode {
         Command::Encounters(args) => encounters::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
+        Command::Slurm(args) => slurm::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,95 @@
+//! Replays every fuzz corpus and regression file of the root-crate targets (fuzz/corpus/<target>/,
+//! fuzz/regressions/<target>/) through the same public parsers as the fuzz harnesses
+//! (fuzz/src/lib.rs), on stable: no input may panic. Fast (a few hundred small files).
+
+use std::path::{Path, PathBuf};
+
+use seebeseen::daa::{conf_file, daa_file};
+use seebeseen::encounter::{BayesSampler, DbnSemantics, EncounterConfig, EncounterModel, ZeroColumnPolicy};
+use seebeseen::tables::{AirframeLibrary, AreaPack, degas_csv};
+
+fn files(target: &str) -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz");
+    let mut out = Vec::new();
+    for kind in ["corpus", "regressions"] {
+        if let Ok(rd) = std::fs::read_dir(root.join(kind).join(target)) {
+            out.extend(rd.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_file()));
+        }
+    }
+    out.sort();
+    out
+}
+
+fn text(data: &[u8]) -> String {
+    String::from_utf8_lossy(data).into_owned()
+}
+
+fn model_file(data: &[u8]) {
+    let Ok(m) = EncounterModel::parse(&text(data), Path::new("fuzz.txt")) else { return };
+    let layers = m.variable("\"L\"").map_or(0, |l| m.initial.r[l]);
+    let layers_ft = (0..layers).map(|k| [500.0 * k as f64, 500.0 * (k + 1) as f64]).collect();
+    let Ok(s) = BayesSampler::new(m, 1, 1, layers_ft, DbnSemantics::Markov, ZeroColumnPolicy::FirstBin) else {
+        return;
+    };
+    let mut rng = seebeseen::rng::stream(1, 1, seebeseen::rng::Purpose("fuzz/model"));
+    let _ = s.sample(&mut rng, 20);
+}
+
+fn replay(target: &str, f: impl Fn(&Path, &[u8])) -> usize {
+    let list = files(target);
+    for p in &list {
+        let bytes = std::fs::read(p).unwrap();
+        f(p, &bytes);
+    }
+    list.len()
+}
+
+#[test]
+fn fuzz_corpora_and_regressions_replay_without_panics() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut counts = Vec::new();
+    counts.push(replay("degas_csv", |_, b| {
+        if let Ok(t) = degas_csv::parse(&text(b), Path::new("fuzz.csv")) {
+            let _ = degas_csv::to_string(&t);
+        }
+    }));
+    counts.push(replay("area_pack", |_, b| {
+        if let Ok(p) = AreaPack::from_bytes(b) {
+            let _ = p.to_bytes();
+        }
+        let _ = AirframeLibrary::from_pack_bytes(b, "fuzz");
+    }));
+    counts.push(replay("model_file", |_, b| model_file(b)));
+    counts.push(replay("daa_conf", |_, b| {
+        let _ = conf_file::parse(&text(b), Path::new("fuzz.conf"));
+    }));
+    counts.push(replay("daa_file", |_, b| {
+        let _ = daa_file::parse(&text(b), Path::new("fuzz.daa"));
+    }));
+    let scratch = tmp.path().join("f.jsonl");
+    counts.push(replay("encounter_jsonl", |_, b| {
+        std::fs::write(&scratch, b).unwrap();
+        if let Ok((_, records)) = seebeseen::encounter::read_encounter_file(&scratch) {
+            for a in records.iter().flat_map(|r| &r.aircraft) {
+                let _ = (a.initial_state(), a.script());
+            }
+        }
+    }));
+    let scratch = tmp.path().join("f.json");
+    counts.push(replay("scripted_json", |_, b| {
+        std::fs::write(&scratch, b).unwrap();
+        if let Ok(list) = seebeseen::encounter::read_scripted(&scratch) {
+            for a in list.iter().flat_map(|e| &e.aircraft) {
+                let _ = (a.initial_state(), a.script());
+            }
+        }
+    }));
+    counts.push(replay("encounter_toml", |_, b| {
+        let path = Path::new("/nonexistent/fuzz.toml");
+        if let Ok(c) = EncounterConfig::from_toml(&text(b), path) {
+            let _ = c.resolve(path, &[], None);
+        }
+    }));
+    // Every target has at least its committed seeds.
+    assert!(counts.iter().all(|&n| n >= 1), "corpus files per target: {counts:?}");
+}
