@@ -93,3 +93,14 @@ fn fuzz_corpora_and_regressions_replay_without_panics() {
     // Every target has at least its committed seeds.
     assert!(counts.iter().all(|&n| n >= 1), "corpus files per target: {counts:?}");
 }
+
+/// fuzz/regressions/model_file/sampler-label-index.txt: a sampler variable at index ≥ 7
+/// without bin edges indexed the 7-entry label list out of bounds.
+#[test]
+fn sampler_names_the_variable_without_edges() {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions/model_file/sampler-label-index.txt");
+    let m = EncounterModel::read(&p).unwrap();
+    let e =
+        BayesSampler::new(m, 1, 1, vec![[0.0, 500.0]], DbnSemantics::Markov, ZeroColumnPolicy::FirstBin).err().unwrap();
+    assert_eq!(e.to_string(), "variable \"\\dot \\psi\" has no bin edges");
+}

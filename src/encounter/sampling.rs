@@ -85,9 +85,9 @@ impl BayesSampler {
                 r[idx[2]]
             )));
         }
-        for &c in &idx[3..] {
+        for (k, &c) in idx.iter().enumerate().skip(3) {
             if model.boundaries[c].is_empty() {
-                return Err(SampleError::Model(format!("variable {} has no bin edges", LABELS[c])));
+                return Err(SampleError::Model(format!("variable {} has no bin edges", LABELS[k])));
             }
         }
         let mut presets = vec![None; n];
