@@ -74,6 +74,11 @@ const MODEL: &str = "# labels_initial\n\"A\", \"B\"\n# G_initial\n0 1\n0 0\n# r_
 # labels_transition\n\"A\", \"B(t)\", \"B(t+1)\"\n# G_transition\n0 0 0\n0 0 1\n0 0 0\n# r_transition\n2 3 3\n\
 # N_transition\n1 0 0 0 1 0 0 0 0\n# boundaries\n*\n-1 -0.5 0.5 1\n# resample_rates\n0 0.1\n";
 
+/// A committed fuzz regression input.
+fn regression(rel: &str) -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions").join(rel)).unwrap()
+}
+
 fn model(d: &Path, text: &str) -> String {
     err(EncounterModel::read(&write(d, "m.txt", text)))
 }
@@ -245,6 +250,9 @@ fn cases() -> Vec<Case> {
         Case { class: "huge bin count", entry: "model file",
             expected: "{d}/m.txt: line 7: field r_initial: value 2: 1000000000 (expected a positive integer)",
             run: |d| model(d, &MODEL.replace("# r_initial\n2 3", "# r_initial\n2 1000000000")) },
+        Case { class: "huge counts (table size overflows)", entry: "model file",
+            expected: "{d}/m.txt: line 12: field N_initial: the count tables implied by G and r have more than 2^64 values (bins or parents far too many)",
+            run: |d| model(d, &regression("model_file/count-size-overflow.txt")) },
         Case { class: "probability out of range", entry: "model file",
             expected: "{d}/m.txt: line 24: field resample_rates: value 2: 1.5 (expected a probability in [0, 1])",
             run: |d| model(d, &MODEL.replace("0 0.1\n", "0 1.5\n")) },

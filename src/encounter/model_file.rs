@@ -446,7 +446,13 @@ fn parse_counts(
     name: &str,
 ) -> Res<Vec<Option<CountTable>>> {
     let l = loc(line.0, name);
-    let expected: usize = (first..r.len()).map(|v| r[v] * parents[v].iter().map(|&p| r[p]).product::<usize>()).sum();
+    // Checked: huge bin counts with many parents must be an error, not an overflow.
+    let size = |v: usize| parents[v].iter().try_fold(r[v], |acc, &p| acc.checked_mul(r[p]));
+    let expected = (first..r.len()).try_fold(0usize, |acc, v| size(v).and_then(|s| acc.checked_add(s)));
+    let Some(expected) = expected else {
+        let why = "the count tables implied by G and r have more than 2^64 values (bins or parents far too many)";
+        return Err(Located::new(l, ModelFileError::Inconsistent(why.into())));
+    };
     let values = parse_reals(&line.1, &l)?;
     if values.len() != expected {
         return Err(Located::new(
