@@ -11,6 +11,7 @@ mod encounters;
 mod merge;
 mod report;
 mod run;
+mod slurm;
 mod study;
 mod sweep;
 mod tables;
@@ -47,6 +48,8 @@ enum Command {
     Trace(trace::Args),
     /// Figures (PNG + SVG), report.html and summary.md for a study results directory.
     Report(report::Args),
+    /// Run a sweep on a Slurm cluster: an sbatch job array of shards plus a dependent merge job.
+    Slurm(slurm::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -63,6 +66,7 @@ pub fn main() -> ExitCode {
         Command::Study(args) => study::run(args),
         Command::Trace(args) => trace::run_trace(args),
         Command::Report(args) => report::run(args),
+        Command::Slurm(args) => slurm::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -303,6 +303,12 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     if !(sc.delay_s.is_finite() && sc.delay_s >= 0.0) {
         bail!("--delay-s {}: expected a finite number ≥ 0", sc.delay_s);
     }
+    if sc.visual_range_nmi.is_nan() || sc.visual_range_nmi <= 0.0 {
+        bail!("--visual-range-nmi {}: expected a number > 0 (nmi)", sc.visual_range_nmi);
+    }
+    if !(sc.beta.is_finite() && sc.beta >= 0.0) {
+        bail!("--beta {}: expected a finite number ≥ 0 (per sr per s)", sc.beta);
+    }
     let fov = parse_fov(&sc.fov)?;
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
     let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
@@ -333,7 +339,7 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     let observer = ObserverConfig {
         hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
         fov,
-        scan: Scan::from_names(&sc.scan, "expected", 2.0)?,
+        scan: Scan::from_names(&sc.scan, "expected", 2.0).with_context(|| format!("--scan {:?}", sc.scan))?,
         post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
         ..ObserverConfig::default()
     };
