@@ -179,3 +179,47 @@ fn run_on_track_gives_the_same_10hz_records() {
         }
     }
 }
+
+#[test]
+fn alerted_search_switches_beta_at_the_first_daidalus_alert() {
+    let daa = Arc::new(DaaConfig::builtin_noncoop());
+    let encs = synthetic(40);
+    let v = Variant {
+        r_nmi: 10.0,
+        beta: 0.0,
+        scan: "none",
+        fov: FieldOfView::default(),
+        delay_s: 10.0,
+        see: See::Own,
+        stochastic: true,
+        a_ft2: 400.0,
+        in_fov_only: false,
+    };
+    let mut cfg = config(&daa, &v);
+    for s in cfg.visual.iter_mut().flatten() {
+        s.observer.hazard.beta_alerted_per_sr_s = Some(40000.0);
+    }
+    let th = WellClearThresholds::DEFAULT;
+    // Off (the default): β = 0, nobody ever acquires.
+    assert!(!cfg.alerted_search);
+    for e in &encs {
+        let r = run_metrics(&cfg, e, RunMode::Mitigated, th).unwrap();
+        assert!(!r.acquisition[0].acquired && !r.acquisition[1].acquired);
+    }
+    cfg.alerted_search = true;
+    let mut acquired = 0;
+    for e in &encs {
+        let r = run_metrics(&cfg, e, RunMode::Mitigated, th).unwrap();
+        assert!(!r.acquisition[1].acquired, "the unequipped intruder is never alerted");
+        if let Some(&t_acq) = r.acquisition[0].t_acquisitions_s.first() {
+            acquired += 1;
+            // Alert at tick k (recorded AvoidFlag from k + 1 s); β switches from the next step.
+            let t_alert = r.outcome.alerts.t_first_alert_s.expect("an alert precedes the acquisition");
+            assert!(t_acq >= t_alert - 0.9 - 1e-9, "encounter {}: acquired {t_acq} s, alert {t_alert} s", e.id);
+        }
+        let w = WeightedEncounter { encounter: e.clone(), weight: 1.0 };
+        assert_eq!(run_encounter(&cfg, &w, th).unwrap(), run_encounter_unshared(&cfg, &w, th).unwrap());
+    }
+    println!("alerted search: {acquired} of {} ownship pilots acquired after an alert", encs.len());
+    assert!(acquired > 0);
+}

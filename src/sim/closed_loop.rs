@@ -15,7 +15,7 @@ use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotI
 use super::SimError;
 use super::alert_window::AlertWindow;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{Surveillance, guidance, raw_alert};
+use super::daa_tick::{Surveillance, raw_alert, staged_guidance};
 use super::encounter::{SimEncounter, row_at};
 use super::track::NominalTrack;
 
@@ -418,16 +418,17 @@ fn tick(
         summary.t_first_raw_alert_s[i] = Some(t_s);
     }
     let f = a.filter.step(i32::from(raw)).clamp(0, 3) as u8;
+    if cfg.alerted_search && f > 0 {
+        if let Some((p, _)) = a.observer.as_mut() {
+            p.alert();
+        }
+    }
     let visual_trigger_s = a.first_acq_s.map(|t| t + cfg.response_delay_s);
     let trigger_now = match cfg.pilot.trigger {
         Trigger::DaaAlert { trigger_level } => f + 1 >= trigger_level,
         Trigger::Visual => visual_trigger_s.is_some_and(|ts| t_s >= ts),
     };
     a.triggered |= trigger_now;
-    // Guidance is only read at decisions, and no decision happens before the first trigger
-    // (the maneuver sub-block's counters stay at zero), so it is computed from then on.
-    let guidance =
-        if a.triggered { guidance(&cfg.daa, own, other, sdr).unwrap_or_default() } else { Guidance::default() };
     let tracking = a.observer.as_ref().is_some_and(|(p, _)| p.tracking());
     let valid = !(cfg.trigger == TriggerMode::Visual
         && cfg.track_loss == TrackLoss::HoldLastManeuver
@@ -435,8 +436,38 @@ fn tick(
         && !tracking);
     let own_state =
         OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own.state.vertical_speed_ftps() };
-    let inp = PilotInput { t_s, own: own_state, daa_alert_level: f, guidance: &guidance, valid, visual_trigger_s };
-    let out = a.pilot.tick(&inp);
+    fn with<'g>(base: &PilotInput<'_>, guidance: &'g Guidance) -> PilotInput<'g> {
+        PilotInput { guidance, ..*base }
+    }
+    let none = Guidance::default();
+    let base = PilotInput { t_s, own: own_state, daa_alert_level: f, guidance: &none, valid, visual_trigger_s };
+    // Guidance is only read at decisions (and for the heading-recovery update level), and no
+    // decision happens before the first trigger (the maneuver sub-block's counters stay at
+    // zero), so it is computed from then on. The altitude bands are computed only when the
+    // tick decides: a probe copy of the pilot ticks on the heading-only G first (exact, see
+    // `StagedGuidance::heading_only`); if it makes no decision, it is the pilot's new state.
+    let out = if a.triggered {
+        match staged_guidance(&cfg.daa, own, other, sdr) {
+            None => a.pilot.tick(&base),
+            Some(sg) => {
+                let probed = sg.heading_only().and_then(|g| {
+                    let mut probe = a.pilot.clone();
+                    let n0 = probe.decisions();
+                    let out = probe.tick(&with(&base, &g));
+                    (probe.decisions() == n0).then_some((probe, out))
+                });
+                match probed {
+                    Some((probe, out)) => {
+                        a.pilot = probe;
+                        out
+                    }
+                    None => a.pilot.tick(&with(&base, &sg.full().unwrap_or_default())),
+                }
+            }
+        }
+    } else {
+        a.pilot.tick(&base)
+    };
     let row = row_at(&enc.aircraft[i].script, t_s);
     let nominal = AircraftCommand::nominal_script(row.dh_ftps, row.dpsi_radps, row.dv_ftps2);
     let cmd = a.fmt.format(&cfg.pilot, &out, &own_state, &nominal, a.shadow.vertical_speed_ftps());

@@ -97,6 +97,11 @@ pub struct SimConfig {
     /// Visual models, [ownship observing intruder, intruder observing ownship]; required for
     /// [`TriggerMode::Visual`], optional (recorded only) for `DaaAlert`.
     pub visual: [Option<VisualSetup>; 2],
+    /// Alerted search (visual-acquisition.md §1.5): a responding aircraft's observer switches
+    /// to its alerted β (`HazardParams::beta_alerted_per_sr_s`) from the first tick at which
+    /// its filtered DAIDALUS alert is > 0 (its AvoidFlag, the traffic-alert cue). Default off
+    /// (the study: β does not switch). No effect without an alerted β.
+    pub alerted_search: bool,
     /// DEGAS StopConditions (range 5 nmi, |Δh| 5000 ft, latched) — default on.
     pub stop_conditions: bool,
     /// Skip the DAIDALUS alerting call when the linear relative track cannot violate any
@@ -121,6 +126,7 @@ impl SimConfig {
             response_delay_s: 10.0,
             track_loss: TrackLoss::default(),
             visual: [None, None],
+            alerted_search: false,
             stop_conditions: true,
             daa_prefilter: true,
             seed: 0,

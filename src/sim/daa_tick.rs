@@ -123,3 +123,58 @@ pub fn guidance(cfg: &Config, own: &Surveillance, intr: &Surveillance, single_di
     let g = process(&codes, single_dir_recovery, hd.preferred_up);
     Guidance::from_flat(&g).ok()
 }
+
+/// The guidance of one tick in two stages: the direction bands first, the altitude bands only
+/// when they can matter (bit-identical to [`guidance`] wherever it is used; see
+/// [`StagedGuidance::heading_only`]).
+pub struct StagedGuidance<'a> {
+    e: Evaluation<'a>,
+    hd: crate::daa::bands::FamilyBands,
+    trk_deg: f64,
+    own_alt_ft: f64,
+    single_dir_recovery: bool,
+}
+
+/// Stage one of [`guidance`]: the evaluation and its direction bands. `None` when the
+/// configuration has no alerter 1.
+pub fn staged_guidance<'a>(
+    cfg: &'a Config,
+    own: &Surveillance,
+    intr: &Surveillance,
+    single_dir_recovery: bool,
+) -> Option<StagedGuidance<'a>> {
+    let (o, i) = user_states(own, intr);
+    let e = Evaluation::new(cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).ok()?;
+    let hd = e.hdir_bands();
+    let trk_deg = o.vx_kt.atan2(o.vy_kt).to_degrees().rem_euclid(360.0);
+    Some(StagedGuidance { e, hd, trk_deg, own_alt_ft: o.sz_ft, single_dir_recovery })
+}
+
+impl StagedGuidance<'_> {
+    /// G without computing altitude bands (the six altitude levels read as 4, cells 0), or
+    /// `None` when the raw heading codes hold a recovery cell. Otherwise its 271 heading cells
+    /// equal those of the full G: `processGuidance` changes heading cells only when they hold
+    /// recovery (rules 2–3, §2.4). So every pilot tick that makes no decision (the only reader
+    /// of the altitude pairs) behaves identically with it. A malformed G gives the default.
+    pub fn heading_only(&self) -> Option<Guidance> {
+        let codes = degas_codes(&to_units(&self.hd.bands, si::DEG), &[], self.trk_deg, self.own_alt_ft);
+        if codes.heading.contains(&1) {
+            return None;
+        }
+        let g = process(&codes, self.single_dir_recovery, self.hd.preferred_up);
+        Some(Guidance::from_flat(&g).unwrap_or_default())
+    }
+
+    /// The full G (= [`guidance`]).
+    pub fn full(&self) -> Option<Guidance> {
+        let al = self.e.alt_bands();
+        let codes = degas_codes(
+            &to_units(&self.hd.bands, si::DEG),
+            &to_units(&al.bands, si::FT),
+            self.trk_deg,
+            self.own_alt_ft,
+        );
+        let g = process(&codes, self.single_dir_recovery, self.hd.preferred_up);
+        Guidance::from_flat(&g).ok()
+    }
+}

@@ -40,7 +40,8 @@ pub use closed_loop::{
 };
 pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
 pub use daa_tick::{
-    Surveillance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert, user_states,
+    StagedGuidance, Surveillance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert,
+    staged_guidance, user_states,
 };
 pub use encounter::{SimAircraft, SimEncounter, row_at};
 pub use track::NominalTrack;

@@ -273,7 +273,8 @@ pub fn run_encounter(
     // Nobody maneuvered: the mitigated run replayed the nominal track with the same observers
     // (same geometry, same streams), so the nominal run's observer outcome is the same; only
     // the DAIDALUS / pilot facts of the loop summary differ (not part of the nominal run).
-    let nominal = if !maneuvered && mitigated.summary.steps == nom.track.len() {
+    // (Not with alerted search: DAIDALUS alerts may have changed the mitigated observers.)
+    let nominal = if !maneuvered && !cfg.alerted_search && mitigated.summary.steps == nom.track.len() {
         let t = nom.track.summary();
         RunResult {
             outcome: nom.outcome,
