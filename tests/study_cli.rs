@@ -145,3 +145,26 @@ fn study_runs_the_64_configurations_with_built_in_inputs_only() {
     let exp = std::fs::read_to_string(out.join("experiment.toml")).unwrap();
     assert!(exp.contains("count = 3"), "{exp}");
 }
+
+#[test]
+fn area_source_sensitivity_runs_both_table_sets_side_by_side() {
+    let Some(tables) = crate::util::reference::path("degas-target-area") else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("areas");
+    let r = bin()
+        .args(["study", "--encounters-per-set", "2", "--area-tables", tables.to_str().unwrap()])
+        .args(["--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = conf.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 128);
+    assert_eq!(rows.iter().filter(|f| f[2] == "seebeseen").count(), 64);
+    assert_eq!(rows.iter().filter(|f| f[2] == "degas").count(), 64);
+    assert_eq!(rows[0][0], "fw-area-seebeseen-r2-b4250-uniform");
+    assert_eq!(rows[32][0], "fw-area-degas-r2-b4250-uniform");
+    let m: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
+    let labels: Vec<&str> = m["area_sources"].as_array().unwrap().iter().map(|a| a["name"].as_str().unwrap()).collect();
+    assert_eq!(labels, ["degas", "seebeseen"]);
+}
