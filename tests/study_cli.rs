@@ -168,3 +168,35 @@ fn area_source_sensitivity_runs_both_table_sets_side_by_side() {
     let labels: Vec<&str> = m["area_sources"].as_array().unwrap().iter().map(|a| a["name"].as_str().unwrap()).collect();
     assert_eq!(labels, ["degas", "seebeseen"]);
 }
+
+#[test]
+fn study_with_mit_ll_models_records_their_provenance() {
+    let Some(models) = crate::util::reference::path("em-model-manned-bayes/model") else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("mitll");
+    let r = bin()
+        .args(["study", "--encounters-per-set", "2", "--model-dir", models.to_str().unwrap()])
+        .args(["--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let m: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
+    let sets = m["encounter_sets"].as_array().unwrap();
+    assert_eq!(sets[0]["source"], "mit-ll");
+    assert_eq!(sets[0]["model_files"][0]["path"], "uncor_1200only_fwse_v1p2.txt");
+    assert_eq!(sets[0]["model_files"][0]["sha256"], "a40e47d0cd0735055017f572036bba4fa30cc44b54a5eda256416d891b465786");
+    assert_eq!(sets[1]["model_files"][1]["path"], "uncor_1200only_rotorcraft_v1p2.txt");
+    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
+    assert_eq!(conf.lines().count(), 65);
+    // A wrong model directory fails before any work, naming the model.
+    let bad = tmp.path().join("bad");
+    let r = bin()
+        .args(["study", "--encounters-per-set", "2", "--model-dir", tmp.path().to_str().unwrap()])
+        .args(["--out", bad.to_str().unwrap(), "--quiet"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&r.stderr);
+    assert!(msg.contains("model file \"uncor_1200only_fwse_v1p2.txt\" not found"), "{msg}");
+    assert!(!bad.exists(), "nothing written");
+}
