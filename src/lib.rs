@@ -22,6 +22,7 @@
 //! | [`sim`] | closed loop: dynamics, 1 Hz DAA → alert filter → pilot → formatter, visual observers |
 //! | [`sweep`] | paired nominal / mitigated runs over an encounter set (rayon), failures recorded |
 //! | [`study`] | experiment files, grids, encounter-major sweeps with shards, resume and merge, results directory |
+//! | [`report`] | figures (PNG/SVG, embedded font), report.html, summary.md, safety-case numbers |
 //!
 //! Dependencies point one way (down this list); `tests/layering.rs` enforces the map.
 #![cfg_attr(not(test), deny(clippy::unwrap_used))]
@@ -35,6 +36,7 @@ pub mod look;
 pub mod math;
 pub mod metrics;
 pub mod pilot;
+pub mod report;
 pub mod rng;
 pub mod sim;
 pub mod study;

@@ -4,6 +4,9 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod bad_input;
+mod bad_input_faults;
+mod bad_input_replay;
 mod daa_builtin;
 mod daa_cli;
 mod daidalus_scenarios;
@@ -16,6 +19,7 @@ mod em_model;
 mod em_pairing;
 mod encounter_files;
 mod layering;
+mod report;
 
 mod degas_metrics;
 mod degas_pilot;

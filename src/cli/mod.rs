@@ -9,10 +9,13 @@ mod acquire;
 mod daa;
 mod encounters;
 mod merge;
+mod report;
 mod run;
+mod slurm;
 mod study;
 mod sweep;
 mod tables;
+mod trace;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
 /// DAIDALUS-compatible avoidance, weighted NMAC risk ratios).
@@ -41,6 +44,12 @@ enum Command {
     Merge(merge::Args),
     /// The study's whole experiment (64 configurations, embedded) and its report.
     Study(study::Args),
+    /// The 10 Hz nominal and mitigated trajectories of one encounter as CSV (trace.csv).
+    Trace(trace::Args),
+    /// Figures (PNG + SVG), report.html and summary.md for a study results directory.
+    Report(report::Args),
+    /// Run a sweep on a Slurm cluster: an sbatch job array of shards plus a dependent merge job.
+    Slurm(slurm::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -55,6 +64,9 @@ pub fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::Study(args) => study::run(args),
+        Command::Trace(args) => trace::run_trace(args),
+        Command::Report(args) => report::run(args),
+        Command::Slurm(args) => slurm::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
