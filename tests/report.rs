@@ -270,11 +270,13 @@ fn trace_plot_writes_a_two_panel_png() {
 #[ignore = "writes into $SEEBESEEN_REPORT_PREVIEW; used by scripts/check-report.sh"]
 fn write_preview_results_dir() {
     let Ok(dir) = std::env::var("SEEBESEEN_REPORT_PREVIEW") else {
-        panic!("set SEEBESEEN_REPORT_PREVIEW=DIR");
+        eprintln!("skipped: set SEEBESEEN_REPORT_PREVIEW=DIR to write the preview results directory");
+        return;
     };
     let dir = Path::new(&dir);
     write_synthetic_results(dir, &["fixed-wing", "rotary-wing"], &["uniform", "weighted"], 300);
     let files = report::write_report(dir).unwrap();
+    assert_eq!(files.figures.len(), 10, "{:?}", files.notes);
     println!("wrote {} ({} figures)", files.html.display(), files.figures.len());
 }
 

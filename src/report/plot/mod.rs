@@ -13,13 +13,13 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use plotters::coord::Shift;
-use plotters::element::{Drawable, PointCollection};
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters_backend::{BackendCoord, DrawingErrorKind};
+
+mod bars;
+mod xy;
 
 /// The embedded font (DejaVu Sans 2.37, Bitstream Vera licence).
-pub static FONT_TTF: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+pub static FONT_TTF: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 
 /// Font family name under which [`FONT_TTF`] is registered with plotters.
 pub const FONT_FAMILY: &str = "sans-serif";
@@ -237,15 +237,15 @@ impl Figure {
     }
 }
 
-const TITLE_PX: u32 = 22;
-const LABEL_PX: u32 = 17;
-const TICK_PX: u32 = 15;
+pub(super) const TITLE_PX: u32 = 22;
+pub(super) const LABEL_PX: u32 = 17;
+pub(super) const TICK_PX: u32 = 15;
 
-fn color_of(index: Option<usize>) -> RGBColor {
+pub(super) fn color_of(index: Option<usize>) -> RGBColor {
     index.map_or(GREY, |i| PALETTE[i % PALETTE.len()])
 }
 
-fn draw_err<E: std::fmt::Debug>(what: &str) -> impl Fn(E) -> PlotError + '_ {
+pub(super) fn draw_err<E: std::fmt::Debug>(what: &str) -> impl Fn(E) -> PlotError + '_ {
     move |e| PlotError::Draw { what: what.to_string(), message: format!("{e:?}") }
 }
 
@@ -315,8 +315,8 @@ pub fn draw_figure<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, figure: &F
     let cells = area.split_evenly((rows, cols));
     for (chart, cell) in figure.panels.iter().zip(cells.iter()) {
         match chart {
-            Chart::Bars(b) => draw_bars(cell, b)?,
-            Chart::Xy(x) => draw_xy(cell, x)?,
+            Chart::Bars(b) => bars::draw_bars(cell, b)?,
+            Chart::Xy(x) => xy::draw_xy(cell, x)?,
         }
     }
     Ok(())
@@ -350,204 +350,8 @@ pub fn tick_label(v: f64, span: f64) -> String {
     if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
 
-fn draw_bars<'a, DB: DrawingBackend + 'a>(area: &'a DrawingArea<DB, Shift>, chart: &BarChart) -> Result<(), PlotError> {
-    let what = chart.title.as_str();
-    let n = chart.categories.len().max(1);
-    let mut all = vec![0.0];
-    for s in &chart.series {
-        all.extend(s.values.iter().copied());
-        all.extend(s.ci.iter().flatten().flat_map(|&(lo, hi)| [lo, hi]));
-    }
-    let (lo, hi) = padded_range(all, 0.0);
-    // Headroom for the legend above the tallest whisker.
-    let span = (hi - lo).max(f64::MIN_POSITIVE);
-    let y_range = (if lo < 0.0 { lo - 0.05 * span } else { 0.0 }, hi + 0.30 * span);
-    let x_label_area = if chart.groups.is_empty() { 56 } else { 82 };
-    let mut ctx = ChartBuilder::on(area)
-        .caption(&chart.title, (FONT_FAMILY, TITLE_PX))
-        .margin(12)
-        .x_label_area_size(x_label_area)
-        .y_label_area_size(78)
-        .build_cartesian_2d(-0.5f64..(n as f64 - 0.5), y_range.0..y_range.1)
-        .map_err(draw_err(what))?;
-    let y_span = y_range.1 - y_range.0;
-    let y_fmt = |v: &f64| tick_label(*v, y_span);
-    let x_fmt = |_: &f64| String::new();
-    ctx.configure_mesh()
-        .disable_x_mesh()
-        .x_labels(0)
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .y_desc(chart.y_label.as_str())
-        .label_style((FONT_FAMILY, TICK_PX))
-        .axis_desc_style((FONT_FAMILY, LABEL_PX))
-        .y_labels(10)
-        .light_line_style(TRANSPARENT)
-        .bold_line_style(RGBColor(225, 225, 225))
-        .draw()
-        .map_err(draw_err(what))?;
-    if y_range.0 < 0.0 {
-        ctx.draw_series(std::iter::once(PathElement::new(vec![(-0.5, 0.0), (n as f64 - 0.5, 0.0)], BLACK)))
-            .map_err(draw_err(what))?;
-    }
-    let k = chart.series.len().max(1) as f64;
-    let slot = 0.8 / k;
-    for (j, s) in chart.series.iter().enumerate() {
-        let color = color_of(Some(j));
-        let x0 = |i: usize| i as f64 - 0.4 + j as f64 * slot;
-        let bars = s
-            .values
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.is_finite())
-            .map(|(i, &v)| Rectangle::new([(x0(i) + 0.06 * slot, 0.0), (x0(i) + 0.94 * slot, v)], color.filled()));
-        ctx.draw_series(bars)
-            .map_err(draw_err(what))?
-            .label(s.name.as_str())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled()));
-        let mut whiskers = Vec::new();
-        for (i, ci) in s.ci.iter().enumerate() {
-            let Some((lo, hi)) = *ci else { continue };
-            if !(lo.is_finite() && hi.is_finite()) {
-                continue;
-            }
-            let xc = x0(i) + 0.5 * slot;
-            let cap = 0.22 * slot;
-            let style = BLACK.stroke_width(1);
-            whiskers.push(PathElement::new(vec![(xc, lo), (xc, hi)], style));
-            whiskers.push(PathElement::new(vec![(xc - cap, lo), (xc + cap, lo)], style));
-            whiskers.push(PathElement::new(vec![(xc - cap, hi), (xc + cap, hi)], style));
-        }
-        ctx.draw_series(whiskers).map_err(draw_err(what))?;
-    }
-    // Category labels, group labels and separators, placed in pixels under the axis.
-    let base = area.get_base_pixel();
-    let to_local = |(x, y): (i32, i32)| (x - base.0, y - base.1);
-    let tick_style = TextStyle::from((FONT_FAMILY, TICK_PX).into_font()).pos(Pos::new(HPos::Center, VPos::Top));
-    let y_axis = y_range.0;
-    for (i, label) in chart.categories.iter().enumerate() {
-        let (px, py) = to_local(ctx.backend_coord(&(i as f64, y_axis)));
-        area.draw(&Text::new(label.clone(), (px, py + 6), tick_style.clone())).map_err(draw_err(what))?;
-    }
-    let group_style = TextStyle::from((FONT_FAMILY, LABEL_PX).into_font()).pos(Pos::new(HPos::Center, VPos::Top));
-    for g in &chart.groups {
-        if g.end <= g.start {
-            continue;
-        }
-        let mid = (g.start as f64 + g.end as f64 - 1.0) / 2.0;
-        let (px, py) = to_local(ctx.backend_coord(&(mid, y_axis)));
-        area.draw(&Text::new(g.label.clone(), (px, py + 28), group_style.clone())).map_err(draw_err(what))?;
-        if g.start > 0 {
-            let (sx, sy) = to_local(ctx.backend_coord(&(g.start as f64 - 0.5, y_axis)));
-            area.draw(&PathElement::new(vec![(sx, sy), (sx, sy + 44)], GREY)).map_err(draw_err(what))?;
-            let top = ctx.backend_coord(&(g.start as f64 - 0.5, y_range.1));
-            let (tx, ty) = to_local(top);
-            area.draw(&PathElement::new(vec![(tx, ty), (tx, sy)], RGBColor(200, 200, 200))).map_err(draw_err(what))?;
-        }
-    }
-    let (cx, cy) = to_local(ctx.backend_coord(&((n as f64 - 1.0) / 2.0, y_axis)));
-    let desc_y = cy + if chart.groups.is_empty() { 28 } else { 52 };
-    area.draw(&Text::new(chart.x_label.clone(), (cx, desc_y), group_style)).map_err(draw_err(what))?;
-    if !chart.series.is_empty() {
-        ctx.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT_FAMILY, TICK_PX))
-            .background_style(WHITE.mix(0.9))
-            .border_style(GREY)
-            .draw()
-            .map_err(draw_err(what))?;
-    }
-    Ok(())
-}
-
-fn draw_xy<'a, DB: DrawingBackend + 'a>(area: &'a DrawingArea<DB, Shift>, chart: &XyChart) -> Result<(), PlotError> {
-    let what = chart.title.as_str();
-    let xs = chart.series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
-    let ys = chart.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
-    let (x0, x1) = chart.x_range.unwrap_or_else(|| padded_range(xs, 0.03));
-    let (y0, y1) = chart.y_range.unwrap_or_else(|| padded_range(ys, 0.05));
-    let mut ctx = ChartBuilder::on(area)
-        .caption(&chart.title, (FONT_FAMILY, TITLE_PX))
-        .margin(12)
-        .x_label_area_size(56)
-        .y_label_area_size(78)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(draw_err(what))?;
-    let (xs, ys) = (x1 - x0, y1 - y0);
-    let x_fmt = |v: &f64| tick_label(*v, xs);
-    let y_fmt = |v: &f64| tick_label(*v, ys);
-    ctx.configure_mesh()
-        .x_desc(chart.x_label.as_str())
-        .y_desc(chart.y_label.as_str())
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .x_labels(8)
-        .y_labels(8)
-        .label_style((FONT_FAMILY, TICK_PX))
-        .axis_desc_style((FONT_FAMILY, LABEL_PX))
-        .light_line_style(RGBColor(242, 242, 242))
-        .bold_line_style(RGBColor(220, 220, 220))
-        .draw()
-        .map_err(draw_err(what))?;
-    let mut any_legend = false;
-    for s in &chart.series {
-        let color = color_of(s.color);
-        let width = if s.color.is_some() { 2 } else { 1 };
-        let style = color.stroke_width(width);
-        let runs = finite_runs(&s.points);
-        let mut legend_drawn = false;
-        let named = !s.name.is_empty();
-        match s.line {
-            LineKind::None => {}
-            LineKind::Solid | LineKind::Dashed => {
-                for run in &runs {
-                    let ann = if s.line == LineKind::Solid {
-                        ctx.draw_series(LineSeries::new(run.iter().copied(), style)).map_err(draw_err(what))?
-                    } else {
-                        ctx.draw_series(DashedLineSeries::new(run.iter().copied(), 8, 5, style))
-                            .map_err(draw_err(what))?
-                    };
-                    if named && !legend_drawn {
-                        let (line, marker) = (s.line, s.marker);
-                        ann.label(s.name.as_str()).legend(move |(x, y)| legend_glyph(x, y, color, line, marker));
-                        legend_drawn = true;
-                    }
-                }
-            }
-        }
-        if s.marker != Marker::None {
-            let pts: Vec<(f64, f64)> = runs.iter().flatten().copied().collect();
-            let it = pts.iter().copied();
-            let ann = match s.marker {
-                Marker::Circle | Marker::None => ctx.draw_series(it.map(|p| Circle::new(p, 4, color.filled()))),
-                Marker::Cross => ctx.draw_series(it.map(|p| Cross::new(p, 5, color.stroke_width(2)))),
-                Marker::Triangle => ctx.draw_series(it.map(|p| TriangleMarker::new(p, 6, color.filled()))),
-                Marker::Square => ctx
-                    .draw_series(it.map(|p| EmptyElement::at(p) + Rectangle::new([(-4, -4), (4, 4)], color.filled()))),
-            }
-            .map_err(draw_err(what))?;
-            if named && !legend_drawn {
-                let marker = s.marker;
-                ann.label(s.name.as_str()).legend(move |(x, y)| legend_glyph(x, y, color, LineKind::None, marker));
-                legend_drawn = true;
-            }
-        }
-        any_legend |= legend_drawn;
-    }
-    if any_legend {
-        ctx.configure_series_labels()
-            .position(chart.legend.position())
-            .label_font((FONT_FAMILY, TICK_PX))
-            .background_style(WHITE.mix(0.9))
-            .border_style(GREY)
-            .draw()
-            .map_err(draw_err(what))?;
-    }
-    Ok(())
-}
-
 /// Splits points into runs of finite points (a NaN breaks a line).
-fn finite_runs(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+pub(super) fn finite_runs(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     let mut runs = vec![Vec::new()];
     for &(x, y) in points {
         if x.is_finite() && y.is_finite() {
@@ -562,63 +366,54 @@ fn finite_runs(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// Legend glyph: a solid or dashed line segment and/or the marker shape, one element type for
-/// every style (plotters' legend takes one element per series).
-struct LegendGlyph {
-    at: (i32, i32),
-    paths: Vec<Vec<(i32, i32)>>,
-    shape: Vec<(i32, i32)>,
-    color: RGBColor,
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-impl<'b> PointCollection<'b, (i32, i32)> for &'b LegendGlyph {
-    type Point = &'b (i32, i32);
-    type IntoIter = std::iter::Once<&'b (i32, i32)>;
-    fn point_iter(self) -> Self::IntoIter {
-        std::iter::once(&self.at)
+    #[test]
+    fn ranges_ticks_and_runs() {
+        assert_eq!(padded_range([1.0, f64::NAN, 3.0], 0.5), (0.0, 4.0));
+        assert_eq!(padded_range([f64::NAN], 0.1), (0.0, 1.0));
+        let (lo, hi) = padded_range([2.0, 2.0], 0.1);
+        assert!(lo < 2.0 && hi > 2.0, "a constant series still gets a span");
+        assert_eq!(tick_label(0.25, 0.8), "0.25");
+        assert_eq!(tick_label(12500.0, 20000.0), "12500");
+        assert_eq!(tick_label(0.0, 1.0), "0");
+        let runs = finite_runs(&[(0.0, 1.0), (1.0, f64::NAN), (2.0, 2.0), (3.0, 3.0)]);
+        assert_eq!(runs, vec![vec![(0.0, 1.0)], vec![(2.0, 2.0), (3.0, 3.0)]]);
     }
-}
 
-impl<DB: DrawingBackend> Drawable<DB> for LegendGlyph {
-    fn draw<I: Iterator<Item = BackendCoord>>(
-        &self,
-        mut pos: I,
-        backend: &mut DB,
-        _parent_dim: (u32, u32),
-    ) -> Result<(), DrawingErrorKind<DB::ErrorType>> {
-        if let Some((x0, y0)) = pos.next() {
-            let stroke = self.color.stroke_width(2);
-            for p in &self.paths {
-                backend.draw_path(p.iter().map(|&(x, y)| (x + x0, y + y0)), &stroke)?;
-            }
-            if !self.shape.is_empty() {
-                backend.fill_polygon(self.shape.iter().map(|&(x, y)| (x + x0, y + y0)), &self.color.filled())?;
-            }
-        }
-        Ok(())
+    #[test]
+    fn empty_and_nan_charts_render_in_both_formats() {
+        let bars = Chart::Bars(BarChart {
+            title: "t".into(),
+            categories: vec!["a".into(), "b".into()],
+            groups: vec![CategoryGroup { label: "g".into(), start: 0, end: 2 }],
+            x_label: "x (s)".into(),
+            y_label: "y (ft)".into(),
+            series: vec![BarSeries {
+                name: "s".into(),
+                values: vec![f64::NAN, -0.5],
+                ci: vec![None, Some((-0.7, f64::NAN))],
+            }],
+        });
+        let xy = Chart::Xy(XyChart {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![
+                XySeries::line("none", vec![], 0),
+                XySeries::scatter("nan", vec![(f64::NAN, 1.0)], Marker::Square, 1),
+            ],
+            x_range: None,
+            y_range: None,
+            legend: LegendCorner::LowerLeft,
+        });
+        let fig = Figure { title: "both".into(), panels: vec![bars, xy], cols: 2, size_px: (640, 320) };
+        let png = png_bytes(&fig).unwrap();
+        let img = image::load_from_memory(&png).unwrap();
+        assert_eq!((img.width(), img.height()), (640, 320));
+        let svg = svg_string(&fig).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("both") && svg.contains("<text"));
     }
-}
-
-fn legend_glyph(x: i32, y: i32, color: RGBColor, line: LineKind, marker: Marker) -> LegendGlyph {
-    let mut paths = match line {
-        LineKind::None => vec![],
-        LineKind::Solid => vec![vec![(0, 0), (18, 0)]],
-        LineKind::Dashed => vec![vec![(0, 0), (6, 0)], vec![(11, 0), (18, 0)]],
-    };
-    if marker == Marker::Cross {
-        paths.push(vec![(4, -4), (13, 5)]);
-        paths.push(vec![(4, 5), (13, -4)]);
-    }
-    let shape: Vec<(i32, i32)> = match marker {
-        Marker::None | Marker::Cross => vec![],
-        Marker::Circle => (0..12)
-            .map(|k| {
-                let a = k as f64 * std::f64::consts::PI / 6.0;
-                (9 + (4.5 * a.cos()).round() as i32, (4.5 * a.sin()).round() as i32)
-            })
-            .collect(),
-        Marker::Triangle => vec![(9, -6), (14, 4), (4, 4)],
-        Marker::Square => vec![(5, -4), (13, -4), (13, 4), (5, 4)],
-    };
-    LegendGlyph { at: (x, y), paths, shape, color }
 }

@@ -11,6 +11,12 @@ use std::path::{Path, PathBuf};
 
 use crate::io::{Located, Location};
 
+mod manifest;
+mod table;
+
+pub use manifest::{AreaSourceInfo, EncounterSetInfo, Manifest, read_manifest};
+pub(crate) use table::Table;
+
 /// What was wrong in a results file.
 #[derive(Debug, thiserror::Error)]
 pub enum ResultsErrorKind {
@@ -50,65 +56,11 @@ pub enum ResultsErrorKind {
 /// A located results-file error.
 pub type ResultsError = Located<ResultsErrorKind>;
 
-fn err(path: &Path, line: Option<usize>, field: Option<&str>, kind: ResultsErrorKind) -> ResultsError {
+pub(crate) fn err(path: &Path, line: Option<usize>, field: Option<&str>, kind: ResultsErrorKind) -> ResultsError {
     let mut loc = Location::file(path);
     loc.line = line;
     loc.field = field.map(str::to_string);
     Located::new(loc, kind)
-}
-
-/// One encounter set of the manifest.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct EncounterSetInfo {
-    /// Set name (e.g. `fixed-wing`).
-    pub name: String,
-    /// `synthetic` (built-in generator) or `mit-ll` (model files).
-    pub source: String,
-    /// Model files with their SHA-256.
-    pub model_files: Vec<(String, String)>,
-    /// Number of encounters.
-    pub count: u64,
-    /// Hash of the generation config.
-    pub config_sha256: String,
-}
-
-/// One area-table source of the manifest.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct AreaSourceInfo {
-    /// Short name (`seebeseen`, `degas`, …).
-    pub name: String,
-    /// Human label (e.g. a path).
-    pub label: String,
-}
-
-/// `manifest.json`.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Manifest {
-    /// Tool name.
-    pub tool: String,
-    /// Tool version.
-    pub version: String,
-    /// SHA-256 of the normalised experiment.
-    pub experiment_sha256: String,
-    /// Master seed (as text: it may exceed f64 precision).
-    pub seed: String,
-    /// Encounter sets.
-    pub encounter_sets: Vec<EncounterSetInfo>,
-    /// Area-table sources.
-    pub area_sources: Vec<AreaSourceInfo>,
-    /// Number of configurations.
-    pub configurations: Option<u64>,
-    /// Number of nominal runs.
-    pub nominal_runs: Option<u64>,
-    /// Number of failed runs.
-    pub failures: Option<u64>,
-}
-
-impl Manifest {
-    /// `true` when any encounter set comes from the built-in generator.
-    pub fn any_synthetic(&self) -> bool {
-        self.encounter_sets.iter().any(|s| s.source == "synthetic")
-    }
 }
 
 /// One row of `configurations.csv`.
@@ -235,75 +187,6 @@ pub struct ResultsDir {
     pub configurations: Vec<ConfigurationRow>,
     /// `failures.csv` rows (empty when absent).
     pub failures: Vec<FailureRow>,
-}
-
-/// A header-indexed CSV table.
-pub(crate) struct Table {
-    pub(crate) path: PathBuf,
-    pub(crate) header: Vec<String>,
-    /// (1-based line, fields).
-    pub(crate) rows: Vec<(usize, Vec<String>)>,
-}
-
-impl Table {
-    pub(crate) fn read(path: &Path) -> Result<Self, ResultsError> {
-        let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
-        let mut rdr = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(text.as_bytes());
-        let header = rdr
-            .headers()
-            .map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?
-            .iter()
-            .map(|h| h.trim().to_string())
-            .collect::<Vec<_>>();
-        let mut rows = Vec::new();
-        for rec in rdr.records() {
-            let rec = rec.map_err(|e| {
-                let line = e.position().map(|p| p.line() as usize);
-                err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
-            })?;
-            let line = rec.position().map_or(0, |p| p.line() as usize);
-            if rec.len() < header.len() {
-                let kind = ResultsErrorKind::ShortRow { found: rec.len(), expected: header.len() };
-                return Err(err(path, Some(line), None, kind));
-            }
-            rows.push((line, rec.iter().map(str::to_string).collect()));
-        }
-        Ok(Table { path: path.to_path_buf(), header, rows })
-    }
-
-    pub(crate) fn col(&self, name: &str) -> Result<usize, ResultsError> {
-        self.header
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| err(&self.path, Some(1), Some(name), ResultsErrorKind::MissingColumn(name.into())))
-    }
-
-    pub(crate) fn f64_at(&self, line: usize, row: &[String], col: usize) -> Result<f64, ResultsError> {
-        let v = row[col].trim();
-        v.parse::<f64>().map_err(|_| {
-            let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a number (f64, NaN allowed)" };
-            err(&self.path, Some(line), Some(&self.header[col]), kind)
-        })
-    }
-
-    pub(crate) fn bool_at(&self, line: usize, row: &[String], col: usize) -> Result<bool, ResultsError> {
-        match row[col].trim() {
-            "0" | "false" => Ok(false),
-            "1" | "true" => Ok(true),
-            v => {
-                let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a boolean 0 or 1" };
-                Err(err(&self.path, Some(line), Some(&self.header[col]), kind))
-            }
-        }
-    }
-
-    pub(crate) fn u64_at(&self, line: usize, row: &[String], col: usize) -> Result<u64, ResultsError> {
-        let v = row[col].trim();
-        v.parse::<u64>().map_err(|_| {
-            let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a non-negative integer" };
-            err(&self.path, Some(line), Some(&self.header[col]), kind)
-        })
-    }
 }
 
 const TEXT_COLUMNS: [&str; 9] =
@@ -465,56 +348,4 @@ pub fn read_failures(path: &Path) -> Result<Vec<FailureRow>, ResultsError> {
         .iter()
         .map(|(_, r)| FailureRow { config_id: r[a].clone(), encounter_id: r[b].clone(), reason: r[c].clone() })
         .collect())
-}
-
-/// Reads `manifest.json` (unknown keys are ignored; missing optional keys are defaults).
-pub fn read_manifest(path: &Path) -> Result<Manifest, ResultsError> {
-    let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| err(path, Some(e.line()), None, ResultsErrorKind::Json(e.to_string())))?;
-    let Some(obj) = v.as_object() else {
-        return Err(err(path, None, None, ResultsErrorKind::Json("expected a JSON object at the top level".into())));
-    };
-    let text_of = |v: Option<&serde_json::Value>| match v {
-        Some(serde_json::Value::String(s)) => s.clone(),
-        Some(serde_json::Value::Null) | None => String::new(),
-        Some(other) => other.to_string(),
-    };
-    let u = |k: &str| obj.get(k).and_then(serde_json::Value::as_u64);
-    let array = |k: &str| -> Result<Vec<serde_json::Value>, ResultsError> {
-        match obj.get(k) {
-            None | Some(serde_json::Value::Null) => Ok(Vec::new()),
-            Some(serde_json::Value::Array(a)) => Ok(a.clone()),
-            Some(_) => Err(err(path, None, Some(k), ResultsErrorKind::Json("expected an array".into()))),
-        }
-    };
-    let encounter_sets = array("encounter_sets")?
-        .iter()
-        .map(|s| EncounterSetInfo {
-            name: text_of(s.get("name")),
-            source: text_of(s.get("source")),
-            model_files: s
-                .get("model_files")
-                .and_then(serde_json::Value::as_array)
-                .map(|files| files.iter().map(|f| (text_of(f.get("path")), text_of(f.get("sha256")))).collect())
-                .unwrap_or_default(),
-            count: s.get("count").and_then(serde_json::Value::as_u64).unwrap_or(0),
-            config_sha256: text_of(s.get("config_sha256")),
-        })
-        .collect();
-    let area_sources = array("area_sources")?
-        .iter()
-        .map(|s| AreaSourceInfo { name: text_of(s.get("name")), label: text_of(s.get("label")) })
-        .collect();
-    Ok(Manifest {
-        tool: text_of(obj.get("tool")),
-        version: text_of(obj.get("version")),
-        experiment_sha256: text_of(obj.get("experiment_sha256")),
-        seed: text_of(obj.get("seed")),
-        encounter_sets,
-        area_sources,
-        configurations: u("configurations"),
-        nominal_runs: u("nominal_runs"),
-        failures: u("failures"),
-    })
 }

@@ -1,0 +1,74 @@
+//! Header-indexed CSV table with located parse errors (shared by the results and trace readers).
+
+use std::path::{Path, PathBuf};
+
+use super::{ResultsError, ResultsErrorKind, err};
+
+/// A header-indexed CSV table.
+pub(crate) struct Table {
+    pub(crate) path: PathBuf,
+    pub(crate) header: Vec<String>,
+    /// (1-based line, fields).
+    pub(crate) rows: Vec<(usize, Vec<String>)>,
+}
+
+impl Table {
+    pub(crate) fn read(path: &Path) -> Result<Self, ResultsError> {
+        let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
+        let mut rdr = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(text.as_bytes());
+        let header = rdr
+            .headers()
+            .map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?
+            .iter()
+            .map(|h| h.trim().to_string())
+            .collect::<Vec<_>>();
+        let mut rows = Vec::new();
+        for rec in rdr.records() {
+            let rec = rec.map_err(|e| {
+                let line = e.position().map(|p| p.line() as usize);
+                err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
+            })?;
+            let line = rec.position().map_or(0, |p| p.line() as usize);
+            if rec.len() < header.len() {
+                let kind = ResultsErrorKind::ShortRow { found: rec.len(), expected: header.len() };
+                return Err(err(path, Some(line), None, kind));
+            }
+            rows.push((line, rec.iter().map(str::to_string).collect()));
+        }
+        Ok(Table { path: path.to_path_buf(), header, rows })
+    }
+
+    pub(crate) fn col(&self, name: &str) -> Result<usize, ResultsError> {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| err(&self.path, Some(1), Some(name), ResultsErrorKind::MissingColumn(name.into())))
+    }
+
+    pub(crate) fn f64_at(&self, line: usize, row: &[String], col: usize) -> Result<f64, ResultsError> {
+        let v = row[col].trim();
+        v.parse::<f64>().map_err(|_| {
+            let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a number (f64, NaN allowed)" };
+            err(&self.path, Some(line), Some(&self.header[col]), kind)
+        })
+    }
+
+    pub(crate) fn bool_at(&self, line: usize, row: &[String], col: usize) -> Result<bool, ResultsError> {
+        match row[col].trim() {
+            "0" | "false" => Ok(false),
+            "1" | "true" => Ok(true),
+            v => {
+                let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a boolean 0 or 1" };
+                Err(err(&self.path, Some(line), Some(&self.header[col]), kind))
+            }
+        }
+    }
+
+    pub(crate) fn u64_at(&self, line: usize, row: &[String], col: usize) -> Result<u64, ResultsError> {
+        let v = row[col].trim();
+        v.parse::<u64>().map_err(|_| {
+            let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a non-negative integer" };
+            err(&self.path, Some(line), Some(&self.header[col]), kind)
+        })
+    }
+}
