@@ -107,7 +107,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             Some("csv") => write_curve(path, r_start, v_ftps, tau_s, &lambda_at),
             Some("png") => {
                 let title = format!(
-                    "P(acquisition), head-on: A = {a_ft2:.1} ft², {:.0} kt, R = {} nmi, β = {}",
+                    "P(acquisition), head-on: A = {a_ft2:.1} ft², {:.0} kt, R = {} nmi, β = {} sr⁻¹ s⁻¹",
                     args.closing_kt, args.visual_range_nmi, beta_eff
                 );
                 write_curve_png(path, &title, r_start, v_ftps, tau_s, &lambda_at)
