@@ -4,6 +4,10 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod bad_input;
+mod bad_input_faults;
+mod bad_input_replay;
+mod daa_builtin;
 mod daa_cli;
 mod daidalus_scenarios;
 mod daidalus_vectors;
@@ -22,4 +26,7 @@ mod degas_pilot;
 mod oracle_csv;
 mod risk_ratio;
 mod sim_cli;
+mod sim_shared;
 mod sim_sweep;
+mod study;
+mod study_cli;
