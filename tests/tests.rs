@@ -15,6 +15,7 @@ mod em_model;
 mod em_pairing;
 mod encounter_files;
 mod layering;
+mod models_fetch;
 
 mod degas_metrics;
 mod degas_pilot;

@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod acquire;
 mod daa;
 mod encounters;
+mod models;
 mod run;
 mod tables;
 
@@ -28,6 +29,8 @@ enum Command {
     Tables(tables::Args),
     /// Generate importance-sampled encounter sets and summarise encounter files.
     Encounters(encounters::Args),
+    /// Download the MIT LL encounter-model files (pinned commit, sha256-verified).
+    Models(models::Args),
     /// DAIDALUS v2.0.1-compatible alerting and bands (eval vectors, alerting scenarios).
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
@@ -41,6 +44,7 @@ pub fn main() -> ExitCode {
         Command::Acquire(args) => acquire::run(args),
         Command::Tables(args) => tables::run(args),
         Command::Encounters(args) => encounters::run(args),
+        Command::Models(args) => models::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
     };

@@ -3,13 +3,14 @@
 
 use std::path::{Path, PathBuf};
 
+use super::aircraft::AircraftModel;
+use super::bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
 use super::format::ModelProvenance;
 use super::generate::Generator;
 use super::model_file::EncounterModel;
 use super::pairing::{AircraftFilter, FilterMode, PairingConfig, TcaCheck};
-use super::sample::{AircraftModel, SyntheticModel};
-use super::sampling::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
 use super::screen::VmdScreen;
+use super::synthetic::SyntheticModel;
 use super::weight::{Bins, EllipticArgument};
 use crate::io::{Located, Location};
 use crate::math::Real;

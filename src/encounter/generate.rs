@@ -3,9 +3,9 @@
 
 use rayon::prelude::*;
 
+use super::aircraft::AircraftModel;
 use super::format::{EncounterRecord, FORMAT_NAME, FORMAT_VERSION, FileHeader, ModelProvenance};
 use super::pairing::{PairingConfig, PairingError, Rejections, Workspace, generate_one};
-use super::sample::AircraftModel;
 
 /// A resolved encounter-set generator (see [`super::EncounterConfig::resolve`]).
 #[derive(Debug, Clone)]

@@ -16,18 +16,26 @@
 //! 4. [`Generator`] runs ids in parallel; streams are keyed by (seed, id, purpose, trial).
 //! 5. [`write_jsonl`] / [`read_encounter_file`] store and load encounter files; [`read_scripted`]
 //!    reads DEGAS scripted encounters.
+//! 6. [`fetch_models`] downloads the model files at a pinned commit (sha256-verified).
+mod aircraft;
+mod bayes;
 mod config;
+mod fetch;
 mod format;
 mod generate;
 mod model_file;
 mod pairing;
-mod sample;
-mod sampling;
 mod screen;
 mod stats;
+mod synthetic;
 mod weight;
 
+pub use aircraft::{AircraftModel, AircraftSample, SampleError, u01_open};
+pub use bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy, quantize_alt_500_ft};
 pub use config::{AircraftConfig, ConfigError, EncounterConfig, SYNTHETIC};
+pub use fetch::{
+    FetchError, FetchStatus, MODEL_ASSETS, MODEL_COMMIT, MODEL_REPO, ModelAsset, default_base_url, fetch_models,
+};
 pub use format::*;
 pub use generate::{Generator, shard_ids};
 pub use model_file::{CountTable, EncounterModel, ModelFileError, Network};
@@ -35,11 +43,10 @@ pub use pairing::{
     AircraftFilter, FilterMode, KT_PER_FTPS, PURPOSE_INT, PURPOSE_OWN, PURPOSE_PAIR, PairingConfig, PairingError,
     Rejections, TcaCheck, Workspace, generate_one,
 };
-pub use sample::{AircraftModel, AircraftSample, SampleError, SyntheticModel, u01_open};
-pub use sampling::{BayesSampler, DbnSemantics, ZeroColumnPolicy, quantize_alt_500_ft};
 pub use screen::{
     ScriptScreen, VMD_SCREEN_FACTOR, VMD_SCREEN_MIN_SPEED_FTPS, VMD_SCREEN_SLACK_FT, VmdScreen, screen_script,
     vmd_surely_outside,
 };
 pub use stats::{Histogram, Stats};
+pub use synthetic::SyntheticModel;
 pub use weight::{Bins, EllipticArgument, elliptic_e, hmd_weight, vrelnorm_ftps};

@@ -5,8 +5,8 @@
 
 use rand::Rng;
 
+use super::aircraft::{AircraftModel, AircraftSample, SampleError, u01_open};
 use super::format::{AircraftRecord, EncounterRecord, Outcome};
-use super::sample::{AircraftModel, AircraftSample, SampleError, u01_open};
 use super::screen::{VmdScreen, screen_script, vmd_surely_outside};
 use super::weight::{Bins, EllipticArgument, hmd_weight, vrelnorm_ftps};
 use crate::dynamics::{AircraftState, DT_S, PointMass, ScriptCursor};

@@ -27,8 +27,8 @@
 //! accepted encounters and their trial counts are unchanged; only the counted rejection
 //! reason can differ (e.g. `filter` instead of `vmd` when both would fail).
 
+use super::aircraft::AircraftSample;
 use super::pairing::AircraftFilter;
-use super::sample::AircraftSample;
 use super::weight::Bins;
 #[cfg(doc)]
 use crate::dynamics::ScriptCursor;

@@ -20,11 +20,13 @@ pub enum PoleRows {
     AsTabulated,
 }
 
-/// A table prepared for fast bilinear lookup (values copied into a flat el-major array that
-/// keeps the az = 360 column, so no index ever wraps).
+/// A table prepared for fast bilinear lookup: one entry per grid cell holding its four corner
+/// values `[a(el_j, az_i), a(el_j, az_i+1), a(el_j+1, az_i), a(el_j+1, az_i+1)]`, el-major, the
+/// az = 360 column included, so a lookup is one index check and one 32-byte load and no index
+/// ever wraps.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AreaLookup {
-    a_ft2: Box<[Real]>,
+    cells: Box<[[Real; 4]]>,
     /// Distinct azimuth columns (24 on the 15° grid).
     n_az: usize,
     /// Elevation rows (13 on the 15° grid).
@@ -47,8 +49,15 @@ impl AreaLookup {
                 row.fill(mean);
             }
         }
+        let cells = (0..g.n_el() - 1)
+            .flat_map(|j| (0..n_az).map(move |i| (j, i)))
+            .map(|(j, i)| {
+                let k = j * stride + i;
+                [a[k], a[k + 1], a[k + stride], a[k + stride + 1]]
+            })
+            .collect();
         Self {
-            a_ft2: a.into_boxed_slice(),
+            cells,
             n_az,
             n_el: g.n_el(),
             inv_step_per_deg: 1.0 / Real::from(g.step_deg()),
@@ -72,12 +81,9 @@ impl AreaLookup {
         let v = ((el_deg + 90.0) * self.inv_step_per_deg).clamp(0.0, (self.n_el - 1) as Real);
         let j = (v as usize).min(self.n_el - 2);
         let fv = v - j as Real;
-        let stride = self.n_az + 1;
-        let k = j * stride + i;
-        let lo = &self.a_ft2[k..k + 2];
-        let hi = &self.a_ft2[k + stride..k + stride + 2];
-        let a_lo = lo[0] + fu * (lo[1] - lo[0]);
-        let a_hi = hi[0] + fu * (hi[1] - hi[0]);
+        let c = &self.cells[j * self.n_az + i];
+        let a_lo = c[0] + fu * (c[1] - c[0]);
+        let a_hi = c[2] + fu * (c[3] - c[2]);
         a_lo + fv * (a_hi - a_lo)
     }
 
@@ -142,7 +148,37 @@ mod tests {
         assert_eq!(l.head_on_ft2(), t.at(0, 6));
     }
 
+    /// The previous implementation (flat el-major array, two 2-value slices per lookup),
+    /// kept as the oracle of the cell-corner layout.
+    fn flat_reference(t: &AreaTable, az_deg: f64, el_deg: f64) -> f64 {
+        let g = t.grid();
+        let (stride, n_az, n_el) = (g.n_az(), g.n_az() - 1, g.n_el());
+        let a = t.values_ft2();
+        let inv = 1.0 / f64::from(g.step_deg());
+        let mut u = az_deg * inv;
+        if !(0.0..n_az as f64).contains(&u) {
+            u = u.rem_euclid(n_az as f64);
+        }
+        let i = (u as usize).min(n_az - 1);
+        let fu = u - i as f64;
+        let v = ((el_deg + 90.0) * inv).clamp(0.0, (n_el - 1) as f64);
+        let j = (v as usize).min(n_el - 2);
+        let fv = v - j as f64;
+        let k = j * stride + i;
+        let a_lo = a[k] + fu * (a[k + 1] - a[k]);
+        let a_hi = a[k + stride] + fu * (a[k + stride + 1] - a[k + stride]);
+        a_lo + fv * (a_hi - a_lo)
+    }
+
     proptest! {
+        /// The cell-corner layout gives bit-identical results to the flat layout.
+        #[test]
+        fn cell_layout_equals_flat_layout(az in -1000.0f64..1000.0, el in -120.0f64..120.0) {
+            let t = rough();
+            let l = AreaLookup::new(&t, PoleRows::AsTabulated);
+            prop_assert_eq!(l.area_ft2(az, el), flat_reference(&t, az, el));
+        }
+
         #[test]
         fn periodic_in_azimuth(az in -720.0f64..720.0, el in -90.0f64..90.0, k in -3i32..4) {
             let l = AreaLookup::new(&rough(), PoleRows::RowMean);

@@ -1,11 +1,12 @@
-//! Per-aircraft sampling from an encounter model (spec `encounters.md` §1.3–1.7): initial
+//! Per-aircraft sampling from an em-model-manned-bayes model file ([`BayesSampler`], spec
+//! `encounters.md` §1.3–1.7): initial
 //! Bayesian network with presets and prior 0, 1 s dynamic network, within-bin resampling,
 //! dediscretisation, altitude in layer, the vertical-rate redraw, conversion to controls.
 
 use rand::Rng;
 
+use super::aircraft::{AircraftSample, SampleError, u01_open};
 use super::model_file::{CountTable, EncounterModel};
-use super::sample::{AircraftSample, SampleError, u01_open};
 use crate::math::Real;
 use crate::rng::Stream;
 use crate::units::{G_FTPS2, RAD_PER_DEG, S_PER_MIN, encounter::FTPS_PER_KT};
