@@ -20,6 +20,7 @@ mod em_pairing;
 mod encounter_files;
 mod layering;
 mod report;
+mod models_fetch;
 
 mod degas_metrics;
 mod degas_pilot;

@@ -10,6 +10,7 @@ mod daa;
 mod encounters;
 mod merge;
 mod report;
+mod models;
 mod run;
 mod slurm;
 mod study;
@@ -34,6 +35,8 @@ enum Command {
     Tables(tables::Args),
     /// Generate importance-sampled encounter sets and summarise encounter files.
     Encounters(encounters::Args),
+    /// Download the MIT LL encounter-model files (pinned commit, sha256-verified).
+    Models(models::Args),
     /// DAIDALUS v2.0.1-compatible alerting and bands (eval vectors, alerting scenarios).
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
@@ -59,6 +62,7 @@ pub fn main() -> ExitCode {
         Command::Acquire(args) => acquire::run(args),
         Command::Tables(args) => tables::run(args),
         Command::Encounters(args) => encounters::run(args),
+        Command::Models(args) => models::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
         Command::Sweep(args) => sweep::run(args),
