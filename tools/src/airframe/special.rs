@@ -12,27 +12,38 @@ use crate::mesh::Mesh;
 const FLYING_WING_LE_SWEEP_DEG: f64 = 33.0;
 
 /// Cranked flying-wing planform: straight 33° leading edge from the apex (x = 0) to the tips;
-/// centre chord = length; tip chord 0.12·length; the trailing edge returns to x = −length at
-/// half the semispan and has a triangular notch between, whose depth makes the area equal `area`.
+/// centre chord = length; tip chord 0.1·length; a double-W trailing edge with aft points at the
+/// centreline and at 40 % of the semispan (both at x = −length) and two triangular notches of
+/// equal depth between them and the tip, the depth chosen so that the area equals `area`.
 pub fn flying_wing_planform(len: f64, span: f64, area: f64) -> Planform {
     let semi = 0.5 * span;
     let tan = FLYING_WING_LE_SWEEP_DEG.to_radians().tan();
-    let y_a = 0.5 * semi;
-    let y_n = 0.5 * y_a;
-    let c_t = 0.12 * len;
-    let chord_full = |y: f64| (len - y * tan).max(c_t);
-    let st = |y: f64, chord: f64, t_c: f64| Station { y_ft: y, x_le_ft: -y * tan, chord_ft: chord, z_ft: 0.0, t_c };
-    let mut p = Planform {
+    let y_a = 0.4 * semi;
+    let y_n1 = 0.5 * y_a;
+    let y_n2 = 0.5 * (y_a + semi);
+    let c_t = 0.1 * len;
+    let le = |y: f64| -y * tan;
+    let te_a = -len;
+    let te_tip = le(semi) - c_t;
+    let straight_te = |y: f64| {
+        if y <= y_a { -len } else { te_a + (te_tip - te_a) * (y - y_a) / (semi - y_a) }
+    };
+    let st = |y: f64, depth: f64, t_c: f64| {
+        let chord = (le(y) - straight_te(y) - depth).max(0.05 * len);
+        Station { y_ft: y, x_le_ft: le(y), chord_ft: chord, z_ft: 0.0, t_c }
+    };
+    let build = |d: f64| Planform {
         stations: vec![
-            st(0.0, len, 0.10),
-            st(y_n, chord_full(y_n), 0.10),
-            st(y_a, chord_full(y_a), 0.09),
-            st(semi, c_t, 0.08),
+            st(0.0, 0.0, 0.10),
+            st(y_n1, d, 0.10),
+            st(y_a, 0.0, 0.09),
+            st(y_n2, d, 0.08),
+            st(semi, 0.0, 0.08),
         ],
     };
-    let full = p.area_ft2();
-    let depth = ((full - area) / y_a).clamp(0.0, chord_full(y_n) - 0.1 * len);
-    p.stations[1].chord_ft -= depth;
+    let full = build(0.0).area_ft2();
+    // Each notch removes width·depth/2 per side: total removal = depth·semi.
+    let mut p = build(((full - area) / semi).max(0.0));
     let now = p.area_ft2();
     if (now - area).abs() > 1e-9 {
         p.scale_chords(area / now);

@@ -149,3 +149,29 @@ fn c172_proportions_are_plausible() {
     // gear, propeller; the union with the wing (exact projection) is 240-270 ft².
     assert!(tail > 60.0 && tail < 140.0, "{tail}");
 }
+
+#[test]
+fn regenerate_writes_checks_and_rejects_unknown_types() {
+    let cat = committed();
+    let dir = tempfile::tempdir().unwrap();
+    let types = vec!["c172".to_string(), "uh1".to_string()];
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true).unwrap();
+    assert_eq!(out.stale.len(), 2, "check mode reports missing files and writes nothing");
+    assert!(!dir.path().join("c172.obj").exists());
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false).unwrap();
+    assert_eq!((out.written.len(), out.consistency.len()), (2, 2));
+    assert!(out.inconsistent().is_empty());
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true).unwrap();
+    assert_eq!((out.unchanged.len(), out.stale.len()), (2, 0));
+    std::fs::write(dir.path().join("uh1.obj"), "# user mesh\n").unwrap();
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true).unwrap();
+    assert_eq!(out.stale.len(), 1);
+    let err = super::regen::regenerate(&cat, dir.path(), &["zz99".to_string()], false).unwrap_err();
+    assert!(err.to_string().contains("\"zz99\" is not in the catalogue"), "{err}");
+}
+
+#[test]
+fn catalogue_file_errors_name_the_file() {
+    let err = catalog::read(std::path::Path::new("/nonexistent/catalog.toml")).unwrap_err();
+    assert!(err.to_string().contains("/nonexistent/catalog.toml"), "{err}");
+}
