@@ -20,6 +20,9 @@ pub struct ModelsArgs {
     /// deviates from its catalogue entry (box > 2 %, wing planform > 5 %).
     #[arg(long)]
     pub check: bool,
+    /// Overwrite user meshes (files not written by the generator) too.
+    #[arg(long)]
+    pub force: bool,
     /// Print the measured consistency of every selected type.
     #[arg(long)]
     pub verbose: bool,
@@ -28,7 +31,7 @@ pub struct ModelsArgs {
 /// Runs the subcommand.
 pub fn run(args: &ModelsArgs) -> anyhow::Result<()> {
     let cat = catalog::read(&args.catalog).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let outcome = regen::regenerate(&cat, &args.out, &args.types, args.check).context("areagen models")?;
+    let outcome = regen::regenerate(&cat, &args.out, &args.types, args.check, args.force).context("areagen models")?;
     let mut worst = [0f64; 4];
     for c in &outcome.consistency {
         for (w, d) in worst.iter_mut().zip(c.deviations()) {
@@ -45,11 +48,12 @@ pub fn run(args: &ModelsArgs) -> anyhow::Result<()> {
         }
     }
     println!(
-        "{} types: {} written, {} unchanged, {} stale; worst deviation span {:+.2}%, length {:+.2}%, height {:+.2}%, wing planform {:+.2}%",
+        "{} types: {} written, {} unchanged, {} stale, {} user meshes kept; worst deviation span {:+.2}%, length {:+.2}%, height {:+.2}%, wing planform {:+.2}%",
         outcome.consistency.len(),
         outcome.written.len(),
         outcome.unchanged.len(),
         outcome.stale.len(),
+        outcome.foreign.len(),
         100.0 * worst[0],
         100.0 * worst[1],
         100.0 * worst[2],

@@ -20,6 +20,8 @@ pub struct Outcome {
     pub unchanged: Vec<PathBuf>,
     /// Files missing or different from the generator output (check mode).
     pub stale: Vec<PathBuf>,
+    /// User meshes (files not written by the generator), left untouched unless forced.
+    pub foreign: Vec<PathBuf>,
     /// Consistency of each selected type.
     pub consistency: Vec<Consistency>,
 }
@@ -50,13 +52,19 @@ pub enum RegenError {
     },
 }
 
+/// First line of every generated OBJ file; files without it are user meshes.
+pub const GENERATED_MARKER: &str = "# seebeseen parametric airframe";
+
 /// Regenerates (or with `check_only`, compares) the meshes of `types` (all when empty) in
-/// `out_dir`. Writes are atomic and skipped when the bytes are unchanged.
+/// `out_dir`. Writes are atomic and skipped when the bytes are unchanged. A file that the
+/// generator did not write (a user's real mesh) is left alone and listed in
+/// [`Outcome::foreign`] unless `force` is set.
 pub fn regenerate(
     catalog: &Catalog,
     out_dir: &Path,
     types: &[String],
     check_only: bool,
+    force: bool,
 ) -> Result<Outcome, RegenError> {
     for t in types {
         if !catalog.aircraft.iter().any(|e| &e.icao == t) {
@@ -68,8 +76,11 @@ pub fn regenerate(
         let text = write_obj(&generate(e, GearState::Flight));
         let path = out_dir.join(format!("{}.obj", e.icao));
         let existing = std::fs::read(&path).ok();
+        let foreign = existing.as_ref().is_some_and(|b| !b.starts_with(GENERATED_MARKER.as_bytes()));
         if existing.as_deref() == Some(text.as_bytes()) {
             out.unchanged.push(path);
+        } else if foreign && !force {
+            out.foreign.push(path);
         } else if check_only {
             out.stale.push(path);
         } else {

@@ -58,6 +58,7 @@ fn committed_obj_files_equal_the_generator_output() {
         let path = models_dir().join(format!("{}.obj", e.icao));
         let on_disk = std::fs::read_to_string(&path).unwrap_or_else(|err| panic!("{}: {err}", path.display()));
         let fresh = write_obj(&generate(e, GearState::Flight));
+        assert!(fresh.starts_with(super::regen::GENERATED_MARKER));
         assert!(
             on_disk == fresh,
             "{} differs from the generator output; run `areagen models {}`",
@@ -155,18 +156,25 @@ fn regenerate_writes_checks_and_rejects_unknown_types() {
     let cat = committed();
     let dir = tempfile::tempdir().unwrap();
     let types = vec!["c172".to_string(), "uh1".to_string()];
-    let out = super::regen::regenerate(&cat, dir.path(), &types, true).unwrap();
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true, false).unwrap();
     assert_eq!(out.stale.len(), 2, "check mode reports missing files and writes nothing");
     assert!(!dir.path().join("c172.obj").exists());
-    let out = super::regen::regenerate(&cat, dir.path(), &types, false).unwrap();
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false, false).unwrap();
     assert_eq!((out.written.len(), out.consistency.len()), (2, 2));
     assert!(out.inconsistent().is_empty());
-    let out = super::regen::regenerate(&cat, dir.path(), &types, true).unwrap();
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true, false).unwrap();
     assert_eq!((out.unchanged.len(), out.stale.len()), (2, 0));
+    let stale = format!("{}\n", super::regen::GENERATED_MARKER);
+    std::fs::write(dir.path().join("c172.obj"), stale).unwrap();
     std::fs::write(dir.path().join("uh1.obj"), "# user mesh\n").unwrap();
-    let out = super::regen::regenerate(&cat, dir.path(), &types, true).unwrap();
-    assert_eq!(out.stale.len(), 1);
-    let err = super::regen::regenerate(&cat, dir.path(), &["zz99".to_string()], false).unwrap_err();
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true, false).unwrap();
+    assert_eq!((out.stale.len(), out.foreign.len()), (1, 1));
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false, false).unwrap();
+    assert_eq!((out.written.len(), out.foreign.len()), (1, 1), "a user mesh is not overwritten");
+    assert_eq!(std::fs::read_to_string(dir.path().join("uh1.obj")).unwrap(), "# user mesh\n");
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false, true).unwrap();
+    assert_eq!(out.written.len(), 1, "--force overwrites it");
+    let err = super::regen::regenerate(&cat, dir.path(), &["zz99".to_string()], false, false).unwrap_err();
     assert!(err.to_string().contains("\"zz99\" is not in the catalogue"), "{err}");
 }
 
