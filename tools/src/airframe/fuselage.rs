@@ -60,7 +60,7 @@ impl SectionYz {
 impl Fuselage {
     /// Section at `x_ft` (clamped to the fuselage).
     pub fn section(&self, x_ft: f64) -> SectionYz {
-        let x = x_ft.clamp(self.x_rear_ft, self.x_front_ft);
+        let x = x_ft.max(self.x_rear_ft).min(self.x_front_ft);
         let from_front = self.x_front_ft - x;
         let to_rear = x - self.x_rear_ft;
         let (hw0, hh0) = (self.width_ft / 2.0, self.height_ft / 2.0);

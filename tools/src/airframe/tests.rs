@@ -183,3 +183,41 @@ fn catalogue_file_errors_name_the_file() {
     let err = catalog::read(std::path::Path::new("/nonexistent/catalog.toml")).unwrap_err();
     assert!(err.to_string().contains("/nonexistent/catalog.toml"), "{err}");
 }
+
+mod robustness {
+    use super::super::{GearState, catalog, generate};
+    use super::committed;
+    use proptest::prelude::*;
+
+    fn finite(e: &catalog::Entry) -> bool {
+        let af = generate(e, GearState::Extended);
+        af.parts.iter().all(|p| p.mesh.vertices_ft.iter().all(|v| v.coords.iter().all(|c| c.is_finite())))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        /// Any entry that passes validation generates without panicking and with finite vertices.
+        #[test]
+        fn valid_entries_generate_finite_meshes(
+            which in 0usize..177,
+            len in 0.5f64..400.0,
+            span in 0.5f64..400.0,
+            aspect in 1.0f64..40.0,
+            width in 0.05f64..40.0,
+            height in 0.2f64..100.0,
+            rotor in 0.5f64..120.0,
+        ) {
+            let cat = committed();
+            let mut e = cat.aircraft[which].clone();
+            e.length_ft.value = len;
+            e.height_ft.value = height;
+            e.fuselage_width_ft.value = width;
+            e.fuselage_height_ft.value = width * 1.1;
+            if let Some(s) = e.wingspan_ft.as_mut() { s.value = span; }
+            if let Some(a) = e.wing_area_ft2.as_mut() { a.value = span * span / aspect; }
+            if let Some(d) = e.rotor_diameter_ft.as_mut() { d.value = rotor; }
+            if let Some(f) = e.fuselage_length_ft.as_mut() { f.value = 0.8 * len; }
+            prop_assert!(finite(&e), "{}", e.icao);
+        }
+    }
+}
