@@ -2,5 +2,23 @@
 
 mod util;
 
+mod acquisition_cli;
+mod acquisition_vectors;
+mod daa_cli;
+mod daidalus_scenarios;
+mod daidalus_vectors;
+mod degas_closed_loop;
+mod degas_dynamics;
+mod degas_guidance;
 mod degas_tables;
+mod em_model;
+mod em_pairing;
+mod encounter_files;
 mod layering;
+
+mod degas_metrics;
+mod degas_pilot;
+mod oracle_csv;
+mod risk_ratio;
+mod sim_cli;
+mod sim_sweep;

@@ -1,0 +1,149 @@
+//! Kinematic bands (avoidance.md §6.3): for each maneuver family, the conflict-free values
+//! per conflict region, the region colouring, recovery bands, resolutions and the preferred
+//! direction.
+//!
+//! [`core`] holds the family-independent search (first-loss truncation, per-direction search,
+//! integer runs); each family file supplies the maneuvering trajectory; [`colour`] turns none
+//! sets into coloured intervals; [`recovery`] the bisection search.
+
+pub mod altitude;
+pub mod colour;
+pub mod core;
+pub mod horizontal_direction;
+pub mod horizontal_speed;
+pub mod recovery;
+pub mod vertical_speed;
+
+use super::config::{Alerter, Config};
+use super::detector::Detector;
+use super::region::Region;
+use super::state::TrafficState;
+
+pub use self::core::Query;
+
+/// Conflict-free index runs (inclusive), ascending.
+pub type Runs = Vec<(i64, i64)>;
+/// Conflict-free real intervals (SI), ascending.
+pub type NoneSet = Vec<(f64, f64)>;
+/// Per-region none sets, most severe first (`None` = no contributing aircraft).
+pub type RegionSets = Vec<(Region, Option<NoneSet>)>;
+
+pub use colour::Band;
+pub use recovery::RecoveryInfo;
+
+/// A maneuver family reduced to integer indices (§6.3): the caller asks for the integer runs
+/// of conflict-free indices and converts them to real intervals.
+pub trait Family: Sized {
+    /// Smallest and largest index (left/down negative).
+    fn index_range(&self) -> (i64, i64);
+    /// Conflict-free index runs against `intr` for detector `det` over [b, t] and optional
+    /// recovery detector `rec` over [0, b].
+    fn none_runs(&self, q: &Query) -> Vec<(i64, i64)>;
+    /// True when the conflict-free values contain a non-degenerate interval (default: from
+    /// the full runs).
+    fn any_free_interval(&self, q: &Query) -> bool {
+        !none_set(self, &self.none_runs(q)).is_empty()
+    }
+    /// True when no maneuver of the family can conflict (a cheap sound filter; default none).
+    fn certainly_free(&self, _q: &Query) -> bool {
+        false
+    }
+    /// True when some index is conflict-free (may stop early).
+    fn any_free(&self, q: &Query) -> bool {
+        !self.none_runs(q).is_empty()
+    }
+    /// True when every index is conflict-free (may stop early).
+    fn all_free(&self, q: &Query) -> bool {
+        let (lo, hi) = self.index_range();
+        self.none_runs(q) == [(lo, hi)]
+    }
+    /// Real interval(s) of an index run, in SI, within [`Family::domain`].
+    fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)>;
+    /// Value domain (SI): [0, 2π] for direction, [min, max] otherwise.
+    fn domain(&self) -> (f64, f64);
+    /// Current value (SI).
+    fn own_val(&self) -> f64;
+    /// True for the circular direction family.
+    fn circular(&self) -> bool;
+    /// Whether recovery bands are enabled for the family.
+    fn recovery_enabled(&self, cfg: &Config) -> bool;
+}
+
+/// Bands of one family with their derived quantities (SI units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FamilyBands {
+    /// Coloured intervals covering the domain, ascending.
+    pub bands: Vec<Band>,
+    /// Recovery information (`time_s` NaN when no recovery bands were computed).
+    pub recovery: RecoveryInfo,
+    /// Resolution above / to the right (SI; NaN none computed, ±∞ none exists).
+    pub resolution_up: f64,
+    /// Resolution below / to the left.
+    pub resolution_down: f64,
+    /// Preferred direction up / right.
+    pub preferred_up: bool,
+}
+
+fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> NoneSet {
+    // Degenerate (single-value) intervals are dropped, as DAIDALUS's interval sets do.
+    let mut v: Vec<(f64, f64)> = runs.iter().flat_map(|&(a, b)| f.to_real(a, b)).filter(|(a, b)| a < b).collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// Computes the bands of one family for one intruder (§6.3) with `alerter`.
+pub fn compute<F: Family>(
+    f: &F,
+    cfg: &Config,
+    alerter: &Alerter,
+    own: &TrafficState,
+    intr: &TrafficState,
+) -> FamilyBands {
+    let (s, v) = own.relative_to(intr);
+    let mut regions: RegionSets = Vec::new();
+    let mut recovery = RecoveryInfo::NONE;
+    let mut rec_set: Option<NoneSet> = None;
+    let mut saturated: Option<Region> = None;
+    let mut memo: Option<(Detector, f64, Option<Runs>)> = None;
+    for region in [Region::Near, Region::Mid, Region::Far] {
+        let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
+        let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
+        let det = &level.detector;
+        let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
+        let t_q = if is_conflict { cfg.lookahead_time } else { t_alert };
+        // Levels often share a detector (DEGAS: MID and NEAR): reuse an identical query.
+        let runs = match &memo {
+            Some((d, t, r)) if d == det && *t == t_q => r.clone(),
+            _ => {
+                let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
+                let r = if is_conflict {
+                    Some(f.none_runs(&q))
+                } else if f.certainly_free(&q) || f.all_free(&q) {
+                    None
+                } else {
+                    Some(f.none_runs(&q))
+                };
+                memo = Some((*det, t_q, r.clone()));
+                r
+            }
+        };
+        let set = runs.map(|r| none_set(f, &r));
+        let empty = set.as_ref().is_some_and(|s| s.is_empty());
+        regions.push((region, set));
+        if empty {
+            saturated = Some(region);
+            if region >= cfg.corrective_region && f.recovery_enabled(cfg) {
+                if let Some(corr) = alerter.levels.iter().find(|l| l.region == cfg.corrective_region) {
+                    let (info, runs) = recovery::compute(f, cfg, &corr.detector, intr);
+                    recovery = info;
+                    rec_set = runs.map(|r| none_set(f, &r));
+                }
+            }
+            break;
+        }
+    }
+    let bands = colour::colour(f.domain(), &regions, saturated, rec_set.as_deref());
+    let (resolution_up, resolution_down, preferred_up) =
+        colour::resolutions(&bands, f.own_val(), f.circular(), f.domain());
+    FamilyBands { bands, recovery, resolution_up, resolution_down, preferred_up }
+}
