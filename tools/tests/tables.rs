@@ -63,22 +63,44 @@ fn committed_tables_regenerate_byte_for_byte_and_match_exact() {
     let bin = std::fs::read(committed.join("areas.bin")).unwrap_or_default();
     assert!(std::fs::read(dir.path().join("areas.bin")).unwrap() == bin, "area_tables/areas.bin is stale");
 
-    // Raster within 0.3 % of exact on every cell of every table.
+    // Raster within 0.3 % of exact on every cell of every table, and within its reported
+    // bound (plus the 0.001 ft² rounding of both tables and the exact lattice error).
     let exact = exact_reference();
     assert_eq!(exact.tables.len(), built.len(), "exact reference has a different set of types");
     let mut worst = (0.0f64, String::new());
+    let (mut worst_bound, mut tightest) = ((0.0f64, String::new()), f64::INFINITY);
+    let mut cells = 0usize;
     for (b, l) in built.iter().zip(&meshes) {
         let (t, p) = &exact.tables[&b.packed.icao];
         assert_eq!(p.source_mesh_sha256, l.sha256, "{}: exact reference is stale (mesh changed)", b.packed.icao);
         assert_eq!(p.method, "exact");
-        for (k, (r, e)) in b.table.values_ft2().iter().zip(t.values_ft2()).enumerate() {
+        for (k, ((r, e), bound)) in b.table.values_ft2().iter().zip(t.values_ft2()).zip(&b.bound_ft2).enumerate() {
             let dev = (r / e - 1.0).abs();
             if dev > worst.0 {
                 worst = (dev, format!("{} cell {k}: raster {r} vs exact {e}", b.packed.icao));
             }
+            let err = (r - e).abs();
+            assert!(
+                err <= bound + 1e-3 + 1e-6 * e,
+                "{} cell {k}: |raster {r} − exact {e}| = {err} exceeds the bound {bound}",
+                b.packed.icao
+            );
+            if bound / e > worst_bound.0 {
+                worst_bound = (bound / e, format!("{} cell {k}: bound {bound} on {e}", b.packed.icao));
+            }
+            if err > 2e-3 {
+                tightest = tightest.min(bound / err);
+            }
+            cells += 1;
         }
     }
+    assert_eq!(cells, 177 * 325, "every cell of the 177 tables");
     eprintln!("worst raster deviation from exact: {:.4} % ({})", 100.0 * worst.0, worst.1);
+    eprintln!(
+        "worst relative bound: {:.4} % ({}); smallest bound / error: {tightest:.1}",
+        100.0 * worst_bound.0,
+        worst_bound.1
+    );
     assert!(worst.0 <= 3e-3, "raster deviates {:.4} % > 0.3 %: {}", 100.0 * worst.0, worst.1);
 }
 

@@ -93,6 +93,9 @@ pub struct BuiltTable {
     pub table: AreaTable,
     /// Provenance for the pack.
     pub packed: PackedTable,
+    /// Per-cell bound on |area − silhouette area| from discretisation, ft², grid order
+    /// like the table (before the 0.001 ft² quantization).
+    pub bound_ft2: Vec<f64>,
     /// Largest per-view discretisation bound relative to the view's area.
     pub max_rel_bound: f64,
     /// Mesh counts.
@@ -133,9 +136,12 @@ pub fn build_tables(
         .map(|(m, (job, loaded))| {
             let chunk = &results[m * per_mesh..(m + 1) * per_mesh];
             let mut a_ft2 = Vec::with_capacity(grid.len());
+            let mut bound_ft2 = Vec::with_capacity(grid.len());
             for j in 0..grid.n_el() {
                 for i in 0..grid.n_az() {
-                    a_ft2.push(quantize_area_ft2(chunk[j * n_az + i % n_az].0));
+                    let (a, b) = chunk[j * n_az + i % n_az];
+                    a_ft2.push(quantize_area_ft2(a));
+                    bound_ft2.push(b);
                 }
             }
             let max_rel_bound = chunk.iter().map(|&(a, b)| b / a).fold(0.0, f64::max);
@@ -147,7 +153,7 @@ pub fn build_tables(
                 method: method.name(),
                 a_ft2,
             };
-            Ok(BuiltTable { table, packed, max_rel_bound, report: loaded.report })
+            Ok(BuiltTable { table, packed, bound_ft2, max_rel_bound, report: loaded.report })
         })
         .collect()
 }

@@ -21,6 +21,7 @@
 //! assert_eq!(Method::default().name(), "raster:512x4");
 //! ```
 
+pub mod bound;
 mod cull;
 pub mod exact;
 pub mod raster;

@@ -6,13 +6,12 @@
 //! edges are counted once); triangles are ORed into one bit per sample, so overlap is never
 //! counted twice. Area = covered fraction × frame area = covered samples × h².
 //!
-//! Error bound: each sample misjudges at most the part of its h × h cell on the wrong side of
-//! the silhouette boundary, and only cells the boundary crosses can be misjudged. The
-//! bitmap's own boundary (sample pairs that differ, horizontally n_h and vertically n_v) is a
-//! Manhattan length (n_h + n_v)·h ≥ the true boundary length L; the bound reported is
-//! (n_h + n_v) · h² / 2 ≈ L·h/2 (exact for features wider than a sample; thinner features can
-//! be missed entirely and the bound then underestimates). Errors of opposite sign cancel, so
-//! the actual error is far below the bound (docs/area-tables.md has the measured errors).
+//! Error bound: [`super::bound::raster_error_bound`], a rigorous a-posteriori bound from the
+//! candidate boundary edges (per-edge runs of cells whose signed errors are summed before
+//! taking the absolute value, plus the cells at vertices and crossings); it holds for any
+//! input, thin features included (derivation in `docs/area-tables.md`). The older
+//! boundary-pair estimate (n_h + n_v)·h²/2 ≈ L·h/2 ([`Coverage::boundary_pairs`]) is kept for
+//! comparison only: it is neither tight nor a bound for features thinner than a sample.
 
 use super::{AreaEstimate, RasterSettings};
 
@@ -45,7 +44,7 @@ impl Coverage {
     pub fn area(pts: &[[f64; 2]], tris: &[[u32; 3]], s: RasterSettings) -> AreaEstimate {
         let (sn, cs) = GRID_ROTATION_RAD.sin_cos();
         let rotated: Vec<[f64; 2]> = pts.iter().map(|p| [cs * p[0] - sn * p[1], sn * p[0] + cs * p[1]]).collect();
-        Self::rasterize(&rotated, tris, s).estimate()
+        Self::rasterize(&rotated, tris, s).estimate(&rotated, tris)
     }
 
     /// Rasterises triangles `tris` over projected points `pts` (ft), grid aligned with the
@@ -101,16 +100,16 @@ impl Coverage {
         if c[1] - a[1] <= 0.0 {
             return;
         }
-        let j0 = (a[1] - 0.5).ceil().max(0.0) as usize;
-        let j1 = ((c[1] - 0.5).ceil().max(0.0) as usize).min(self.height);
+        let j0 = ceil_index(a[1] - 0.5);
+        let j1 = ceil_index(c[1] - 0.5).min(self.height);
         let x_at = |p: [f64; 2], q: [f64; 2], y: f64| p[0] + (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]);
         for j in j0..j1 {
             let y = j as f64 + 0.5;
             let xl = x_at(a, c, y);
             let xs = if y < b[1] { x_at(a, b, y) } else { x_at(b, c, y) };
             let (x0, x1) = if xl < xs { (xl, xs) } else { (xs, xl) };
-            let i0 = (x0 - 0.5).ceil().max(0.0) as usize;
-            let i1 = ((x1 - 0.5).ceil().max(0.0) as usize).min(self.width);
+            let i0 = ceil_index(x0 - 0.5);
+            let i1 = ceil_index(x1 - 0.5).min(self.width);
             if i0 < i1 {
                 self.fill_span(j, i0, i1);
             }
@@ -143,7 +142,8 @@ impl Coverage {
         self.bits.iter().map(|w| u64::from(w.count_ones())).sum()
     }
 
-    /// Number of horizontally and vertically adjacent sample pairs that differ.
+    /// Number of horizontally and vertically adjacent sample pairs that differ; × h²/2 it is
+    /// the old heuristic error estimate ≈ boundary length × h/2 (not a bound).
     pub fn boundary_pairs(&self) -> u64 {
         let wpr = self.words_per_row;
         let mut n = 0u64;
@@ -161,11 +161,29 @@ impl Coverage {
         n
     }
 
-    /// Area = covered samples × h², with the bound (boundary pairs) × h² / 2, ft².
-    pub fn estimate(&self) -> AreaEstimate {
+    /// Area = covered samples × h², with the rigorous bound of
+    /// [`super::bound::raster_error_bound`] (ft²); `pts` and `tris` are those rasterised.
+    pub fn estimate(&self, pts: &[[f64; 2]], tris: &[[u32; 3]]) -> AreaEstimate {
         let h2 = self.h_ft * self.h_ft;
-        AreaEstimate { a_ft2: self.covered() as f64 * h2, bound_ft2: self.boundary_pairs() as f64 * h2 / 2.0 }
+        if self.width == 0 || self.height == 0 {
+            return AreaEstimate { a_ft2: 0.0, bound_ft2: 0.0 };
+        }
+        let o = self.origin_ft;
+        let s: Vec<[f64; 2]> = pts.iter().map(|p| [(p[0] - o[0]) / self.h_ft, (p[1] - o[1]) / self.h_ft]).collect();
+        let bound = super::bound::raster_error_bound(&s, tris, self.width, self.height);
+        AreaEstimate { a_ft2: self.covered() as f64 * h2, bound_ft2: bound * h2 }
     }
+}
+
+/// max(⌈x⌉, 0) as an index, without a libm call (x is a sample coordinate, |x| ≪ 2^52;
+/// NaN → 0).
+#[inline]
+fn ceil_index(x: f64) -> usize {
+    if x.is_nan() || x <= 0.0 {
+        return 0;
+    }
+    let t = x as usize;
+    if (t as f64) < x { t + 1 } else { t }
 }
 
 #[cfg(test)]
@@ -177,15 +195,17 @@ mod tests {
     #[test]
     fn square_and_triangle_areas() {
         let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
-        let e = Coverage::rasterize(&pts, &[[0, 1, 2], [0, 2, 3]], RasterSettings::default()).estimate();
+        let sq = [[0, 1, 2], [0, 2, 3]];
+        let e = Coverage::rasterize(&pts, &sq, RasterSettings::default()).estimate(&pts, &sq);
         assert!((e.a_ft2 - 4.0).abs() <= e.bound_ft2 && (e.a_ft2 - 4.0).abs() < 4e-3, "{e:?}");
         // The same square twice: overlap is not double counted.
-        let e2 = Coverage::rasterize(&pts, &[[0, 1, 2], [0, 2, 3], [1, 2, 3], [0, 1, 3]], RasterSettings::default());
-        assert_eq!(e2.estimate().a_ft2, e.a_ft2);
+        let twice = [[0, 1, 2], [0, 2, 3], [1, 2, 3], [0, 1, 3]];
+        let e2 = Coverage::rasterize(&pts, &twice, RasterSettings::default()).estimate(&pts, &twice);
+        assert_eq!(e2.a_ft2, e.a_ft2);
         let tri = [[0.0, 0.0], [3.0, 0.3], [1.0, 2.0]];
         let a = 0.5 * (3.0 * 2.0 - 0.3 * 1.0);
-        let e =
-            Coverage::rasterize(&tri, &[[0, 1, 2]], RasterSettings { resolution_px: 256, subsamples: 4 }).estimate();
+        let s = RasterSettings { resolution_px: 256, subsamples: 4 };
+        let e = Coverage::rasterize(&tri, &[[0, 1, 2]], s).estimate(&tri, &[[0, 1, 2]]);
         assert!((e.a_ft2 - a).abs() <= e.bound_ft2, "{e:?} vs {a}");
         assert!((e.a_ft2 - a).abs() < 1e-3 * a);
     }
@@ -205,10 +225,52 @@ mod tests {
     }
 
     #[test]
+    fn ceil_index_is_ceil_clamped() {
+        for x in [-3.5, -0.0, 0.0, 1e-300, 0.5, 1.0, 1.0 + 1e-15, 2.999_999, 1e6 + 0.25, f64::NAN] {
+            let want = if x > 0.0 { x.ceil() as usize } else { 0 };
+            assert_eq!(ceil_index(x), want, "{x}");
+        }
+    }
+
+    #[test]
     fn empty_and_flat_input() {
         let c = Coverage::rasterize(&[], &[], RasterSettings::default());
-        assert_eq!(c.estimate().a_ft2, 0.0);
+        assert_eq!(c.estimate(&[], &[]).a_ft2, 0.0);
         let pts = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]];
         assert_eq!(Coverage::rasterize(&pts, &[[0, 1, 2]], RasterSettings::default()).covered(), 0);
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+        /// The bound holds for random overlapping triangle soups (any orientation, thin
+        /// slivers, shared and collinear edges), on the rotated grid and on an aligned grid,
+        /// at coarse resolutions where the error is large.
+        #[test]
+        fn bound_covers_error_of_random_soups(
+            raw in proptest::collection::vec(
+                (0.0f64..10.0, 0.0f64..10.0, 0.0f64..10.0, 0.0f64..10.0, 0.0f64..10.0, 0.0f64..10.0), 1..12),
+            px in 4u32..40,
+            sliver in proptest::bool::ANY,
+        ) {
+            let mut pts = Vec::new();
+            let mut tris = Vec::new();
+            for (k, &(a, b, c, d, e, f)) in raw.iter().enumerate() {
+                let k = 3 * k as u32;
+                // Thin slivers: the third vertex close to the first edge.
+                let third = if sliver && k % 2 == 0 { [(a + c) / 2.0 + 0.01 * e, (b + d) / 2.0 + 0.01 * f] } else { [e, f] };
+                pts.extend([[a, b], [c, d], third]);
+                tris.push([k, k + 1, k + 2]);
+            }
+            // Two triangles sharing an edge (a quad) with the first vertex reused.
+            let n = pts.len() as u32;
+            pts.extend([[1.0, 1.5], [7.3, 2.2]]);
+            tris.push([0, n, n + 1]);
+            let exact = crate::project::exact::union_area(&pts, &tris).a_ft2;
+            let s = RasterSettings { resolution_px: px, subsamples: 2 };
+            let rot = Coverage::area(&pts, &tris, s);
+            proptest::prop_assert!((rot.a_ft2 - exact).abs() <= rot.bound_ft2 + 1e-6 * exact.max(1.0), "{rot:?} vs {exact}");
+            let aligned = Coverage::rasterize(&pts, &tris, s).estimate(&pts, &tris);
+            proptest::prop_assert!((aligned.a_ft2 - exact).abs() <= aligned.bound_ft2 + 1e-6 * exact.max(1.0), "{aligned:?} vs {exact}");
+        }
     }
 }
