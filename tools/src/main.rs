@@ -249,7 +249,9 @@ fn run_render(a: &RenderArgs) -> anyhow::Result<()> {
     };
     let loaded = mesh::load(&path, &a.mesh_args.options()?)?;
     let img = if a.sheet {
-        render::contact_sheet(&loaded.mesh, a.size_px)
+        let label =
+            a.r#type.clone().unwrap_or_else(|| path.file_stem().and_then(|s| s.to_str()).unwrap_or("mesh").to_string());
+        render::contact_sheet(&loaded.mesh, a.size_px, &label)
     } else {
         render::silhouette(&loaded.mesh, a.az_deg, a.el_deg, a.size_px)
     };
