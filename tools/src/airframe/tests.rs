@@ -58,6 +58,7 @@ fn committed_obj_files_equal_the_generator_output() {
         let path = models_dir().join(format!("{}.obj", e.icao));
         let on_disk = std::fs::read_to_string(&path).unwrap_or_else(|err| panic!("{}: {err}", path.display()));
         let fresh = write_obj(&generate(e, GearState::Flight));
+        assert!(fresh.starts_with(super::regen::GENERATED_MARKER));
         assert!(
             on_disk == fresh,
             "{} differs from the generator output; run `areagen models {}`",
@@ -148,4 +149,75 @@ fn c172_proportions_are_plausible() {
     // Everything else seen from above without overlap removal: fuselage, tailplane, struts,
     // gear, propeller; the union with the wing (exact projection) is 240-270 ft².
     assert!(tail > 60.0 && tail < 140.0, "{tail}");
+}
+
+#[test]
+fn regenerate_writes_checks_and_rejects_unknown_types() {
+    let cat = committed();
+    let dir = tempfile::tempdir().unwrap();
+    let types = vec!["c172".to_string(), "uh1".to_string()];
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true, false).unwrap();
+    assert_eq!(out.stale.len(), 2, "check mode reports missing files and writes nothing");
+    assert!(!dir.path().join("c172.obj").exists());
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false, false).unwrap();
+    assert_eq!((out.written.len(), out.consistency.len()), (2, 2));
+    assert!(out.inconsistent().is_empty());
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true, false).unwrap();
+    assert_eq!((out.unchanged.len(), out.stale.len()), (2, 0));
+    let stale = format!("{}\n", super::regen::GENERATED_MARKER);
+    std::fs::write(dir.path().join("c172.obj"), stale).unwrap();
+    std::fs::write(dir.path().join("uh1.obj"), "# user mesh\n").unwrap();
+    let out = super::regen::regenerate(&cat, dir.path(), &types, true, false).unwrap();
+    assert_eq!((out.stale.len(), out.foreign.len()), (1, 1));
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false, false).unwrap();
+    assert_eq!((out.written.len(), out.foreign.len()), (1, 1), "a user mesh is not overwritten");
+    assert_eq!(std::fs::read_to_string(dir.path().join("uh1.obj")).unwrap(), "# user mesh\n");
+    let out = super::regen::regenerate(&cat, dir.path(), &types, false, true).unwrap();
+    assert_eq!(out.written.len(), 1, "--force overwrites it");
+    let err = super::regen::regenerate(&cat, dir.path(), &["zz99".to_string()], false, false).unwrap_err();
+    assert!(err.to_string().contains("\"zz99\" is not in the catalogue"), "{err}");
+}
+
+#[test]
+fn catalogue_file_errors_name_the_file() {
+    let err = catalog::read(std::path::Path::new("/nonexistent/catalog.toml")).unwrap_err();
+    assert!(err.to_string().contains("/nonexistent/catalog.toml"), "{err}");
+}
+
+mod robustness {
+    use super::super::{GearState, catalog, generate};
+    use super::committed;
+    use proptest::prelude::*;
+
+    fn finite(e: &catalog::Entry) -> bool {
+        let af = generate(e, GearState::Extended);
+        af.parts.iter().all(|p| p.mesh.vertices_ft.iter().all(|v| v.coords.iter().all(|c| c.is_finite())))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        /// Any entry that passes validation generates without panicking and with finite vertices.
+        #[test]
+        fn valid_entries_generate_finite_meshes(
+            which in 0usize..177,
+            len in 0.5f64..400.0,
+            span in 0.5f64..400.0,
+            aspect in 1.0f64..40.0,
+            width in 0.05f64..40.0,
+            height in 0.2f64..100.0,
+            rotor in 0.5f64..120.0,
+        ) {
+            let cat = committed();
+            let mut e = cat.aircraft[which].clone();
+            e.length_ft.value = len;
+            e.height_ft.value = height;
+            e.fuselage_width_ft.value = width;
+            e.fuselage_height_ft.value = width * 1.1;
+            if let Some(s) = e.wingspan_ft.as_mut() { s.value = span; }
+            if let Some(a) = e.wing_area_ft2.as_mut() { a.value = span * span / aspect; }
+            if let Some(d) = e.rotor_diameter_ft.as_mut() { d.value = rotor; }
+            if let Some(f) = e.fuselage_length_ft.as_mut() { f.value = 0.8 * len; }
+            prop_assert!(finite(&e), "{}", e.icao);
+        }
+    }
 }
