@@ -19,8 +19,8 @@ mod em_model;
 mod em_pairing;
 mod encounter_files;
 mod layering;
-mod report;
 mod models_fetch;
+mod report;
 
 mod degas_metrics;
 mod degas_pilot;
