@@ -178,3 +178,53 @@ impl StagedGuidance<'_> {
         Guidance::from_flat(&g).ok()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    fn surv(n: f64, e: f64, h: f64, vn: f64, ve: f64, vh: f64) -> Surveillance {
+        let v = (vn * vn + ve * ve).sqrt();
+        Surveillance {
+            state: AircraftState { n_ft: n, e_ft: e, h_ft: h, v_ftps: v, psi_rad: ve.atan2(vn), ..Default::default() },
+            rates: StateRates { n_dot_ftps: vn, e_dot_ftps: ve, h_dot_ftps: vh, ..Default::default() },
+        }
+    }
+
+    /// The staged guidance: `full` equals `guidance`; when `heading_only` answers, its heading
+    /// cells (all a non-deciding pilot tick reads) equal the full G's.
+    #[test]
+    fn staged_guidance_is_exact() {
+        let cfg = Config::builtin_noncoop();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let (mut staged, mut full_needed) = (0, 0);
+        for _ in 0..600 {
+            let (gs_o, gs_i): (f64, f64) = (rng.random_range(80.0..300.0), rng.random_range(80.0..300.0));
+            let (to, ti): (f64, f64) = (rng.random_range(0.0..6.3), rng.random_range(0.0..6.3));
+            let (on, oe, in_, ie) = (gs_o * to.cos(), gs_o * to.sin(), gs_i * ti.cos(), gs_i * ti.sin());
+            let t: f64 = rng.random_range(0.0..70.0);
+            let miss: f64 = rng.random_range(0.0..4000.0);
+            let (rn, re) = (in_ - on, ie - oe);
+            let rv = (rn * rn + re * re).sqrt().max(1.0);
+            let h0: f64 = rng.random_range(300.0..4000.0);
+            let vh: f64 = if rng.random::<bool>() { 0.0 } else { rng.random_range(-15.0..15.0) };
+            let own = surv(0.0, 0.0, h0, on, oe, vh);
+            let (sn, se) = (-rn * t + miss * re / rv, -re * t - miss * rn / rv);
+            let intr = surv(sn, se, h0 + rng.random_range(-600.0..600.0), in_, ie, 0.0);
+            let want = guidance(&cfg, &own, &intr, false);
+            let sg = staged_guidance(&cfg, &own, &intr, false).expect("alerter 1");
+            assert_eq!(sg.full(), want);
+            match sg.heading_only() {
+                Some(h) => {
+                    staged += 1;
+                    let want = want.unwrap_or_default();
+                    assert_eq!(h.heading_codes, want.heading_codes);
+                    assert_eq!(h.has_heading_recovery(), want.has_heading_recovery());
+                }
+                None => full_needed += 1,
+            }
+        }
+        assert!(staged > 100 && full_needed > 5, "staged {staged}, full {full_needed}");
+    }
+}

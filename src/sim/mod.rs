@@ -25,6 +25,12 @@
 //! Output: a [`StepRecord`] per 10 Hz step to a caller-supplied sink (metrics are computed
 //! downstream, e.g. the metrics `RunTracker` in the sweep module) and a [`RunSummary`].
 //! DEGAS StopConditions (5 nmi / 5000 ft cylinder, latched) end a run early when enabled.
+//!
+//! Reuse ([`NominalTrack`], [`run_on_track`]): the nominal track (states, observer looks, raw
+//! alerts of both aircraft) is configuration-independent; a run on it is bit-identical to
+//! [`run`] but takes states, looks and alerts from the track until the first maneuver. The raw
+//! alert is skipped exactly when [`AlertWindow`] rules out every level, and the altitude bands
+//! are computed only at deciding ticks ([`StagedGuidance`]).
 
 mod alert_window;
 mod closed_loop;
