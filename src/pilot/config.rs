@@ -66,7 +66,7 @@ pub struct PilotParams {
     pub prob_descend: f64,
     /// Turns whose magnitudes differ by more than this always take the minimum, deg (40).
     pub max_relative_hdg_deg: f64,
-    /// probTurn[row by |vmax|: ≤0, ≤1000 fpm, >1000][col by |ωmax|: ≤0, ≤2 °/s, >2].
+    /// `probTurn[row by |vmax|: ≤0, ≤1000 fpm, >1000][col by |ωmax|: ≤0, ≤2 °/s, >2]`.
     pub prob_turn: [[f64; 3]; 3],
     /// Turn magnitude when complying with the minimum, deg ((6.21, 9.67, −30) / (0, 0, 30)).
     pub turn_complies: GammaOffset,

@@ -3,7 +3,7 @@
 
 /// Number of heading cells (−135° … +135° relative to the rounded current track, 1° apart).
 pub const HEADING_CELLS: usize = 271;
-/// Index (0-based) of the current-track heading cell (G[136] in the spec's 1-based numbering).
+/// Index (0-based) of the current-track heading cell (`G[136]` in the spec's 1-based numbering).
 pub const CENTER_CELL: usize = 135;
 /// Number of (altitude, level) pairs the pilot reads (the 7th DAIDALUS pair is dropped, §2.4).
 pub const ALT_PAIRS: usize = 6;
