@@ -157,3 +157,40 @@ fn run_cli_rejects_a_bad_field_of_view() {
         assert!(err.contains(want) && err.contains("LEFT,RIGHT,UP,DOWN"), "{fov}: {err}");
     }
 }
+
+#[test]
+fn run_cli_alerted_search_switches_beta_after_the_alert() {
+    let Some(enc) = reference::path("degas-oracles/integration-test/encounter.json") else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let (code, _, err) = run(&[
+        "--encounters",
+        enc.to_str().unwrap(),
+        "--see",
+        "own",
+        "--beta",
+        "0",
+        "--beta-alerted",
+        "40000",
+        "--visual-range-nmi",
+        "10",
+        "--resamples",
+        "10",
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(tmp.path().join("encounters.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let get = |c: &str| row[header.iter().position(|h| *h == c).unwrap()].parse::<f64>().unwrap();
+    // β = 0 before any alert: the nominal pilot (no DAIDALUS) never acquires; the equipped
+    // ownship acquires only after its first alert (AvoidFlag at 78 s, alert tick 77 s).
+    assert_eq!(get("nom_own_acquired"), 0.0);
+    assert_eq!(get("mit_t_first_alert_s"), 78.0);
+    assert_eq!(get("mit_own_acquired"), 1.0);
+    assert!(get("mit_own_t_acq_s") > 77.0, "{}", get("mit_own_t_acq_s"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["config"]["beta_alerted"], 40000.0);
+}

@@ -83,6 +83,10 @@ pub struct Scenario {
     /// Search effectiveness β per pilot, sr⁻¹·s⁻¹ (≥ 0).
     #[arg(long, value_name = "B", default_value_t = 17000.0)]
     beta: f64,
+    /// Alerted-search β, sr⁻¹·s⁻¹ (≥ 0): a responding pilot searches with it from its first
+    /// DAIDALUS alert on (SimConfig::alerted_search). Default: off (β never switches).
+    #[arg(long, value_name = "B")]
+    beta_alerted: Option<f64>,
     /// Scan pattern: none, uniform or weighted (expected-value mode).
     #[arg(long, value_name = "SCAN", default_value = "none")]
     scan: String,
@@ -331,7 +335,12 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         Ok(Arc::new(AreaLookup::new(lib.get(t).with_context(|| format!("airframe {t}"))?, PoleRows::RowMean)))
     };
     let observer = ObserverConfig {
-        hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
+        hazard: HazardParams {
+            beta_per_sr_s: sc.beta,
+            beta_alerted_per_sr_s: sc.beta_alerted,
+            visual_range_nmi: sc.visual_range_nmi,
+            ..Default::default()
+        },
         fov,
         scan: Scan::from_names(&sc.scan, "expected", 2.0)?,
         post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
@@ -350,6 +359,7 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     cfg.response_delay_s = sc.delay_s;
     cfg.track_loss = TrackLoss::HoldLastManeuver;
     cfg.seed = sc.seed;
+    cfg.alerted_search = sc.beta_alerted.is_some();
     // Ownship observes the intruder's airframe and vice versa.
     cfg.visual = [
         Some(VisualSetup { observer: observer.clone(), target_area: lookup(&int_type)? }),
