@@ -335,12 +335,7 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         Ok(Arc::new(AreaLookup::new(lib.get(t).with_context(|| format!("airframe {t}"))?, PoleRows::RowMean)))
     };
     let observer = ObserverConfig {
-        hazard: HazardParams {
-            beta_per_sr_s: sc.beta,
-            beta_alerted_per_sr_s: sc.beta_alerted,
-            visual_range_nmi: sc.visual_range_nmi,
-            ..Default::default()
-        },
+        hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
         fov,
         scan: Scan::from_names(&sc.scan, "expected", 2.0)?,
         post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
@@ -351,6 +346,11 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         SeeArg::Own => See::Own,
         SeeArg::Int => See::Int,
         SeeArg::Both => See::Both,
+    };
+    // Alerted search (--beta-alerted): β switches after the first DAIDALUS alert.
+    let observer = ObserverConfig {
+        hazard: HazardParams { beta_alerted_per_sr_s: sc.beta_alerted, ..observer.hazard },
+        ..observer
     };
     let mut cfg = SimConfig::degas_integration_test(Arc::new(daa));
     cfg.pilot = pilot;
