@@ -83,6 +83,10 @@ pub struct Scenario {
     /// Search effectiveness β per pilot, sr⁻¹·s⁻¹ (≥ 0).
     #[arg(long, value_name = "B", default_value_t = 17000.0)]
     beta: f64,
+    /// Alerted-search β, sr⁻¹·s⁻¹ (≥ 0): a responding pilot searches with it from its first
+    /// DAIDALUS alert on (SimConfig::alerted_search). Default: off (β never switches).
+    #[arg(long, value_name = "B")]
+    beta_alerted: Option<f64>,
     /// Scan pattern: none, uniform or weighted (expected-value mode).
     #[arg(long, value_name = "SCAN", default_value = "none")]
     scan: String,
@@ -349,6 +353,11 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         SeeArg::Int => See::Int,
         SeeArg::Both => See::Both,
     };
+    // Alerted search (--beta-alerted): β switches after the first DAIDALUS alert.
+    let observer = ObserverConfig {
+        hazard: HazardParams { beta_alerted_per_sr_s: sc.beta_alerted, ..observer.hazard },
+        ..observer
+    };
     let mut cfg = SimConfig::degas_integration_test(Arc::new(daa));
     cfg.pilot = pilot;
     cfg.trigger = trigger;
@@ -356,6 +365,7 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     cfg.response_delay_s = sc.delay_s;
     cfg.track_loss = TrackLoss::HoldLastManeuver;
     cfg.seed = sc.seed;
+    cfg.alerted_search = sc.beta_alerted.is_some();
     // Ownship observes the intruder's airframe and vice versa.
     cfg.visual = [
         Some(VisualSetup { observer: observer.clone(), target_area: lookup(&int_type)? }),
