@@ -27,7 +27,10 @@ fn a_killed_sweep_resumes_to_the_uninterrupted_result() {
     let exp = tmp.path().join("exp.toml");
     std::fs::write(&exp, small_toml(&daa, 40, 4)).unwrap();
     let full = tmp.path().join("full");
-    let st = bin().args(["sweep", exp.to_str().unwrap(), "--out", full.to_str().unwrap(), "--quiet"]).status().unwrap();
+    let st = bin()
+        .args(["sweep", exp.to_str().unwrap(), "--out", full.to_str().unwrap(), "--quiet", "--no-report"])
+        .status()
+        .unwrap();
     assert!(st.success());
     let killed = tmp.path().join("killed");
     let mut child = bin()
@@ -80,13 +83,14 @@ fn cli_shards_merge_and_errors() {
     };
     let (e, o) = (exp.to_str().unwrap(), out.to_str().unwrap());
     // Shard 0 from the flag, shard 1 from the Slurm variables.
-    assert!(run(&["sweep", e, "--out", o, "--shard", "0/2", "--quiet"], &[]).status.success());
-    let r = run(&["sweep", e, "--out", o, "--quiet"], &[("SLURM_ARRAY_TASK_ID", "1"), ("SLURM_ARRAY_TASK_COUNT", "2")]);
+    assert!(run(&["sweep", e, "--out", o, "--shard", "0/2", "--quiet", "--no-report"], &[]).status.success());
+    let slurm = [("SLURM_ARRAY_TASK_ID", "1"), ("SLURM_ARRAY_TASK_COUNT", "2")];
+    let r = run(&["sweep", e, "--out", o, "--quiet", "--no-report"], &slurm);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert!(out.join("shard-1-of-2/chunks/fw-5-6.txt").exists());
-    assert!(run(&["merge", o], &[]).status.success());
+    assert!(run(&["merge", o, "--no-report"], &[]).status.success());
     let whole = tmp.path().join("whole");
-    assert!(run(&["sweep", e, "--out", whole.to_str().unwrap(), "--quiet"], &[]).status.success());
+    assert!(run(&["sweep", e, "--out", whole.to_str().unwrap(), "--quiet", "--no-report"], &[]).status.success());
     assert_eq!(results_tree(&out), results_tree(&whole));
     // Errors: exit code 2, one message.
     let r = run(&["sweep", e, "--out", o, "--shard", "2/2"], &[]);
@@ -120,7 +124,7 @@ fn study_runs_the_64_configurations_with_built_in_inputs_only() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("study");
     let r = bin()
-        .args(["study", "--encounters-per-set", "3", "--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .args(["study", "--encounters-per-set", "3", "--out", out.to_str().unwrap(), "--quiet"])
         .env("SEEBESEEN_REFERENCE", "/nonexistent")
         .output()
         .unwrap();
@@ -144,6 +148,15 @@ fn study_runs_the_64_configurations_with_built_in_inputs_only() {
     assert_eq!(std::fs::read_dir(out.join("encounters")).unwrap().count(), 64);
     let exp = std::fs::read_to_string(out.join("experiment.toml")).unwrap();
     assert!(exp.contains("count = 3"), "{exp}");
+    // The report step ran (seebeseen::report::write_report).
+    assert!(out.join("report.html").is_file() && out.join("summary.md").is_file());
+    // A rerun reuses every chunk and accepts the report files in the directory.
+    let r = bin()
+        .args(["study", "--encounters-per-set", "3", "--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("(0 chunks computed, 2 reused)"));
 }
 
 #[test]

@@ -53,10 +53,14 @@ pub fn shard_or_slurm(arg: Option<&str>) -> anyhow::Result<Option<(u64, u64)>> {
     }
 }
 
-/// Writes the report of a finished results directory.
+/// Writes the report of a finished results directory (`seebeseen report DIR`).
 pub fn report(dir: &Path) -> anyhow::Result<()> {
-    // TODO(lead): call `seebeseen::report::write_report(dir)` once the report module is on main.
-    let _ = dir;
+    let files =
+        seebeseen::report::write_report(dir).with_context(|| format!("writing the report of {}", dir.display()))?;
+    for note in &files.notes {
+        eprintln!("seebeseen: note: {note}");
+    }
+    eprintln!("seebeseen: report {} ({} figures)", files.html.display(), files.figures.len());
     Ok(())
 }
 
