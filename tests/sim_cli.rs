@@ -116,6 +116,9 @@ fn trace_cli_writes_both_runs_at_10_hz() {
     let (code, err) = trace(&args);
     assert_eq!(code, 0, "{err}");
     let csv = std::fs::read_to_string(tmp.path().join("trace.csv")).unwrap();
+    // The PNG (plan view + altitude) decodes at a real size.
+    let png = image::open(tmp.path().join("trace.png")).unwrap();
+    assert!(png.width() >= 600 && png.height() >= 300, "{}x{}", png.width(), png.height());
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
     assert_eq!(

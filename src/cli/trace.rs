@@ -1,6 +1,6 @@
 //! `seebeseen trace`: the 10 Hz trajectories of one encounter, nominal and mitigated, with the
 //! acquisition and maneuver state of both aircraft (issue 6 scope 6; contracts.md §4).
-//! Writes `DIR/trace.csv` atomically.
+//! Writes `DIR/trace.csv` and `DIR/trace.png` (plan view and altitude vs time) atomically.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -81,13 +81,16 @@ pub fn run_trace(args: Args) -> anyhow::Result<()> {
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let file = args.out.join("trace.csv");
     atomic_write(&file, csv.as_bytes())?;
+    let png = args.out.join("trace.png");
+    seebeseen::report::trace_plot::write(&file, &png).with_context(|| format!("plotting {}", png.display()))?;
     eprintln!(
-        "seebeseen: encounter {} ({} vs {}, DAIDALUS {}) → {}",
+        "seebeseen: encounter {} ({} vs {}, DAIDALUS {}) → {}, {}",
         args.id,
         built.own_type,
         built.int_type,
         built.daa_label,
-        file.display()
+        file.display(),
+        png.display()
     );
     Ok(())
 }
