@@ -37,7 +37,26 @@ const MAP: &[(&str, &[&str])] = &[
             "io",
         ],
     ),
-    ("report", &["sweep", "metrics", "io", "units"]),
+    (
+        "study",
+        &[
+            "sweep",
+            "sim",
+            "metrics",
+            "encounter",
+            "acquisition",
+            "look",
+            "tables",
+            "daa",
+            "pilot",
+            "dynamics",
+            "math",
+            "units",
+            "rng",
+            "io",
+        ],
+    ),
+    ("report", &["study", "sweep", "metrics", "io", "units"]),
 ];
 
 fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {

@@ -8,9 +8,14 @@ use clap::{Parser, Subcommand};
 mod acquire;
 mod daa;
 mod encounters;
+mod merge;
+mod report;
 mod run;
 mod slurm;
+mod study;
+mod sweep;
 mod tables;
+mod trace;
 
 /// seebeseen: see-and-be-seen simulation (Andrews visual acquisition, encounters,
 /// DAIDALUS-compatible avoidance, weighted NMAC risk ratios).
@@ -35,6 +40,16 @@ enum Command {
     Run(run::Args),
     /// Run a sweep on a Slurm cluster: an sbatch job array of shards plus a dependent merge job.
     Slurm(slurm::Args),
+    /// Run an experiment file (grid of configurations) into a results directory; resumable, shardable.
+    Sweep(sweep::Args),
+    /// Combine the shard directories of a sharded sweep into the results files.
+    Merge(merge::Args),
+    /// The study's whole experiment (64 configurations, embedded) and its report.
+    Study(study::Args),
+    /// The 10 Hz nominal and mitigated trajectories of one encounter as CSV (trace.csv).
+    Trace(trace::Args),
+    /// Figures (PNG + SVG), report.html and summary.md for a study results directory.
+    Report(report::Args),
 }
 
 /// Runs the command line and maps errors to exit code 2.
@@ -47,6 +62,11 @@ pub fn main() -> ExitCode {
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
         Command::Slurm(args) => slurm::run(args),
+        Command::Sweep(args) => sweep::run(args),
+        Command::Merge(args) => merge::run(args),
+        Command::Study(args) => study::run(args),
+        Command::Trace(args) => trace::run_trace(args),
+        Command::Report(args) => report::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
