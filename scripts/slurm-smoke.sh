@@ -198,10 +198,11 @@ else
   n=0
   while IFS= read -r -d '' f; do
     rel=${f#"$work/single/"}
-    [[ "$rel" == timing.json ]] && continue
+    # timing.json is not deterministic; chunks/ is the unsharded run's resume bookkeeping.
+    [[ "$rel" == timing.json || "$rel" == chunks/* ]] && continue
     cmp "$f" "$out/$rel" || die "merged $rel differs from the unsharded run"
     n=$((n + 1))
   done < <(find "$work/single" -type f -print0)
-  (( n >= 4 )) || die "only $n result files to compare"
-  say "PASS: 4-task array sweep + merge job = unsharded sweep byte for byte ($n files, timing.json excluded) in $(( $(date +%s) - start_s )) s"
+  (( n >= 5 )) || die "only $n result files to compare"
+  say "PASS: 4-task array sweep + merge job = unsharded sweep byte for byte ($n files: manifest, experiment, configurations, encounters/*, failures; timing.json excluded) in $(( $(date +%s) - start_s )) s"
 fi

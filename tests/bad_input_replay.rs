@@ -90,6 +90,13 @@ fn fuzz_corpora_and_regressions_replay_without_panics() {
             let _ = c.resolve(path, &[], None);
         }
     }));
+    counts.push(replay("experiment_toml", |_, b| {
+        if let Ok(e) = seebeseen::study::Experiment::parse(&text(b), Path::new("/nonexistent/exp.toml")) {
+            let n = e.normalised();
+            let airframes = vec![["c172".to_string(), "c172".to_string()]; n.encounter_sets.len()];
+            let _ = seebeseen::study::expand(&n, &airframes);
+        }
+    }));
     // Every target has at least its committed seeds.
     assert!(counts.iter().all(|&n| n >= 1), "corpus files per target: {counts:?}");
 }

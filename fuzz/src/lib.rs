@@ -111,3 +111,12 @@ pub fn encounter_toml(data: &[u8]) {
         let _ = c.resolve(path, &[], None);
     }
 }
+
+/// Study experiment file (TOML): parse, validate, normalise (all defaults filled in), expand the grid.
+pub fn experiment_toml(data: &[u8]) {
+    if let Ok(e) = seebeseen::study::Experiment::parse(&text(data), Path::new("/nonexistent/exp.toml")) {
+        let n = e.normalised();
+        let airframes = vec![["c172".to_string(), "c172".to_string()]; n.encounter_sets.len()];
+        let _ = seebeseen::study::expand(&n, &airframes);
+    }
+}
