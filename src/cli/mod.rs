@@ -41,8 +41,6 @@ enum Command {
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
     Run(run::Args),
-    /// Run a sweep on a Slurm cluster: an sbatch job array of shards plus a dependent merge job.
-    Slurm(slurm::Args),
     /// Run an experiment file (grid of configurations) into a results directory; resumable, shardable.
     Sweep(sweep::Args),
     /// Combine the shard directories of a sharded sweep into the results files.
@@ -67,7 +65,6 @@ pub fn main() -> ExitCode {
         Command::Models(args) => models::run(args),
         Command::Daa(args) => daa::run(args),
         Command::Run(args) => run::run(args),
-        Command::Slurm(args) => slurm::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::Study(args) => study::run(args),
