@@ -15,16 +15,12 @@ use seebeseen::encounter::{read_encounter_file, read_scripted};
 use seebeseen::io::atomic_write;
 use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::{BootstrapConfig, RiskRatioReport, WellClearThresholds, evaluate};
-use seebeseen::pilot::{PilotConfig, PilotParams, Trigger};
-use seebeseen::sim::{See, SimConfig, SimEncounter, TrackLoss, TriggerMode, VisualSetup};
+use seebeseen::pilot::PilotParams;
+use seebeseen::sim::{See, SimConfig, SimEncounter, TriggerMode};
+use seebeseen::study::default_airframe;
 use seebeseen::sweep::{EncounterOutcome, RunResult, SweepResult, WeightedEncounter, run_all};
 use seebeseen::tables::AirframeLibrary;
 use serde_json::{Value, json};
-
-/// Default airframe for fixed-wing encounter classes.
-pub const DEFAULT_FIXED_WING: &str = "c172";
-/// Default airframe for rotorcraft encounter classes (Robinson R22, a light helicopter).
-pub const DEFAULT_ROTORCRAFT: &str = "r22";
 
 /// Pilot mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
@@ -187,11 +183,9 @@ pub fn load_encounters(path: &Path) -> anyhow::Result<(Vec<WeightedEncounter>, C
     Ok((encs, classes))
 }
 
+/// The class default airframe (c172 for fixed-wing and unknown classes, r22 for rotorcraft).
 fn default_type(class: Option<&str>) -> &'static str {
-    match class {
-        Some(c) if c.to_ascii_lowercase().contains("rotor") => DEFAULT_ROTORCRAFT,
-        _ => DEFAULT_FIXED_WING,
-    }
+    default_airframe(class.unwrap_or_default())
 }
 
 fn opt(x: Option<f64>) -> String {
@@ -329,10 +323,6 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         PilotMode::Stochastic => PilotParams::stochastic(),
         PilotMode::Deterministic => PilotParams::deterministic(true),
     };
-    let mut pilot = PilotConfig::new(params);
-    if trigger == TriggerMode::Visual {
-        pilot = pilot.with_trigger(Trigger::Visual);
-    }
     let lib = match &sc.area_tables {
         Some(p) => AirframeLibrary::from_path(p)?,
         None => AirframeLibrary::builtin()?,
@@ -358,19 +348,10 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         hazard: HazardParams { beta_alerted_per_sr_s: sc.beta_alerted, ..observer.hazard },
         ..observer
     };
-    let mut cfg = SimConfig::degas_integration_test(Arc::new(daa));
-    cfg.pilot = pilot;
-    cfg.trigger = trigger;
-    cfg.see = see;
-    cfg.response_delay_s = sc.delay_s;
-    cfg.track_loss = TrackLoss::HoldLastManeuver;
-    cfg.seed = sc.seed;
+    let int_area = lookup(&int_type)?;
+    let targets = [lookup(&own_type)?, int_area];
+    let mut cfg = SimConfig::see_and_avoid(Arc::new(daa), params, trigger, see, sc.delay_s, sc.seed, observer, targets);
     cfg.alerted_search = sc.beta_alerted.is_some();
-    // Ownship observes the intruder's airframe and vice versa.
-    cfg.visual = [
-        Some(VisualSetup { observer: observer.clone(), target_area: lookup(&int_type)? }),
-        Some(VisualSetup { observer, target_area: lookup(&own_type)? }),
-    ];
     Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string() })
 }
 

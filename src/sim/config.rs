@@ -7,7 +7,7 @@ use crate::daa::Config as DaaConfig;
 use crate::daa::alert_filter::AlertFilterParams;
 use crate::dynamics::PointMass;
 use crate::look::AreaLookup;
-use crate::pilot::PilotConfig;
+use crate::pilot::{PilotConfig, PilotParams, Trigger};
 
 /// Which aircraft may see (and maneuver): `--see own|int|both|none`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -130,6 +130,43 @@ impl SimConfig {
             stop_conditions: true,
             daa_prefilter: true,
             seed: 0,
+        }
+    }
+
+    /// The see-and-avoid setup shared by `seebeseen run` and the study sweeps: the DEGAS
+    /// integration-test dynamics, alert filter and stop conditions, a pilot with `params`
+    /// (its trigger set to visual when `trigger` is [`TriggerMode::Visual`]),
+    /// [`TrackLoss::HoldLastManeuver`], and both aircraft observing each other with the same
+    /// `observer` model: the ownship looks at `target_areas[1]` (the intruder's airframe), the
+    /// intruder at `target_areas[0]`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn see_and_avoid(
+        daa: Arc<DaaConfig>,
+        params: PilotParams,
+        trigger: TriggerMode,
+        see: See,
+        response_delay_s: f64,
+        seed: u64,
+        observer: ObserverConfig,
+        target_areas: [Arc<AreaLookup>; 2],
+    ) -> Self {
+        let mut pilot = PilotConfig::new(params);
+        if trigger == TriggerMode::Visual {
+            pilot = pilot.with_trigger(Trigger::Visual);
+        }
+        let [own_area, int_area] = target_areas;
+        SimConfig {
+            pilot,
+            trigger,
+            see,
+            response_delay_s,
+            track_loss: TrackLoss::HoldLastManeuver,
+            seed,
+            visual: [
+                Some(VisualSetup { observer: observer.clone(), target_area: int_area }),
+                Some(VisualSetup { observer, target_area: own_area }),
+            ],
+            ..SimConfig::degas_integration_test(daa)
         }
     }
 }

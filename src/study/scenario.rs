@@ -15,8 +15,8 @@ use crate::daa::builtin::BUILTIN_NONCOOP_LABEL;
 use crate::daa::conf_file;
 use crate::encounter::{EncounterConfig, Generator, SYNTHETIC, SyntheticModel};
 use crate::look::{AreaLookup, PoleRows};
-use crate::pilot::{PilotConfig, PilotParams, Trigger};
-use crate::sim::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
+use crate::pilot::PilotParams;
+use crate::sim::{See, SimConfig, TriggerMode};
 use crate::tables::AirframeLibrary;
 
 /// Default airframe of fixed-wing classes (anything without "rotor").
@@ -91,10 +91,6 @@ impl Scenario {
             "deterministic" => PilotParams::deterministic(true),
             p => return Err(bad(format!("pilot `{p}` (expected stochastic or deterministic)"))),
         };
-        let mut pilot = PilotConfig::new(params);
-        if self.trigger == TriggerMode::Visual {
-            pilot = pilot.with_trigger(Trigger::Visual);
-        }
         let fov = match self.fov.as_str() {
             "study" => FieldOfView::default(),
             "degas" => FieldOfView::DEGAS,
@@ -122,18 +118,16 @@ impl Scenario {
         if !(self.delay_s.is_finite() && self.delay_s >= 0.0) {
             return Err(bad(format!("delay_s {} (expected a finite delay ≥ 0 s)", self.delay_s)));
         }
-        let mut cfg = SimConfig::degas_integration_test(daa);
-        cfg.pilot = pilot;
-        cfg.trigger = self.trigger;
-        cfg.see = see;
-        cfg.response_delay_s = self.delay_s;
-        cfg.track_loss = TrackLoss::HoldLastManeuver;
-        cfg.seed = self.seed;
-        cfg.visual = [
-            Some(VisualSetup { observer: observer.clone(), target_area: intruder_area }),
-            Some(VisualSetup { observer, target_area: ownship_area }),
-        ];
-        Ok(cfg)
+        Ok(SimConfig::see_and_avoid(
+            daa,
+            params,
+            self.trigger,
+            see,
+            self.delay_s,
+            self.seed,
+            observer,
+            [ownship_area, intruder_area],
+        ))
     }
 }
 
