@@ -103,7 +103,7 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
         ),
         (
             with("scan = \"weighted\"", "scan = \"weigthed\""),
-            "exp.toml: line 9: field fixed.scan: `weigthed` (expected one of none, uniform, weighted)",
+            "exp.toml: line 9: field fixed.scan: `weigthed` (expected one of none, uniform, weighted, uniform-gaze, weighted-gaze, weighted-mean-preserving)",
         ),
         (
             with("count = 10\n", "count = 0\n"),
@@ -260,12 +260,11 @@ fn a_rerun_resumes_recomputing_only_lost_chunks_and_guards_the_experiment() {
     assert!(e.ends_with("not empty (found `notes.txt`) and holds no experiment.toml: expected an empty directory or seebeseen results"), "{e}");
 }
 
-#[test]
-fn risk_ratio_falls_as_visual_range_or_search_effectiveness_grows() {
-    let Some(daa) = daa_conf() else { return };
+/// RR and nominal NMAC count per configuration id of a 2 × 2 (R {2, 5} × β {4250, 17000}) sweep
+/// over `count` designed conflicts (|HMD| < 450 ft, |VMD| < 90 ft, so most nominal runs are
+/// NMACs) with the extra `[fixed]` lines.
+fn trend_sweep(daa: &Path, fixed: &str, count: u64) -> BTreeMap<String, (f64, usize)> {
     let tmp = tempfile::tempdir().unwrap();
-    // Designed conflicts (|HMD| < 450 ft, |VMD| < 90 ft) between two large airframes, so most
-    // nominal runs are NMACs and acquisitions come early enough for maneuvers to matter.
     let fw = seebeseen::study::scenario::BUILTIN_ENCOUNTER_CONFIGS[0].1;
     let conflicts = fw
         .replace("hmd_edges_ft = [-2000.0, -500.0, 500.0, 2000.0]", "hmd_edges_ft = [-450.0, 0.0, 450.0]")
@@ -280,10 +279,8 @@ seed = 3
 bootstrap_resamples = 200
 daa_config = "{}"
 [fixed]
-scan = "weighted"
 post_acquisition = "track-while-in-fov"
-ownship = "b744"
-intruder = "b744"
+{fixed}
 [axes]
 visual_range_nmi = [2.0, 5.0]
 beta_per_sr_s = [4250.0, 17000.0]
@@ -292,7 +289,7 @@ name = "conflicts"
 short = "c"
 generator = "synthetic"
 encounter_config = "conflicts.toml"
-count = 150
+count = {count}
 "#,
         daa.display()
     );
@@ -309,11 +306,40 @@ count = 150
             (f[0].to_string(), (f[17].parse().unwrap(), f[15].parse().unwrap()))
         })
         .collect();
-    println!("{rr:?}");
-    assert!(rr.values().all(|&(_, nominal)| nominal >= 100), "enough nominal NMACs");
+    println!("{fixed}: {rr:?}");
+    assert!(rr.values().all(|&(_, nominal)| nominal as u64 >= count * 2 / 3), "enough nominal NMACs");
+    rr
+}
+
+#[test]
+fn risk_ratio_falls_as_visual_range_or_search_effectiveness_grows() {
+    let Some(daa) = daa_conf() else { return };
+    // Two large airframes, so acquisitions come early enough for maneuvers to matter.
+    let rr = trend_sweep(&daa, "scan = \"weighted\"\nownship = \"b744\"\nintruder = \"b744\"", 150);
     let r = |k: &str| rr[k].0;
     assert!(r("c-r2-b4250") > r("c-r2-b17000"), "β helps at R = 2");
     assert!(r("c-r5-b4250") > r("c-r5-b17000"), "β helps at R = 5");
     assert!(r("c-r2-b4250") > r("c-r5-b4250"), "R helps at β = 4250");
     assert!(r("c-r2-b17000") > r("c-r5-b17000"), "R helps at β = 17000");
+}
+
+/// The study's second qualitative finding, "β matters more at small R", appears with the DEGAS
+/// cumulative-probability draw (acquisitions early, at ranges where attenuation matters) and
+/// not with the correct per-step draw (docs/study.md, "Plausibility"): c172 vs c172, no scan.
+#[test]
+fn beta_matters_more_at_small_r_only_with_the_degas_cumulative_draw() {
+    let Some(daa) = daa_conf() else { return };
+    let gain = |rr: &BTreeMap<String, (f64, usize)>, r_nmi: u32| {
+        rr[&format!("c-r{r_nmi}-b4250")].0 - rr[&format!("c-r{r_nmi}-b17000")].0
+    };
+    let degas = trend_sweep(&daa, "scan = \"none\"\nacquisition_draw = \"degas-cumulative\"", 150);
+    assert!(gain(&degas, 2) > gain(&degas, 5) + 0.05, "DEGAS draw: β gain at R 2 > at R 5");
+    let correct = trend_sweep(&daa, "scan = \"none\"", 150);
+    assert!(gain(&correct, 2) > 0.0 && gain(&correct, 5) > 0.0, "β helps with the correct draw");
+    // Measured: gains 0.14 (R 2) and 0.16 (R 5) with the correct draw, 0.20 and 0.07 with the
+    // DEGAS draw; the R contrast of the correct draw is far below the DEGAS one.
+    let contrast = |rr| gain(rr, 2) - gain(rr, 5);
+    assert!(contrast(&correct) < 0.5 * contrast(&degas), "correct draw: no strong R dependence of the β gain");
+    // The DEGAS draw acquires far more often, so its RR is far lower.
+    assert!(degas["c-r5-b17000"].0 < 0.5 * correct["c-r5-b17000"].0);
 }

@@ -11,12 +11,13 @@
 //! * [`Hazard`] — validated rate model (β, alerted β, R, DLIM, VIS, VDF), RLIM.
 //! * [`FieldOfView`], [`Crew`] — left-seat limits in the observer body frame (right seat
 //!   mirrored); β_eff = β·(PL·1[left FOV] + PR·1[right FOV]), PL/PR real-valued.
-//! * [`Scan`] — none (whole FOV), or a DOV [`ScanPattern`] in [`ScanMode`] `Expected` or
-//!   `Gaze`; the study does not say which mode it used.
+//! * [`Scan`] — none (whole FOV), or a DOV [`ScanPattern`] in [`ScanMode`] `Expected`, `Gaze`
+//!   or `MeanPreserving`; the study does not say which reading it used.
 //! * [`AcquisitionProcess`] — per observer, one [`AcquisitionProcess::step`] per Δt
 //!   (default 0.1 s): midpoint hazard, p = 1 − exp(−∫λ dt) against an independent uniform
 //!   from the observer's keyed stream; [`PostAcquisition::Latch`] or `TrackWhileInFov`;
-//!   records [`AcquisitionEvent`]s.
+//!   records [`AcquisitionEvent`]s. [`Draw::DegasCumulative`] reproduces the DEGAS
+//!   cumulative-probability draw (Q22) for sensitivity runs only.
 //! * [`degas_compat`] — the DEGAS block as built (§2), opt-in, for comparisons.
 //! * [`closed_form`] — exact Λ of a head-on approach with E₁ (the `acquire` command).
 //!
@@ -52,9 +53,10 @@ mod scan;
 pub use fov::{Crew, FieldOfView};
 pub use hazard::{Hazard, HazardParams, KOSCHMIEDER, RAD_PER_ARCMIN, RLIM_FACTOR};
 pub use process::{
-    AcquisitionEvent, AcquisitionProcess, DRAW, GAZE, ObserverConfig, ObserverStreams, PostAcquisition, StepOutcome,
+    AcquisitionEvent, AcquisitionProcess, DRAW, Draw, GAZE, ObserverConfig, ObserverStreams, PostAcquisition,
+    StepOutcome,
 };
-pub use scan::{GazeState, Partition, STUDY_PARTITIONS, Scan, ScanMode, ScanPattern};
+pub use scan::{GazeState, Partition, SCAN_NAMES, STUDY_PARTITIONS, Scan, ScanMode, ScanPattern};
 
 use crate::math::Real;
 

@@ -27,6 +27,20 @@ pub enum PostAcquisition {
     TrackWhileInFov,
 }
 
+/// How each step's acquisition is drawn (spec §1.4, §2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum Draw {
+    /// Correct: acquire when U_k < p_k = 1 − exp(−∫_step λ dt), U_k independent per step
+    /// (default).
+    #[default]
+    PerStep,
+    /// The DEGAS quirk (Q22), for sensitivity runs only: a fresh U_k every step compared with
+    /// the *cumulative* P(t_k) = 1 − exp(−Λ(t_k)), Λ the hazard integrated since the start. The
+    /// chance of acquisition by step n becomes 1 − Π(1 − P_k): it grossly over-detects
+    /// whenever P is not ≈ 0, so acquisitions come much earlier than the Andrews model says.
+    DegasCumulative,
+}
+
 /// Everything that defines one observer's acquisition model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ObserverConfig {
@@ -40,6 +54,8 @@ pub struct ObserverConfig {
     pub scan: Scan,
     /// After acquisition.
     pub post: PostAcquisition,
+    /// How each step is drawn (default: the correct per-step draw).
+    pub draw: Draw,
     /// Step Δt, s, > 0. Default 0.1 (the closed loop's 10 Hz).
     pub dt_s: Real,
 }
@@ -52,6 +68,7 @@ impl Default for ObserverConfig {
             crew: Crew::default(),
             scan: Scan::None,
             post: PostAcquisition::Latch,
+            draw: Draw::PerStep,
             dt_s: 0.1,
         }
     }
@@ -123,7 +140,10 @@ pub struct AcquisitionProcess {
     crew: Crew,
     scan: Scan,
     post: PostAcquisition,
+    draw: Draw,
     dt_s: Real,
+    /// [`ScanMode::MeanPreserving`] factors w_i/w̄ per partition (empty otherwise).
+    scan_factors: Vec<Real>,
     streams: ObserverStreams,
     gaze: [GazeState; 2],
     alerted: bool,
@@ -162,13 +182,23 @@ impl AcquisitionProcess {
             }
             _ => [start, start],
         };
+        // The right seat's mirrored view in its mirrored frame is the left seat's view, so
+        // both seats share one w̄.
+        let scan_factors = match &config.scan {
+            Scan::Pattern(p, ScanMode::MeanPreserving) => {
+                p.relative_weights(-config.fov.left_deg, config.fov.right_deg)
+            }
+            _ => Vec::new(),
+        };
         Ok(Self {
             hazard,
             fov: config.fov,
             crew: config.crew,
             scan: config.scan.clone(),
             post: config.post,
+            draw: config.draw,
             dt_s: config.dt_s,
+            scan_factors,
             streams,
             gaze,
             alerted: false,
@@ -225,8 +255,12 @@ impl AcquisitionProcess {
             self.in_rlim_s += if in_rlim { dt } else { 0.0 };
             self.in_view_s += if in_view { dt } else { 0.0 };
             self.visible_s += if in_rlim && in_view { dt } else { 0.0 };
-            if integral > 0.0 {
-                let p = -(-integral).exp_m1();
+            let p = match self.draw {
+                Draw::PerStep if integral > 0.0 => -(-integral).exp_m1(),
+                Draw::DegasCumulative if self.cumulative_hazard > 0.0 => -(-self.cumulative_hazard).exp_m1(),
+                _ => 0.0,
+            };
+            if p > 0.0 {
                 let u: Real = self.streams.draw.random();
                 if u < p {
                     acquired = true;
@@ -270,6 +304,11 @@ impl AcquisitionProcess {
             Scan::Pattern(p, ScanMode::Expected) => {
                 let f =
                     |seat: bool, b: Real| if seat { p.partition_of(b).map_or(0.0, |i| p.fractions()[i]) } else { 0.0 };
+                self.crew.pl * f(left, bearing_deg) + self.crew.pr * f(right, -bearing_deg)
+            }
+            Scan::Pattern(p, ScanMode::MeanPreserving) => {
+                let k = &self.scan_factors;
+                let f = |seat: bool, b: Real| if seat { p.partition_of(b).map_or(0.0, |i| k[i]) } else { 0.0 };
                 self.crew.pl * f(left, bearing_deg) + self.crew.pr * f(right, -bearing_deg)
             }
             Scan::Pattern(p, ScanMode::Gaze { dwell_s }) => {
@@ -411,6 +450,65 @@ mod tests {
         let gaze = run(Scan::Pattern(w.clone(), ScanMode::Gaze { dwell_s: 2.0 }), Crew::default(), -90.0, n);
         let frac = gaze / (none * n as Real);
         assert!((frac - 3.5 / 18.5).abs() < 0.015, "{frac}");
+    }
+
+    #[test]
+    fn mean_preserving_scan_keeps_the_fov_average() {
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let integral = |scan: Scan, crew: Crew, bearing: Real| {
+            let mut p = process(&ObserverConfig { hazard, crew, scan, ..ObserverConfig::default() });
+            p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
+        };
+        let none = integral(Scan::None, Crew::default(), 10.0);
+        let mp = |pattern: ScanPattern| Scan::Pattern(pattern, ScanMode::MeanPreserving);
+        // Uniform weights: no change anywhere in the FOV.
+        for b in [-110.0, -30.0, 30.0, 75.0] {
+            assert!((integral(mp(ScanPattern::study_uniform()), Crew::default(), b) - none).abs() < 1e-18);
+        }
+        // Study FOV −120..80: w̄ = (3.5·60 + 5.75·60 + 5.75·60 + 3.5·20)/200 = 4.85.
+        let w = || mp(ScanPattern::study_weighted());
+        assert!((integral(w(), Crew::default(), -90.0) - none * 3.5 / 4.85).abs() < 1e-15 * none);
+        assert!((integral(w(), Crew::default(), 30.0) - none * 5.75 / 4.85).abs() < 1e-15 * none);
+        assert!((integral(w(), Crew::default(), 70.0) - none * 3.5 / 4.85).abs() < 1e-15 * none);
+        // Right seat mirrored: bearing 90 is its Left partition (−90 mirrored).
+        assert!((integral(w(), Crew { pl: 0.0, pr: 1.0 }, 90.0) - none * 3.5 / 4.85).abs() < 1e-15 * none);
+        // The width-weighted average of the factors over the FOV is 1.
+        let p = ScanPattern::study_weighted();
+        let k = p.relative_weights(-120.0, 80.0);
+        let avg = (k[0] * 60.0 + k[1] * 60.0 + k[2] * 60.0 + k[3] * 20.0) / 200.0;
+        assert!((avg - 1.0).abs() < 1e-15);
+        assert_eq!(p.mean_weight_over(10.0, 10.0), 0.0);
+    }
+
+    #[test]
+    fn degas_cumulative_draw_over_detects_as_q22_says() {
+        // Constant per-step hazard h: correct P(acquired within n steps) = 1 − exp(−n·h);
+        // the DEGAS draw gives 1 − Π_k (1 − (1 − exp(−k·h))) = 1 − Π_k exp(−k·h).
+        let (n_obs, steps) = (20_000u64, 10usize);
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let h = {
+            let mut p = process(&ObserverConfig { hazard, ..ObserverConfig::default() });
+            p.step(&at(4000.0, 0.0), 110.0).unwrap().hazard_integral
+        };
+        // Scale β so that h = 0.01 per step.
+        let hazard = HazardParams { beta_per_sr_s: 0.01 / h, ..hazard };
+        let frac = |draw: Draw| {
+            let cfg = ObserverConfig { hazard, draw, ..ObserverConfig::default() };
+            let hits = (0..n_obs)
+                .filter(|&id| {
+                    let mut p = AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(9, id, 0)).unwrap();
+                    (0..steps).any(|_| p.step(&at(4000.0, 0.0), 110.0).unwrap().acquired)
+                })
+                .count();
+            hits as Real / n_obs as Real
+        };
+        let correct = 1.0 - (-0.01 * steps as Real).exp(); // 0.0952
+        let degas = 1.0 - (1..=steps).map(|k| (-0.01 * k as Real).exp()).product::<Real>(); // 0.423
+        for (draw, want) in [(Draw::PerStep, correct), (Draw::DegasCumulative, degas)] {
+            let got = frac(draw);
+            let sigma = (want * (1.0 - want) / n_obs as Real).sqrt();
+            assert!((got - want).abs() < 4.0 * sigma, "{draw:?}: {got} vs {want} (σ {sigma})");
+        }
     }
 
     #[test]

@@ -5,10 +5,15 @@
 //! weights; weights are normalised to time fractions f_i = w_i / Σw. The right seat uses the
 //! mirrored pattern (bearing → −bearing). [`ScanMode`] says how the fractions enter the
 //! hazard:
-//! * `Expected` — λ × f_i of the partition holding the target (the mean of `Gaze`);
+//! * `Expected` — λ × f_i of the partition holding the target (the mean of `Gaze`; spec §4.2
+//!   item 7 reading (ii) in expectation);
 //! * `Gaze` — a stochastic gaze dwelling `dwell_s` in one partition at a time, each chosen
 //!   independently with probability f_i; λ applies only while the gaze is on the target's
-//!   partition.
+//!   partition (reading (ii));
+//! * `MeanPreserving` — λ × w_i / w̄, w̄ the bearing-width-weighted mean weight over the seat's
+//!   field of view (reading (i)): the scan redistributes search over bearings without changing
+//!   its average, so the uniform pattern equals no pattern. `Expected` instead divides the
+//!   whole-FOV rate among the partitions (a uniform four-partition scan quarters it).
 //!
 //! A target in the FOV but outside every partition gets no hazard. The study states the
 //! partitions and weights but not which reading it used, nor what happens in the part of its
@@ -103,6 +108,25 @@ impl ScanPattern {
         &self.fractions
     }
 
+    /// Width-weighted mean weight over the bearings [`from_deg`, `to_deg`] (left-seat frame):
+    /// w̄ = Σ w_i·|P_i ∩ [from, to]| / (to − from), bearings outside every partition counting
+    /// as weight 0. 0 when the interval is empty.
+    pub fn mean_weight_over(&self, from_deg: Real, to_deg: Real) -> Real {
+        if to_deg.partial_cmp(&from_deg) != Some(std::cmp::Ordering::Greater) {
+            return 0.0;
+        }
+        let covered: Real =
+            self.partitions.iter().map(|p| p.weight * (p.to_deg.min(to_deg) - p.from_deg.max(from_deg)).max(0.0)).sum();
+        covered / (to_deg - from_deg)
+    }
+
+    /// Rate factors w_i / w̄ of [`ScanMode::MeanPreserving`] for a seat seeing bearings
+    /// [`from_deg`, `to_deg`] (all 0 when the seat's view holds no weight).
+    pub fn relative_weights(&self, from_deg: Real, to_deg: Real) -> Vec<Real> {
+        let mean = self.mean_weight_over(from_deg, to_deg);
+        self.partitions.iter().map(|p| if mean > 0.0 { p.weight / mean } else { 0.0 }).collect()
+    }
+
     /// Index of the partition holding `bearing_deg` (left-seat frame), if any.
     #[inline]
     pub fn partition_of(&self, bearing_deg: Real) -> Option<usize> {
@@ -127,7 +151,15 @@ pub enum ScanMode {
         /// Dwell per fixation, s.
         dwell_s: Real,
     },
+    /// Rate × w_i / w̄ (mean over the seat's field of view preserved; reading (i)).
+    MeanPreserving,
 }
+
+/// Scan names of experiment files and `seebeseen run --scan`: `none`, or a pattern
+/// (`uniform`, `weighted`) with an optional mode suffix (`-gaze`, `-mean-preserving`; none =
+/// expected value). `uniform-mean-preserving` is `none` in effect and therefore not offered.
+pub const SCAN_NAMES: &[&str] =
+    &["none", "uniform", "weighted", "uniform-gaze", "weighted-gaze", "weighted-mean-preserving"];
 
 /// The scan model of one observer: no pattern (whole FOV always watched) or a pattern with a
 /// mode.
@@ -160,17 +192,31 @@ impl Scan {
         let mode = match mode {
             "expected" => ScanMode::Expected,
             "gaze" => ScanMode::Gaze { dwell_s },
+            "mean-preserving" => ScanMode::MeanPreserving,
             _ => {
                 return Err(AcquisitionError::UnknownName {
                     field: "scan.mode",
                     found: mode.to_string(),
-                    expected: "expected or gaze",
+                    expected: "expected, gaze or mean-preserving",
                 });
             }
         };
         let scan = Scan::Pattern(pattern, mode);
         scan.validate()?;
         Ok(scan)
+    }
+
+    /// The scan of one of [`SCAN_NAMES`] (gaze dwell `dwell_s`).
+    pub fn from_name(name: &str, dwell_s: Real) -> Result<Self, AcquisitionError> {
+        if !SCAN_NAMES.contains(&name) {
+            return Err(AcquisitionError::UnknownName {
+                field: "scan",
+                found: name.to_string(),
+                expected: "none, uniform, weighted, uniform-gaze, weighted-gaze or weighted-mean-preserving",
+            });
+        }
+        let (pattern, mode) = name.split_once('-').unwrap_or((name, "expected"));
+        Self::from_names(pattern, mode, dwell_s)
     }
 
     /// Checks the gaze dwell.
@@ -294,6 +340,20 @@ mod tests {
             "scan.pattern: unknown value \"dov\" (expected none, weighted or uniform)"
         );
         assert!(Scan::from_names("weighted", "stare", 2.0).is_err());
+        assert_eq!(
+            Scan::from_name("weighted-mean-preserving", 2.0).unwrap(),
+            Scan::Pattern(ScanPattern::study_weighted(), ScanMode::MeanPreserving)
+        );
+        assert_eq!(Scan::from_name("weighted", 2.0).unwrap(), Scan::from_names("weighted", "expected", 2.0).unwrap());
+        assert_eq!(
+            Scan::from_name("uniform-gaze", 3.0).unwrap(),
+            Scan::Pattern(ScanPattern::study_uniform(), ScanMode::Gaze { dwell_s: 3.0 })
+        );
+        assert_eq!(
+            Scan::from_name("weighted-stare", 2.0).unwrap_err().to_string(),
+            "scan: unknown value \"weighted-stare\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze or \
+             weighted-mean-preserving)"
+        );
         assert!(Scan::from_names("weighted", "gaze", -1.0).is_err());
         let bad = Scan::Pattern(ScanPattern::study_weighted(), ScanMode::Gaze { dwell_s: 0.0 });
         assert!(bad.validate().unwrap_err().to_string().starts_with("scan.dwell_s = 0"));

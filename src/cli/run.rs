@@ -8,7 +8,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, bail};
-use seebeseen::acquisition::{FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
+use seebeseen::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
 use seebeseen::daa::builtin::BUILTIN_NONCOOP_LABEL;
 use seebeseen::daa::{Config as DaaConfig, conf_file};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
@@ -40,6 +40,16 @@ pub enum TriggerArg {
     Visual,
     /// Filtered DAIDALUS alert with the pilot model's own delays (DEGAS reference).
     DaaAlert,
+}
+
+/// How acquisitions are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DrawArg {
+    /// Independent uniform per step against the step probability (correct).
+    PerStep,
+    /// Fresh uniform per step against the cumulative probability (DEGAS quirk Q22).
+    DegasCumulative,
 }
 
 /// Who sees and responds.
@@ -83,9 +93,14 @@ pub struct Scenario {
     /// DAIDALUS alert on (SimConfig::alerted_search). Default: off (β never switches).
     #[arg(long, value_name = "B")]
     beta_alerted: Option<f64>,
-    /// Scan pattern: none, uniform or weighted (expected-value mode).
+    /// Scan: none, uniform or weighted (expected-value mode), or a pattern with a mode suffix:
+    /// uniform-gaze, weighted-gaze (2 s fixations), weighted-mean-preserving.
     #[arg(long, value_name = "SCAN", default_value = "none")]
     scan: String,
+    /// Acquisition draw: per-step (correct) or degas-cumulative (the DEGAS quirk of a fresh
+    /// uniform against the cumulative probability; sensitivity runs only).
+    #[arg(long, value_enum, default_value_t = DrawArg::PerStep)]
+    acquisition_draw: DrawArg,
     /// Field of view of the left seat (right seat mirrored), degrees in the observer's body
     /// frame: LEFT,RIGHT (0–180) and UP,DOWN (0–90) of the nose. Default: the study's.
     #[arg(long, value_name = "L,R,U,D", default_value = "120,80,15,17")]
@@ -333,8 +348,12 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     let observer = ObserverConfig {
         hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
         fov,
-        scan: Scan::from_names(&sc.scan, "expected", 2.0).with_context(|| format!("--scan {:?}", sc.scan))?,
+        scan: Scan::from_name(&sc.scan, 2.0).with_context(|| format!("--scan {:?}", sc.scan))?,
         post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
+        draw: match sc.acquisition_draw {
+            DrawArg::PerStep => Draw::PerStep,
+            DrawArg::DegasCumulative => Draw::DegasCumulative,
+        },
         ..ObserverConfig::default()
     };
     let see = match sc.see {

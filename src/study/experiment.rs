@@ -19,8 +19,8 @@ pub const DEFAULT_CHUNK: u64 = 1000;
 /// The built-in area-table source name (the tables embedded in the binary).
 pub const BUILTIN_AREA_SOURCE: &str = "seebeseen";
 
-/// Scan pattern names (`acquisition::Scan::from_names`, expected-value mode).
-pub const SCANS: &[&str] = &["none", "uniform", "weighted"];
+/// Scan names (`acquisition::Scan::from_name`): a pattern with an optional mode suffix.
+pub const SCANS: &[&str] = crate::acquisition::SCAN_NAMES;
 /// Field-of-view names: the study's (120/80/15/17 deg), DEGAS's (110/90/35/20), unlimited.
 pub const FOVS: &[&str] = &["study", "degas", "unlimited"];
 /// Pilot-model modes.
@@ -29,6 +29,12 @@ pub const PILOTS: &[&str] = &["stochastic", "deterministic"];
 pub const SEES: &[&str] = &["none", "own", "int", "both"];
 /// Behaviour after acquisition.
 pub const POSTS: &[&str] = &["latch", "track-while-in-fov"];
+/// Acquisition draws: the correct per-step draw, or the DEGAS cumulative-probability quirk
+/// (`acquisition::Draw`, sensitivity runs only).
+pub const DRAWS: &[&str] = &["per-step", "degas-cumulative"];
+/// Default acquisition draw. Left out of the normalised `[fixed]` when not given, so
+/// experiments written before the key existed keep their hash.
+pub const DEFAULT_DRAW: &str = "per-step";
 
 /// How a set's encounters are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -114,6 +120,9 @@ pub struct Fixed {
     /// After acquisition (`latch|track-while-in-fov`). Default latch.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub post_acquisition: Option<String>,
+    /// Acquisition draw (`per-step|degas-cumulative`). Default per-step (the correct one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acquisition_draw: Option<String>,
 }
 
 /// Multi-valued parameters (`[axes]`): the grid is their Cartesian product per set.
@@ -153,6 +162,9 @@ pub struct Axes {
     /// Post-acquisition behaviours.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub post_acquisition: Option<Vec<String>>,
+    /// Acquisition draws.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acquisition_draw: Option<Vec<String>>,
     /// Subset of the declared encounter sets (default: all).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub encounter_set: Option<Vec<String>>,
@@ -308,6 +320,7 @@ fn check_name(key: &str, v: &str) -> Result<(), String> {
         "pilot" => PILOTS,
         "see" => SEES,
         "post_acquisition" => POSTS,
+        "acquisition_draw" => DRAWS,
         _ => {
             return if v.trim().is_empty() {
                 Err("empty name (expected an ICAO designator or a name)".into())
@@ -478,7 +491,7 @@ impl Experiment {
                 }
             }
         }
-        let names: [NameParam<'_>; 8] = [
+        let names: [NameParam<'_>; 9] = [
             ("scan", &f.scan, &a.scan),
             ("fov", &f.fov, &a.fov),
             ("ownship", &f.ownship, &a.ownship),
@@ -487,6 +500,7 @@ impl Experiment {
             ("pilot", &f.pilot, &a.pilot),
             ("see", &f.see, &a.see),
             ("post_acquisition", &f.post_acquisition, &a.post_acquisition),
+            ("acquisition_draw", &f.acquisition_draw, &a.acquisition_draw),
         ];
         for (k, fv, av) in names {
             if fv.is_some() && av.is_some() {

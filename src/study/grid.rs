@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::experiment::{BUILTIN_AREA_SOURCE, Experiment};
+use super::experiment::{BUILTIN_AREA_SOURCE, DEFAULT_DRAW, Experiment};
 
 /// One point of the grid: everything that distinguishes a mitigated run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -37,6 +37,8 @@ pub struct Configuration {
     pub see: String,
     /// Post-acquisition behaviour.
     pub post_acquisition: String,
+    /// Acquisition draw (`per-step` or the DEGAS quirk `degas-cumulative`).
+    pub acquisition_draw: String,
 }
 
 fn num_axis(axis: &Option<Vec<f64>>, fixed: Option<f64>, default: f64) -> Vec<f64> {
@@ -66,6 +68,7 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
     let pilots = name_axis(&a.pilot, &f.pilot, "stochastic");
     let sees = name_axis(&a.see, &f.see, "both");
     let posts = name_axis(&a.post_acquisition, &f.post_acquisition, "latch");
+    let draws = name_axis(&a.acquisition_draw, &f.acquisition_draw, DEFAULT_DRAW);
     let mut out = Vec::new();
     for (si, set) in exp.encounter_sets.iter().enumerate() {
         if a.encounter_set.as_ref().is_some_and(|list| !list.contains(&set.name)) {
@@ -86,12 +89,13 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
             pilots.len(),
             sees.len(),
             posts.len(),
+            draws.len(),
         ];
-        let mut k = [0usize; 11];
+        let mut k = [0usize; 12];
         loop {
             let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
             let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], &scans[k[5]], &fovs[k[6]], delays[k[7]]);
-            let (pilot, see, post) = (&pilots[k[8]], &sees[k[9]], &posts[k[10]]);
+            let (pilot, see, post, draw) = (&pilots[k[8]], &sees[k[9]], &posts[k[10]], &draws[k[11]]);
             let parts = [
                 format!("area-{src}"),
                 format!("own-{own}"),
@@ -104,6 +108,7 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 pilot.clone(),
                 format!("see-{see}"),
                 post.clone(),
+                draw.clone(),
             ];
             let mut id = exp.short(si).to_string();
             for (p, n) in parts.iter().zip(dims) {
@@ -127,6 +132,7 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 pilot: pilot.clone(),
                 see: see.clone(),
                 post_acquisition: post.clone(),
+                acquisition_draw: draw.clone(),
             });
             // Odometer step.
             let mut axis = dims.len();

@@ -21,11 +21,12 @@ pub const ENCOUNTER_COLUMNS: &str = "encounter_id,weight,nom_nmac,mit_nmac,nom_h
 mit_vmd_ft,mit_tca_s,nom_lowc,mit_lowc,own_acquired,own_t_acq_s,int_acquired,int_t_acq_s,own_t_maneuver_s,\
 int_t_maneuver_s";
 
-/// `configurations.csv` header.
+/// `configurations.csv` header. Columns added later are appended at the end
+/// (`acquisition_draw`), so positional readers of older files keep working.
 pub const CONFIGURATION_COLUMNS: &str = "config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,\
 beta_per_sr_s,scan,fov,delay_s,pilot,see,post_acquisition,n_encounters,n_failed,n_nominal_nmac,n_mitigated_nmac,rr,\
 rr_unresolved,rr_induced,rr_sigma,rr_ci_lo,rr_ci_hi,unresolved_ci_lo,unresolved_ci_hi,induced_ci_lo,induced_ci_hi,\
-lowc_ratio,p_acq_own,p_acq_int";
+lowc_ratio,p_acq_own,p_acq_int,acquisition_draw";
 
 /// One encounter set as run (manifest entry).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -191,7 +192,7 @@ fn configuration_row(plan: &Plan, c: &Configuration, rows: &[String], n_failed: 
     );
     let _ = write!(
         s,
-        "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
         g(|e| e.ratio),
         g(|e| e.unresolved),
         g(|e| e.induced),
@@ -205,6 +206,7 @@ fn configuration_row(plan: &Plan, c: &Configuration, rows: &[String], n_failed: 
         lowc + 0.0,
         p_acq(|f| f.own_before_tca) + 0.0,
         p_acq(|f| f.int_before_tca) + 0.0,
+        c.acquisition_draw,
     );
     Ok(s)
 }

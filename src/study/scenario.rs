@@ -9,7 +9,7 @@ use std::sync::Arc;
 use super::StudyError;
 use super::experiment::{BUILTIN_AREA_SOURCE, Experiment, GeneratorKind, SetSpec};
 use super::grid::Configuration;
-use crate::acquisition::{FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
+use crate::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
 use crate::daa::Config as DaaConfig;
 use crate::daa::builtin::BUILTIN_NONCOOP_LABEL;
 use crate::daa::conf_file;
@@ -42,7 +42,7 @@ pub struct Scenario {
     pub visual_range_nmi: f64,
     /// β, sr⁻¹·s⁻¹ (≥ 0).
     pub beta_per_sr_s: f64,
-    /// `none|uniform|weighted` (expected-value mode).
+    /// One of `acquisition::SCAN_NAMES` (`weighted` = expected-value mode).
     pub scan: String,
     /// `study|degas|unlimited`.
     pub fov: String,
@@ -54,6 +54,8 @@ pub struct Scenario {
     pub see: String,
     /// `latch|track-while-in-fov`.
     pub post_acquisition: String,
+    /// `per-step|degas-cumulative`.
+    pub acquisition_draw: String,
     /// Visual (the study) or DAIDALUS-alert trigger.
     pub trigger: TriggerMode,
     /// Run seed (pilot and acquisition streams).
@@ -72,6 +74,7 @@ impl Scenario {
             pilot: c.pilot.clone(),
             see: c.see.clone(),
             post_acquisition: c.post_acquisition.clone(),
+            acquisition_draw: c.acquisition_draw.clone(),
             trigger: TriggerMode::Visual,
             seed,
         }
@@ -102,6 +105,11 @@ impl Scenario {
             "track-while-in-fov" => PostAcquisition::TrackWhileInFov,
             p => return Err(bad(format!("post_acquisition `{p}` (expected latch or track-while-in-fov)"))),
         };
+        let draw = match self.acquisition_draw.as_str() {
+            "per-step" => Draw::PerStep,
+            "degas-cumulative" => Draw::DegasCumulative,
+            d => return Err(bad(format!("acquisition_draw `{d}` (expected per-step or degas-cumulative)"))),
+        };
         let see = See::parse(&self.see)
             .ok_or_else(|| bad(format!("see `{}` (expected none, own, int or both)", self.see)))?;
         let observer = ObserverConfig {
@@ -111,8 +119,9 @@ impl Scenario {
                 ..Default::default()
             },
             fov,
-            scan: Scan::from_names(&self.scan, "expected", 2.0).map_err(|e| bad(e.to_string()))?,
+            scan: Scan::from_name(&self.scan, 2.0).map_err(|e| bad(e.to_string()))?,
             post,
+            draw,
             ..ObserverConfig::default()
         };
         if !(self.delay_s.is_finite() && self.delay_s >= 0.0) {
