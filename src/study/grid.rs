@@ -172,4 +172,16 @@ mod tests {
         assert_eq!(g[63].id, "rw-r5-b17000-weighted");
         assert_eq!(g[63].ownship, "r22");
     }
+
+    #[test]
+    fn degas_draw_sensitivity_grid_doubles_the_study() {
+        let text = include_str!("../../configs/study-degas-draw.toml");
+        let exp = Experiment::parse(text, std::path::Path::new("study-degas-draw.toml")).unwrap();
+        let af = vec![["c172".to_string(), "c172".to_string()], ["r22".to_string(), "r22".to_string()]];
+        let g = expand(&exp, &af);
+        assert_eq!(g.len(), 128);
+        assert_eq!(g[0].id, "fw-r2-b4250-uniform-per-step");
+        assert_eq!(g[1].id, "fw-r2-b4250-uniform-degas-cumulative");
+        assert_eq!(g.iter().filter(|c| c.acquisition_draw == "degas-cumulative").count(), 64);
+    }
 }
