@@ -165,6 +165,14 @@ impl Writer<'_> {
     }
 }
 
+/// The default acquisition draw (results written before the column existed used it).
+const DEFAULT_DRAW: &str = "per-step";
+
+/// A configuration's acquisition draw (`acquisition_draw` column, else the default).
+fn draw_of(c: &ConfigurationRow) -> String {
+    c.extra.get("acquisition_draw").cloned().unwrap_or_else(|| DEFAULT_DRAW.to_string())
+}
+
 /// Writes every figure the results allow into `out_dir` (created if needed).
 pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, PlotError> {
     std::fs::create_dir_all(out_dir).map_err(|source| PlotError::Io { path: out_dir.to_path_buf(), source })?;
@@ -173,15 +181,19 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     let sets = distinct(configs.iter().map(|c| c.encounter_set.clone()));
     let scans = ordered_scans(configs);
     let areas = distinct(configs.iter().map(|c| c.area_source.clone()));
-    // Figures 2–5.
-    let mut fig_no = 2;
+    let draws = distinct(configs.iter().map(draw_of));
+    // Figures 2–5 (numbered per variant), one per (area source, acquisition draw, set, scan).
     let mut duplicated = false;
-    for area in &areas {
+    let variants: Vec<(&String, &String)> = areas.iter().flat_map(|a| draws.iter().map(move |d| (a, d))).collect();
+    for (area, draw) in variants {
+        let mut fig_no = 2;
         for set in &sets {
             for scan in &scans {
                 let rows: Vec<&ConfigurationRow> = configs
                     .iter()
-                    .filter(|c| &c.encounter_set == set && &c.scan == scan && &c.area_source == area)
+                    .filter(|c| {
+                        &c.encounter_set == set && &c.scan == scan && &c.area_source == area && &draw_of(c) == draw
+                    })
                     .collect();
                 if rows.is_empty() {
                     continue;
@@ -204,7 +216,8 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
                     grid.values(&rows, |c| c.rr_ci_hi),
                 );
                 let area_part = if areas.len() > 1 { format!(", {area} area tables") } else { String::new() };
-                let title = format!("Risk ratio: {set} encounters, {scan} scan{area_part}");
+                let draw_part = if draws.len() > 1 { format!(", {draw} draw") } else { String::new() };
+                let title = format!("Risk ratio: {set} encounters, {scan} scan{area_part}{draw_part}");
                 let chart = BarChart {
                     title: title.clone(),
                     categories: grid.categories(),
@@ -218,7 +231,8 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
                     ],
                 };
                 let area_id = if areas.len() > 1 { format!("-{}", slug(area)) } else { String::new() };
-                let id = format!("fig{fig_no}-rr-{}-{}{area_id}", slug(set), slug(scan));
+                let draw_id = if draws.len() > 1 { format!("-{}", slug(draw)) } else { String::new() };
+                let id = format!("fig{fig_no}-rr-{}-{}{area_id}{draw_id}", slug(set), slug(scan));
                 let caption = format!(
                     "Unresolved, induced and total risk ratio (RR = P(NMAC | see and avoid) / P(NMAC | nominal)) \
                      per (R, β) for the {set} set with {scan} scan; whiskers: 95 % bootstrap CI."
@@ -235,8 +249,11 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
                 .into(),
         );
     }
+    // Figures 6, 7 and the per-set figures use the first area source and the default draw.
     let area0 = areas.first().cloned().unwrap_or_default();
-    let base: Vec<&ConfigurationRow> = configs.iter().filter(|c| c.area_source == area0).collect();
+    let draw0 = if draws.iter().any(|d| d == DEFAULT_DRAW) { DEFAULT_DRAW.to_string() } else { draws[0].clone() };
+    let base: Vec<&ConfigurationRow> =
+        configs.iter().filter(|c| c.area_source == area0 && draw_of(c) == draw0).collect();
     figure_6(&mut w, &base, &sets, &scans)?;
     figure_7(&mut w, &base, &sets, &scans)?;
     let pref_scan = if scans.iter().any(|s| s == "weighted") { "weighted".to_string() } else { scans[0].clone() };
