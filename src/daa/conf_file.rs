@@ -45,6 +45,11 @@ pub enum ConfError {
     /// A declared alerter misses a required key.
     #[error("missing key (required by alerter `{0}`)")]
     Missing(String),
+    /// A declared alerter has no `<name>_alert_1_*` keys.
+    #[error(
+        "alerter `{0}` has no alert levels (expected at least {0}_alert_1_detector, {0}_alert_1_alerting_time and {0}_alert_1_region)"
+    )]
+    NoLevels(String),
     /// A detector class other than WCV_TAUMOD, WCV_TCPA, WCV_TEP, CDCylinder/CD3D.
     #[error("unsupported detector class {0:?} (supported: WCV_TAUMOD, WCV_TCPA, WCV_TEP, CDCylinder, CD3D)")]
     Detector(String),
@@ -179,10 +184,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Config, ConfFileError> {
     }
     let at = |e: &Entry| Location::file(path).at_line(e.line).with_field(e.key.clone());
     let mut c = Config::default();
-    let names: Vec<String> = entries
-        .iter()
-        .rev()
-        .find(|e| e.key == "alerters")
+    let alerters_entry = entries.iter().rev().find(|e| e.key == "alerters");
+    let names: Vec<String> = alerters_entry
         .map(|e| e.value.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect())
         .unwrap_or_default();
     let mut alerter_keys: BTreeMap<String, BTreeMap<String, &Entry>> = BTreeMap::new();
@@ -203,7 +206,12 @@ pub fn parse(text: &str, path: &Path) -> Result<Config, ConfFileError> {
     }
     for n in &names {
         let keys = alerter_keys.remove(n).unwrap_or_default();
-        c.alerters.push(build_alerter(n, &keys, path)?);
+        let alerter = build_alerter(n, &keys, path)?;
+        if alerter.levels.is_empty() {
+            let loc = alerters_entry.map_or_else(|| Location::file(path), at);
+            return Err(Located::new(loc, ConfError::NoLevels(n.clone())));
+        }
+        c.alerters.push(alerter);
     }
     Ok(c)
 }

@@ -15,7 +15,7 @@ use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotI
 use super::SimError;
 use super::alert_window::AlertWindow;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{Surveillance, raw_alert, staged_guidance};
+use super::daa_tick::{GuidanceMemo, Surveillance, TickGuidance, raw_alert};
 use super::encounter::{SimEncounter, row_at};
 use super::track::NominalTrack;
 
@@ -273,8 +273,10 @@ pub(super) fn run_with(
                 let j = 1 - i;
                 let own = Surveillance { state: states[i], rates: rates[i] };
                 let other = Surveillance { state: states[j], rates: rates[j] };
-                let known = track.filter(|_| !diverged).and_then(|t| t.raw_alert(k, i));
-                let raw = RawAlert { window: window.as_ref(), known };
+                let on_track = track.filter(|_| !diverged);
+                let known = on_track.and_then(|t| t.raw_alert(k, i));
+                let memo = on_track.and_then(|t| t.guidance_memo(k, i));
+                let raw = RawAlert { window: window.as_ref(), known, memo };
                 tick(cfg, enc, &mut agents[i], i, k, &own, &other, raw, &mut summary)?;
             }
         }
@@ -390,6 +392,8 @@ struct RawAlert<'w> {
     window: Option<&'w AlertWindow>,
     /// The alert already computed on the nominal track (`Some(None)`: no alerter 1).
     known: Option<Option<u8>>,
+    /// The nominal track's guidance memo of this tick, while on the track.
+    memo: Option<&'w GuidanceMemo>,
 }
 
 /// One aircraft's 1 Hz tick k (§1 steps 2–5).
@@ -447,7 +451,7 @@ fn tick(
     // tick decides: a probe copy of the pilot ticks on the heading-only G first (exact, see
     // `StagedGuidance::heading_only`); if it makes no decision, it is the pilot's new state.
     let out = if a.triggered {
-        match staged_guidance(&cfg.daa, own, other, sdr) {
+        match TickGuidance::new(&cfg.daa, own, other, sdr, alert.memo) {
             None => a.pilot.tick(&base),
             Some(sg) => {
                 let probed = sg.heading_only().and_then(|g| {

@@ -9,6 +9,8 @@ use crate::pilot::Guidance;
 use crate::units::degas::{FT_PER_NMI, FTPS_PER_KT};
 
 use super::alert_window::AlertWindow;
+use std::cell::OnceCell;
+use std::sync::OnceLock;
 
 /// Surveillance of one aircraft at step n: position y(n) and the state-rate velocity
 /// f(y(n−1)) = (pos(n) − pos(n−1))/dt (§1 step 1).
@@ -179,6 +181,65 @@ impl StagedGuidance<'_> {
     }
 }
 
+/// The two guidance stages of one aircraft at one tick of a nominal track, computed at most
+/// once and shared by every run on the track that reaches the tick before diverging from it
+/// (the guidance then depends only on the nominal states and the DAIDALUS configuration, which
+/// [`super::NominalTrack::check`] ties to the track; `singleDirRecovery` is always off in
+/// the loop). Thread-safe; empty until a run asks.
+#[derive(Debug, Clone, Default)]
+pub struct GuidanceMemo {
+    heading_only: OnceLock<Option<Box<Guidance>>>,
+    full: OnceLock<Option<Box<Guidance>>>,
+}
+
+/// The staged guidance of one tick ([`StagedGuidance`]), evaluated lazily and, on a nominal
+/// track, through its [`GuidanceMemo`]: bit-identical to computing it afresh.
+pub struct TickGuidance<'a> {
+    cfg: &'a Config,
+    own: &'a Surveillance,
+    intr: &'a Surveillance,
+    single_dir_recovery: bool,
+    memo: Option<&'a GuidanceMemo>,
+    staged: OnceCell<Option<StagedGuidance<'a>>>,
+}
+
+impl<'a> TickGuidance<'a> {
+    /// `None` when the configuration has no alerter 1 (as [`staged_guidance`]). `memo`: the
+    /// track's memo of this (tick, aircraft), only while the run equals the nominal track.
+    pub fn new(
+        cfg: &'a Config,
+        own: &'a Surveillance,
+        intr: &'a Surveillance,
+        single_dir_recovery: bool,
+        memo: Option<&'a GuidanceMemo>,
+    ) -> Option<Self> {
+        cfg.alerter(1)?;
+        Some(Self { cfg, own, intr, single_dir_recovery, memo, staged: OnceCell::new() })
+    }
+
+    fn staged(&self) -> Option<&StagedGuidance<'a>> {
+        self.staged.get_or_init(|| staged_guidance(self.cfg, self.own, self.intr, self.single_dir_recovery)).as_ref()
+    }
+
+    /// [`StagedGuidance::heading_only`].
+    pub fn heading_only(&self) -> Option<Guidance> {
+        let fresh = || self.staged().and_then(StagedGuidance::heading_only);
+        match self.memo {
+            Some(m) => m.heading_only.get_or_init(|| fresh().map(Box::new)).as_deref().cloned(),
+            None => fresh(),
+        }
+    }
+
+    /// [`StagedGuidance::full`].
+    pub fn full(&self) -> Option<Guidance> {
+        let fresh = || self.staged().and_then(StagedGuidance::full);
+        match self.memo {
+            Some(m) => m.full.get_or_init(|| fresh().map(Box::new)).as_deref().cloned(),
+            None => fresh(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -226,5 +287,30 @@ mod tests {
             }
         }
         assert!(staged > 100 && full_needed > 5, "staged {staged}, full {full_needed}");
+    }
+
+    /// Through a memo, both stages equal the fresh ones, for the run that fills the memo and
+    /// for every later reader; the memo holds them after the first call.
+    #[test]
+    fn memoised_guidance_equals_fresh() {
+        let cfg = Config::builtin_noncoop();
+        let cases = [
+            (surv(0.0, 0.0, 3000.0, 200.0, 0.0, 0.0), surv(8000.0, 300.0, 3100.0, -180.0, 0.0, 0.0)),
+            (surv(0.0, 0.0, 3000.0, 200.0, 0.0, 0.0), surv(2500.0, 200.0, 3050.0, -180.0, 10.0, -5.0)),
+            (surv(0.0, 0.0, 900.0, 150.0, 90.0, 8.0), surv(30000.0, -4000.0, 2900.0, -100.0, 0.0, 0.0)),
+        ];
+        for (own, intr) in &cases {
+            let memo = GuidanceMemo::default();
+            let fresh = TickGuidance::new(&cfg, own, intr, false, None).expect("alerter 1");
+            let (want_h, want_f) = (fresh.heading_only(), fresh.full());
+            assert_eq!(want_f, guidance(&cfg, own, intr, false));
+            for _ in 0..2 {
+                let t = TickGuidance::new(&cfg, own, intr, false, Some(&memo)).expect("alerter 1");
+                assert_eq!((t.heading_only(), t.full()), (want_h.clone(), want_f.clone()));
+            }
+            assert!(memo.heading_only.get().is_some() && memo.full.get().is_some());
+        }
+        let none = Config { alerters: Vec::new(), ..Config::builtin_noncoop() };
+        assert!(TickGuidance::new(&none, &cases[0].0, &cases[0].1, false, None).is_none());
     }
 }

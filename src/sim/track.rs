@@ -15,7 +15,7 @@ use super::SimError;
 use super::alert_window::AlertWindow;
 use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, looks_between, pose, run_with};
 use super::config::SimConfig;
-use super::daa_tick::{Surveillance, raw_alert};
+use super::daa_tick::{GuidanceMemo, Surveillance, raw_alert};
 use super::encounter::SimEncounter;
 
 /// See the module documentation. Built by [`NominalTrack::fly`], used by
@@ -31,6 +31,8 @@ pub struct NominalTrack {
     looks: Vec<[Option<Look>; 2]>,
     /// Per tick k: both aircraft's raw alert (`None`: no alerter 1).
     raw: Vec<[Option<u8>; 2]>,
+    /// Per tick k: both aircraft's guidance, filled by the first run that needs it.
+    guidance: Vec<[GuidanceMemo; 2]>,
     summary: RunSummary,
 }
 
@@ -49,12 +51,22 @@ impl NominalTrack {
             looks.push(looks_between(&poses[m - 1], &poses[m], [true, true]));
         }
         let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
-        let raw = steps
+        let raw: Vec<[Option<u8>; 2]> = steps
             .iter()
             .step_by(STEPS_PER_TICK)
             .map(|s| [0, 1].map(|i| raw_alert(&cfg.daa, &s[i], &s[1 - i], window.as_ref())))
             .collect();
-        Ok(NominalTrack { id: enc.id, dynamics: cfg.dynamics, daa: cfg.daa.clone(), steps, looks, raw, summary })
+        let guidance = raw.iter().map(|_| Default::default()).collect();
+        Ok(NominalTrack {
+            id: enc.id,
+            dynamics: cfg.dynamics,
+            daa: cfg.daa.clone(),
+            steps,
+            looks,
+            raw,
+            guidance,
+            summary,
+        })
     }
 
     /// Encounter id.
@@ -85,6 +97,12 @@ impl NominalTrack {
     /// Raw alert of aircraft `i` at tick `k`, when the track reaches that tick.
     pub fn raw_alert(&self, k: usize, i: usize) -> Option<Option<u8>> {
         self.raw.get(k).map(|r| r[i])
+    }
+
+    /// The guidance memo of aircraft `i` at tick `k` ([`GuidanceMemo`]), when the track
+    /// reaches that tick.
+    pub fn guidance_memo(&self, k: usize, i: usize) -> Option<&GuidanceMemo> {
+        self.guidance.get(k).map(|g| &g[i])
     }
 
     /// The loop summary of the observer-free nominal run.

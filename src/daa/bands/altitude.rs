@@ -237,30 +237,12 @@ impl Family for Altitude {
         !self.scan_until(q, false)
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
-        let z0 = self.own.s.z;
-        let reach = self.reach(q.t);
-        let mut far: [Option<bool>; 2] = [None, None];
-        let mut pre: [Option<f64>; 2] = [None, None];
-        let mut runs = Vec::new();
-        let mut start: Option<i64> = None;
-        for k in 0..=self.maxk {
-            let target = self.min + k as f64 * self.step;
-            let ok = if (target - z0).abs() > reach {
-                let side = usize::from(target > z0);
-                *far[side].get_or_insert_with(|| self.free_with(target, q, &mut pre))
-            } else {
-                self.free_with(target, q, &mut pre)
-            };
-            if ok {
-                start.get_or_insert(k);
-            } else if let Some(d) = start.take() {
-                runs.push((d, k - 1));
-            }
-        }
-        if let Some(d) = start {
-            runs.push((d, self.maxk));
-        }
-        runs
+        self.free_runs(q, false)
+    }
+    fn any_free_interval(&self, q: &Query) -> bool {
+        // The recovery search only asks whether a non-degenerate interval exists: stop at the
+        // first run that makes one (same targets, same order, same answer as the full runs).
+        !super::none_set(self, &self.free_runs(q, true)).is_empty()
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
         let a = self.min + lo as f64 * self.step;
@@ -278,6 +260,42 @@ impl Family for Altitude {
     }
     fn recovery_enabled(&self, cfg: &Config) -> bool {
         cfg.recovery_alt
+    }
+}
+
+impl Altitude {
+    /// Conflict-free target runs in ascending order. With `first_interval`, returns the first
+    /// (partial) run as soon as it spans a non-degenerate altitude interval ([`Family::to_real`]
+    /// non-empty), the only fact [`Family::any_free_interval`] needs; the interval only grows as
+    /// the run extends, so the answer equals that of the full runs.
+    fn free_runs(&self, q: &Query, first_interval: bool) -> Vec<(i64, i64)> {
+        let z0 = self.own.s.z;
+        let reach = self.reach(q.t);
+        let mut far: [Option<bool>; 2] = [None, None];
+        let mut pre: [Option<f64>; 2] = [None, None];
+        let mut runs = Vec::new();
+        let mut start: Option<i64> = None;
+        for k in 0..=self.maxk {
+            let target = self.min + k as f64 * self.step;
+            let ok = if (target - z0).abs() > reach {
+                let side = usize::from(target > z0);
+                *far[side].get_or_insert_with(|| self.free_with(target, q, &mut pre))
+            } else {
+                self.free_with(target, q, &mut pre)
+            };
+            if ok {
+                let d = *start.get_or_insert(k);
+                if first_interval && d < k && !self.to_real(d, k).is_empty() {
+                    return vec![(d, k)];
+                }
+            } else if let Some(d) = start.take() {
+                runs.push((d, k - 1));
+            }
+        }
+        if let Some(d) = start {
+            runs.push((d, self.maxk));
+        }
+        runs
     }
 }
 

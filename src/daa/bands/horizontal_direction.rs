@@ -46,11 +46,42 @@ impl HorizontalDirection {
         };
         if f.omega > 0.0 {
             let ts = f.tstep();
-            f.cache = [false, true]
-                .map(|right| (0..=f.max_steps(right)).map(|j| f.trajectory(j as f64 * ts, right)).collect());
+            TURN_TRIG.with_borrow_mut(|table| {
+                let key = (f.omega.to_bits(), ts.to_bits(), f.max_left, f.max_right);
+                if table.as_ref().is_none_or(|t| t.key != key) {
+                    *table = Some(TurnTrig::new(key, f.omega, ts));
+                }
+                if let Some(t) = table.as_ref() {
+                    f.cache = [false, true].map(|right| {
+                        let sc = &t.sin_cos[usize::from(right)];
+                        sc.iter().enumerate().map(|(j, &(sn, cs))| f.turn_state(j as f64 * ts, right, sn, cs)).collect()
+                    });
+                }
+            });
         }
         f
     }
+}
+
+/// sin/cos of the turn angle ω·(j·τ) of every index step, per side: with a turn rate the
+/// angles depend only on (ω, τ, range), so a thread computes them once per configuration
+/// instead of once per evaluation (the values are those `sin_cos` gives for the same
+/// arguments, so the states are bit-identical).
+struct TurnTrig {
+    key: (u64, u64, i64, i64),
+    /// [left, right]: (sin, cos) of (±ω)·(j·τ), j = 0…max.
+    sin_cos: [Vec<(f64, f64)>; 2],
+}
+
+impl TurnTrig {
+    fn new(key: (u64, u64, i64, i64), omega: f64, ts: f64) -> Self {
+        let side = |w: f64, max: i64| (0..=max).map(|j| (w * (j as f64 * ts)).sin_cos()).collect();
+        Self { key, sin_cos: [side(-omega, key.2), side(omega, key.3)] }
+    }
+}
+
+thread_local! {
+    static TURN_TRIG: std::cell::RefCell<Option<TurnTrig>> = const { std::cell::RefCell::new(None) };
 }
 
 /// Turns velocity `v` by `a` rad clockwise (compass sense) in the horizontal plane.
@@ -80,6 +111,18 @@ impl HorizontalDirection {
     }
 }
 
+impl HorizontalDirection {
+    /// State after turning for `t` s towards `right`, given (sin, cos) of the turn angle ±ω·t
+    /// (the velocity is rotated by the same angle).
+    fn turn_state(&self, t: f64, right: bool, sn: f64, cs: f64) -> TrafficState {
+        let w = if right { self.omega } else { -self.omega };
+        let (s, v) = (self.own.s, self.own.v);
+        let pos =
+            Vect3::new(s.x + (v.x * sn + v.y * (1.0 - cs)) / w, s.y + (v.y * sn - v.x * (1.0 - cs)) / w, s.z + v.z * t);
+        TrafficState { s: pos, v: Vect3::new(v.x * cs + v.y * sn, -v.x * sn + v.y * cs, v.z) }
+    }
+}
+
 impl Kinematic for HorizontalDirection {
     fn tstep(&self) -> f64 {
         if self.omega > 0.0 { self.step / self.omega } else { 0.0 }
@@ -89,12 +132,8 @@ impl Kinematic for HorizontalDirection {
     }
     fn trajectory(&self, t: f64, right: bool) -> TrafficState {
         let w = if right { self.omega } else { -self.omega };
-        let v = self.own.v;
         let (sn, cs) = (w * t).sin_cos();
-        let s = self.own.s;
-        let pos =
-            Vect3::new(s.x + (v.x * sn + v.y * (1.0 - cs)) / w, s.y + (v.y * sn - v.x * (1.0 - cs)) / w, s.z + v.z * t);
-        TrafficState { s: pos, v: rotate(v, w * t) }
+        self.turn_state(t, right, sn, cs)
     }
     fn step_state(&self, j: i64, right: bool) -> TrafficState {
         match self.cache[usize::from(right)].get(j as usize) {
@@ -132,6 +171,12 @@ impl Family for HorizontalDirection {
     }
     fn all_free(&self, q: &Query) -> bool {
         monotone_all_free(self, q)
+    }
+    fn runs_unless_all_free(&self, q: &Query) -> Option<Vec<(i64, i64)>> {
+        // All free ⟺ both sides are one run from index 0 to their end (index 0 is the same
+        // state on both sides), i.e. the merged runs are the whole range: one search, not two.
+        let runs = monotone_runs(self, q);
+        (runs != [(-self.max_left, self.max_right)]).then_some(runs)
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
         let a = self.trk + lo as f64 * self.step;

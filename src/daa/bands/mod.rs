@@ -57,6 +57,12 @@ pub trait Family: Sized {
         let (lo, hi) = self.index_range();
         self.none_runs(q) == [(lo, hi)]
     }
+    /// `None` when every index is conflict-free ([`Family::all_free`]), else the runs
+    /// ([`Family::none_runs`]). Families whose full runs are as cheap as the early-exit test
+    /// override it to search once.
+    fn runs_unless_all_free(&self, q: &Query) -> Option<Vec<(i64, i64)>> {
+        if self.all_free(q) { None } else { Some(self.none_runs(q)) }
+    }
     /// Real interval(s) of an index run, in SI, within [`Family::domain`].
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)>;
     /// Value domain (SI): [0, 2π] for direction, [min, max] otherwise.
@@ -118,10 +124,10 @@ pub fn compute<F: Family>(
                 let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
                 let r = if is_conflict {
                     Some(f.none_runs(&q))
-                } else if f.certainly_free(&q) || f.all_free(&q) {
+                } else if f.certainly_free(&q) {
                     None
                 } else {
-                    Some(f.none_runs(&q))
+                    f.runs_unless_all_free(&q)
                 };
                 memo = Some((*det, t_q, r.clone()));
                 r
