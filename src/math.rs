@@ -6,6 +6,10 @@
 //! * Attitude is the 3-2-1 Euler sequence heading ψ, pitch θ, bank φ, all in rad;
 //!   `b = R1(φ)·R2(θ)·R3(ψ)·v_ned`.
 //! * DEGAS states are ENU-like `(n_ft, e_ft, h_ft)` with h up: NED = (n, e, −h).
+//!
+//! [`fast_trig`] holds the branch-free `sin_cos`/`atan2` of the per-step geometry.
+
+pub mod fast_trig;
 
 /// Scalar type of the whole simulator.
 pub type Real = f64;
@@ -31,11 +35,55 @@ impl Attitude {
         Self { psi_rad, theta_rad, phi_rad }
     }
 
+    /// Sines and cosines of ψ, θ, φ ([`fast_trig::sin_cos`], ≤ 2e-16 from libm).
+    #[inline]
+    pub fn trig(&self) -> AttitudeTrig {
+        let (sps, cps) = fast_trig::sin_cos(self.psi_rad);
+        let (sth, cth) = fast_trig::sin_cos(self.theta_rad);
+        let (sph, cph) = fast_trig::sin_cos(self.phi_rad);
+        AttitudeTrig { sps, cps, sth, cth, sph, cph }
+    }
+
     /// Direction-cosine matrix NED → body, `R1(φ)·R2(θ)·R3(ψ)`.
+    #[inline]
     pub fn ned_to_body(&self) -> Mat3 {
-        let (sps, cps) = self.psi_rad.sin_cos();
-        let (sth, cth) = self.theta_rad.sin_cos();
-        let (sph, cph) = self.phi_rad.sin_cos();
+        self.trig().matrix()
+    }
+
+    /// Direction-cosine matrix body → NED (transpose of [`Attitude::ned_to_body`]).
+    pub fn body_to_ned(&self) -> Mat3 {
+        self.ned_to_body().transpose()
+    }
+}
+
+/// The sines and cosines of an [`Attitude`] (sψ, cψ, sθ, cθ, sφ, cφ): what rotating vectors
+/// needs, without building the matrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttitudeTrig {
+    sps: Real,
+    cps: Real,
+    sth: Real,
+    cth: Real,
+    sph: Real,
+    cph: Real,
+}
+
+impl AttitudeTrig {
+    /// `R1(φ)·R2(θ)·R3(ψ)·v` as three plane rotations (12 multiplications; the same vector as
+    /// the matrix product up to rounding). Use it when each attitude rotates one vector.
+    #[inline]
+    pub fn ned_to_body(&self, v: &Vec3) -> Vec3 {
+        let x1 = self.cps * v.x + self.sps * v.y;
+        let y1 = self.cps * v.y - self.sps * v.x;
+        let x2 = self.cth * x1 - self.sth * v.z;
+        let z2 = self.sth * x1 + self.cth * v.z;
+        Vec3::new(x2, self.cph * y1 + self.sph * z2, self.cph * z2 - self.sph * y1)
+    }
+
+    /// The direction-cosine matrix NED → body.
+    #[inline]
+    pub fn matrix(&self) -> Mat3 {
+        let AttitudeTrig { sps, cps, sth, cth, sph, cph } = *self;
         Mat3::new(
             cth * cps,
             cth * sps,
@@ -48,11 +96,6 @@ impl Attitude {
             cph * cth,
         )
     }
-
-    /// Direction-cosine matrix body → NED (transpose of [`Attitude::ned_to_body`]).
-    pub fn body_to_ned(&self) -> Mat3 {
-        self.ned_to_body().transpose()
-    }
 }
 
 /// Converts a DEGAS ENU-style position `(n_ft, e_ft, h_ft)` (h up) to NED ft.
@@ -60,7 +103,8 @@ pub fn ned_from_neh(n_ft: Real, e_ft: Real, h_ft: Real) -> Vec3 {
     Vec3::new(n_ft, e_ft, -h_ft)
 }
 
-/// Azimuth and elevation of a direction given in a body frame, degrees.
+/// Azimuth and elevation of a direction given in a body frame, degrees (libm `atan2`; the
+/// offline tools use this one, the per-step geometry uses `look::angles`).
 ///
 /// `az = atan2(b_y, b_x)` in [0, 360), clockwise from the nose toward the right wing;
 /// `el = atan2(−b_z, √(b_x² + b_y²))` in [−90, 90], positive above the wing plane.
@@ -116,6 +160,18 @@ mod tests {
         let (az, el) = az_el_deg(&(att.ned_to_body() * Vec3::new(6076.0, 0.0, -1000.0)));
         assert!((az - 270.0).abs() < 1e-9);
         assert!((el - 9.346).abs() < 1e-3);
+    }
+
+    #[test]
+    fn plane_rotations_equal_the_matrix() {
+        for (i, v) in [Vec3::new(3000.0, 3000.0, -2000.0), Vec3::new(-1.0, 0.2, 7.0)].iter().enumerate() {
+            let att = Attitude::new(1.0 + i as f64, -0.3, 0.7 - 2.0 * i as f64);
+            let t = att.trig();
+            assert!((t.ned_to_body(v) - t.matrix() * v).norm() < 1e-12 * v.norm());
+        }
+        let t = Attitude::default().trig();
+        assert_eq!(t.ned_to_body(&Vec3::new(1.0, 2.0, 3.0)), Vec3::new(1.0, 2.0, 3.0));
+        assert_eq!(t.matrix(), Mat3::identity());
     }
 
     #[test]

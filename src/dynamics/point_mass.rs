@@ -4,6 +4,7 @@
 
 use super::state::{AircraftState, Command, StateRates, Vertical};
 use crate::math::Real;
+use crate::math::fast_trig::sin_cos;
 use crate::units::G_FTPS2;
 
 /// Integration step, s (both upstream integrators run at 10 Hz).
@@ -93,13 +94,11 @@ impl PointMass {
                 .clamp(10.0 * (l.v_min_ftps - v), 10.0 * (l.v_max_ftps - v)),
             SpeedLimitMode::StateClamp => dv_cmd,
         };
-        // Wings level and zero pitch are common: skip the trig there (sin 0 = 0, cos 0 = 1 exactly).
-        let ((sth, cth), (sph, cph)) = if s.theta_rad == 0.0 && s.phi_rad == 0.0 {
-            ((0.0, 1.0), (0.0, 1.0))
-        } else {
-            (s.theta_rad.sin_cos(), s.phi_rad.sin_cos())
-        };
-        let (sps, cps) = s.psi_rad.sin_cos();
+        // Wings level or zero pitch are common: skip the trig there (sin 0 = 0, cos 0 = 1, as
+        // `sin_cos(0)` gives exactly).
+        let sc = |x: Real| if x == 0.0 { (0.0, 1.0) } else { sin_cos(x) };
+        let ((sth, cth), (sph, cph)) = (sc(s.theta_rad), sc(s.phi_rad));
+        let (sps, cps) = sin_cos(s.psi_rad);
         // Reciprocals computed once (divisions dominate the step's cost).
         let inv_cth = 1.0 / cth;
         let tth = sth * inv_cth;

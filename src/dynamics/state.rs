@@ -1,6 +1,7 @@
 //! Aircraft state, commands and state rates (spec `avoidance.md` §4, `encounters.md` §1.8).
 
 use crate::math::Real;
+use crate::math::fast_trig::sin_cos;
 
 /// Point-mass aircraft state `y = (v, N, E, h, ψ, θ, φ)`.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
@@ -22,14 +23,15 @@ pub struct AircraftState {
 }
 
 impl AircraftState {
-    /// Vertical speed `v·sin θ`, ft/s.
+    /// Vertical speed `v·sin θ`, ft/s (the same sine as the point-mass rates,
+    /// [`crate::math::fast_trig::sin_cos`]).
     pub fn vertical_speed_ftps(&self) -> Real {
-        self.v_ftps * self.theta_rad.sin()
+        self.v_ftps * sin_cos(self.theta_rad).0
     }
 
     /// Horizontal speed `v·cos θ`, ft/s.
     pub fn horizontal_speed_ftps(&self) -> Real {
-        self.v_ftps * self.theta_rad.cos()
+        self.v_ftps * sin_cos(self.theta_rad).1
     }
 }
 

@@ -3,7 +3,7 @@
 //! the field of view and the scan). Spec `visual-acquisition.md` §1.3, §3.2.
 
 use super::Pose;
-use super::angles::{az_el_deg, bearing_el_deg};
+use super::angles::{az_el_deg, az_of_bearing, bearing_el_deg};
 use crate::math::Real;
 
 /// What an observer sees of a target at one instant.
@@ -33,14 +33,15 @@ impl Look {
     /// The look from `observer` at `target`.
     ///
     /// ℓ = p_obs − p_tgt (NED ft); b_tgt = C_tgt·ℓ and b_obs = −C_obs·ℓ with C the NED → body
-    /// matrices; az/el = atan2 forms of §3.2. At zero range all angles are 0.
+    /// rotations (three plane rotations each, [`Pose::to_body`]); az/el = atan2 forms of §3.2.
+    /// At zero range all angles are 0.
     #[inline]
     pub fn between(observer: &Pose, target: &Pose) -> Self {
         let d = target.pos_ned_ft() - observer.pos_ned_ft(); // observer → target
         let r2 = d.norm_squared();
         let range_ft = r2.sqrt();
-        let b_t = target.ned_to_body() * (-d);
-        let b_o = observer.ned_to_body() * d;
+        let b_t = target.to_body(&(-d));
+        let b_o = observer.to_body(&d);
         let closure_ftps =
             if range_ft > 0.0 { -d.dot(&(target.vel_ned_ftps() - observer.vel_ned_ftps())) / range_ft } else { 0.0 };
         let (view_az_deg, view_el_deg) = az_el_deg(&b_t);
@@ -57,21 +58,12 @@ impl Look {
     pub fn pair(a: &Pose, b: &Pose) -> (Self, Self) {
         let d = b.pos_ned_ft() - a.pos_ned_ft(); // a → b
         let range_ft = d.norm_squared().sqrt();
-        let in_a = a.ned_to_body() * d; // b seen from a
-        let in_b = b.ned_to_body() * (-d); // a seen from b
+        let in_a = a.to_body(&d); // b seen from a
+        let in_b = b.to_body(&(-d)); // a seen from b
         let closure_ftps = if range_ft > 0.0 { -d.dot(&(b.vel_ned_ftps() - a.vel_ned_ftps())) / range_ft } else { 0.0 };
         let (bearing_a, el_a) = bearing_el_deg(&in_a);
         let (bearing_b, el_b) = bearing_el_deg(&in_b);
-        // Same wrap as `az_el_deg`: [0, 360), a tiny negative bearing maps to 0, not 360.
-        let az = |bearing: Real| {
-            if bearing >= 0.0 {
-                bearing
-            } else if bearing + 360.0 < 360.0 {
-                bearing + 360.0
-            } else {
-                0.0
-            }
-        };
+        let az = az_of_bearing;
         (
             Self {
                 range_ft,
@@ -159,7 +151,7 @@ mod tests {
                 (got.bearing_deg, want.bearing_deg),
                 (got.elevation_deg, want.elevation_deg),
             ] {
-                assert!((x - y).abs() < 1e-9, "{got:?} vs {want:?}");
+                assert_eq!(x, y, "{got:?} vs {want:?}");
             }
         }
     }

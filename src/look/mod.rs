@@ -4,7 +4,8 @@
 //!
 //! * [`Pose`] — one aircraft: NED position ft, NED velocity ft/s, attitude (ψ, θ, φ) rad, with
 //!   its NED → body matrix computed once. DEGAS ENU states (`n_ft, e_ft, h_ft`) via
-//!   [`Pose::degas_enu`]. Non-finite components are a [`StateError`].
+//!   [`Pose::degas_enu`]. Non-finite components are a [`StateError`]. [`Kinematics`] is the
+//!   same state without the matrix (step endpoints; [`Pose::midpoint_of`] builds one DCM).
 //! * [`Look::between`] — slant range, closure rate, (a) the viewer direction in the
 //!   **target's** body frame → (az, el) for the area lookup, (b) bearing and elevation of the
 //!   target in the **observer's** body frame for the FOV and the scan.
@@ -12,7 +13,8 @@
 //!   column closes the seam), elevation clamped to [−90, 90], pole rows by [`PoleRows`]
 //!   (row mean by default). [`AreaLookup::area_ft2_body`] looks up straight from a body-frame
 //!   line of sight.
-//! * [`angles`] — a fast atan2 (error ≤ 2.3e-11 rad) and the az/el and bearing/elevation forms.
+//! * [`angles`] — az/el and bearing/elevation forms with the branch-free atan2 of
+//!   [`crate::math::fast_trig`] (≤ 2 ulp from libm).
 //!
 //! Departure from DEGAS (§2.2–2.3, Q4/Q5/Q8/Q9): DEGAS looks the area up at the compass
 //! bearing ownship → intruder in local-level axes, nearest-neighbour without azimuth wrap,
@@ -40,4 +42,4 @@ mod pose;
 
 pub use geometry::Look;
 pub use lookup::{AreaLookup, PoleRows};
-pub use pose::{Pose, StateError};
+pub use pose::{Kinematics, Pose, StateError};

@@ -1,6 +1,6 @@
 //! An aircraft's position, velocity and attitude as the look geometry needs them.
 
-use crate::math::{Attitude, Mat3, Real, Vec3, ned_from_neh};
+use crate::math::{Attitude, AttitudeTrig, Mat3, Real, Vec3, ned_from_neh};
 
 /// A non-finite aircraft state component (spec: never a silent NaN).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -12,21 +12,19 @@ pub struct StateError {
     pub value: Real,
 }
 
-/// One aircraft at one instant: NED position (ft), NED velocity (ft/s) and 3-2-1 attitude
-/// (rad), with the NED → body direction-cosine matrix computed once on construction.
-///
-/// Build one per aircraft per step and use it both as observer and as target.
+/// One aircraft's position (NED ft), velocity (NED ft/s) and 3-2-1 attitude (rad), checked
+/// finite, **without** the rotation matrix: the cheap endpoint state of a step, from which
+/// only the pose a look needs (the step midpoint, [`Pose::midpoint_of`]) builds its DCM.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Pose {
+pub struct Kinematics {
     pos_ned_ft: Vec3,
     vel_ned_ftps: Vec3,
     att: Attitude,
-    ned_to_body: Mat3,
 }
 
-impl Pose {
-    /// A pose from NED position (ft), NED velocity (ft/s) and attitude (ψ, θ, φ in rad).
-    /// Errors on any non-finite component.
+impl Kinematics {
+    /// From NED position (ft), NED velocity (ft/s) and attitude (rad). Errors on any
+    /// non-finite component (as [`Pose::ned`]).
     pub fn ned(pos_ned_ft: Vec3, vel_ned_ftps: Vec3, att: Attitude) -> Result<Self, StateError> {
         let fields: [(&'static str, Real); 9] = [
             ("pos_ned_ft.n", pos_ned_ft.x),
@@ -44,7 +42,47 @@ impl Pose {
                 return Err(StateError { field, value });
             }
         }
-        Ok(Self { pos_ned_ft, vel_ned_ftps, att, ned_to_body: att.ned_to_body() })
+        Ok(Self { pos_ned_ft, vel_ned_ftps, att })
+    }
+
+    /// From a DEGAS state (`n_ft, e_ft, h_ft`, h up) and its rates (`Ndot, Edot, hdot`, ft/s):
+    /// NED = (n, e, −h), velocity (Ṅ, Ė, −ḣ).
+    #[allow(clippy::too_many_arguments)]
+    pub fn degas_enu(
+        n_ft: Real,
+        e_ft: Real,
+        h_ft: Real,
+        n_dot_ftps: Real,
+        e_dot_ftps: Real,
+        h_dot_ftps: Real,
+        att: Attitude,
+    ) -> Result<Self, StateError> {
+        Self::ned(ned_from_neh(n_ft, e_ft, h_ft), ned_from_neh(n_dot_ftps, e_dot_ftps, h_dot_ftps), att)
+    }
+
+    /// The pose (with its rotation) at this state.
+    pub fn pose(&self) -> Pose {
+        Pose { pos_ned_ft: self.pos_ned_ft, vel_ned_ftps: self.vel_ned_ftps, att: self.att, trig: self.att.trig() }
+    }
+}
+
+/// One aircraft at one instant: NED position (ft), NED velocity (ft/s) and 3-2-1 attitude
+/// (rad), with the sines and cosines of the attitude computed once on construction.
+///
+/// Build one per aircraft per step and use it both as observer and as target.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    pos_ned_ft: Vec3,
+    vel_ned_ftps: Vec3,
+    att: Attitude,
+    trig: AttitudeTrig,
+}
+
+impl Pose {
+    /// A pose from NED position (ft), NED velocity (ft/s) and attitude (ψ, θ, φ in rad).
+    /// Errors on any non-finite component.
+    pub fn ned(pos_ned_ft: Vec3, vel_ned_ftps: Vec3, att: Attitude) -> Result<Self, StateError> {
+        Kinematics::ned(pos_ned_ft, vel_ned_ftps, att).map(|k| k.pose())
     }
 
     /// A pose from a DEGAS `AircraftState` (`n_ft, e_ft, h_ft`, h up) and `AircraftStateRate`
@@ -83,13 +121,25 @@ impl Pose {
     }
 
     /// NED → body direction-cosine matrix `R1(φ)·R2(θ)·R3(ψ)`.
-    pub fn ned_to_body(&self) -> &Mat3 {
-        &self.ned_to_body
+    pub fn ned_to_body(&self) -> Mat3 {
+        self.trig.matrix()
+    }
+
+    /// A NED vector in this aircraft's body frame, `R1(φ)·R2(θ)·R3(ψ)·v` (three plane
+    /// rotations, [`AttitudeTrig::ned_to_body`]).
+    #[inline]
+    pub fn to_body(&self, v_ned: &Vec3) -> Vec3 {
+        self.trig.ned_to_body(v_ned)
     }
 
     /// The pose halfway between `a` and `b` (for the midpoint rule): positions and velocities
     /// averaged, angles averaged along the shorter arc (heading and bank wrap at ±π).
     pub fn midpoint(a: &Pose, b: &Pose) -> Pose {
+        Self::midpoint_of(&a.kinematics(), &b.kinematics())
+    }
+
+    /// [`Pose::midpoint`] of two rotation-free states (one DCM instead of three).
+    pub fn midpoint_of(a: &Kinematics, b: &Kinematics) -> Pose {
         let mid_angle = |x: Real, y: Real| x + 0.5 * crate::math::wrap_rad_pi(y - x);
         let att = Attitude::new(
             mid_angle(a.att.psi_rad, b.att.psi_rad),
@@ -100,8 +150,13 @@ impl Pose {
             pos_ned_ft: 0.5 * (a.pos_ned_ft + b.pos_ned_ft),
             vel_ned_ftps: 0.5 * (a.vel_ned_ftps + b.vel_ned_ftps),
             att,
-            ned_to_body: att.ned_to_body(),
+            trig: att.trig(),
         }
+    }
+
+    /// Position, velocity and attitude without the rotation.
+    pub fn kinematics(&self) -> Kinematics {
+        Kinematics { pos_ned_ft: self.pos_ned_ft, vel_ned_ftps: self.vel_ned_ftps, att: self.att }
     }
 }
 
@@ -132,5 +187,9 @@ mod tests {
         assert!((m.attitude().psi_rad.cos() + 1.0).abs() < 1e-12);
         assert_eq!(m.pos_ned_ft(), Vec3::new(1.0, 0.0, 0.0));
         assert!((m.attitude().theta_rad - 0.1).abs() < 1e-15);
+        assert_eq!(Pose::midpoint_of(&a.kinematics(), &b.kinematics()), m);
+        assert_eq!(a.kinematics().pose(), a);
+        let e = Kinematics::ned(Vec3::zeros(), Vec3::new(f64::NAN, 0.0, 0.0), Attitude::default()).unwrap_err();
+        assert_eq!(e.field, "vel_ned_ftps.n");
     }
 }

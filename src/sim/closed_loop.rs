@@ -8,7 +8,7 @@ use std::sync::Arc;
 use crate::acquisition::{AcquisitionEvent, AcquisitionProcess, ObserverStreams};
 use crate::daa::alert_filter::AlertFilter;
 use crate::dynamics::{AircraftState, Command, DT_S, ScriptCursor, StateRates, Vertical};
-use crate::look::{AreaLookup, Look, Pose};
+use crate::look::{AreaLookup, Kinematics, Look, Pose};
 use crate::math::Attitude;
 use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
 
@@ -149,28 +149,38 @@ fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), Si
     }
 }
 
-pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Pose> {
+/// Aircraft `s` with rates `r` as a rotation-free look state (`None` when non-finite).
+pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
     let att = Attitude { psi_rad: s.psi_rad, theta_rad: s.theta_rad, phi_rad: s.phi_rad };
-    Pose::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
+    Kinematics::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
 }
 
-/// Each observer's look over one step (geometry at the interval midpoint, [`Look::between`]):
-/// `[ownship at intruder, intruder at ownship]`, `None` when a pose is non-finite or the look
-/// is not `needed`.
+/// Each observer's look over one step (geometry at the interval midpoint):
+/// `[ownship at intruder, intruder at ownship]`, `None` when a state is non-finite or the look
+/// is not `needed`. Each aircraft's midpoint pose is built once (one DCM) and serves as
+/// observer and as target; with both looks needed, [`Look::pair`] (bit-identical to two
+/// [`Look::between`] calls) shares the two rotations and angle pairs.
 pub(super) fn looks_between(
-    before: &[Option<Pose>; 2],
-    after: &[Option<Pose>; 2],
+    before: &[Option<Kinematics>; 2],
+    after: &[Option<Kinematics>; 2],
     needed: [bool; 2],
 ) -> [Option<Look>; 2] {
-    [0, 1].map(|i| {
-        let j = 1 - i;
-        match (needed[i], before[i], after[i], before[j], after[j]) {
-            (true, Some(o0), Some(o1), Some(t0), Some(t1)) => {
-                Some(Look::between(&Pose::midpoint(&o0, &o1), &Pose::midpoint(&t0, &t1)))
-            }
-            _ => None,
+    if !(needed[0] || needed[1]) {
+        return [None, None];
+    }
+    let mid = |i: usize| match (before[i], after[i]) {
+        (Some(a), Some(b)) => Some(Pose::midpoint_of(&a, &b)),
+        _ => None,
+    };
+    let (Some(m0), Some(m1)) = (mid(0), mid(1)) else { return [None, None] };
+    match needed {
+        [true, true] => {
+            let (a, b) = Look::pair(&m0, &m1);
+            [Some(a), Some(b)]
         }
-    })
+        [true, false] => [Some(Look::between(&m0, &m1)), None],
+        _ => [None, Some(Look::between(&m1, &m0))],
+    }
 }
 
 /// Flies `enc` once. `sink` receives every recorded 10 Hz step in order.
@@ -262,7 +272,7 @@ pub(super) fn run_with(
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
     let mut latched = false;
     let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
-    let mut last_poses: Option<[Option<Pose>; 2]> = None;
+    let mut last_poses: Option<[Option<Kinematics>; 2]> = None;
     // States equal the track's until the first step flown with a pilot command.
     let mut diverged = track.is_none();
     for n in 0..=n_steps {
@@ -335,8 +345,15 @@ pub(super) fn run_with(
                     rates[i] = dyn_.step(&mut states[i], &c);
                     check_finite(enc.id, t_m, i, &states[i])?;
                     if a.responds {
-                        let c = a.shadow_cursor.command_at(script, t_m);
-                        dyn_.step(&mut a.shadow, &c);
+                        // The shadow flies the script from the initial state: it is the nominal
+                        // track's state (same arithmetic) while the track lasts.
+                        match track.filter(|t| m < t.len()) {
+                            Some(t) => a.shadow = t.surveillance(m, i).state,
+                            None => {
+                                let c = a.shadow_cursor.command_at(script, t_m);
+                                dyn_.step(&mut a.shadow, &c);
+                            }
+                        }
                     }
                 }
                 let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];

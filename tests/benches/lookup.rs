@@ -67,6 +67,21 @@ fn attitude_transform_and_lookup(b: divan::Bencher) {
     });
 }
 
+/// As `attitude_transform_and_lookup`, but rotating with the three plane rotations of
+/// `AttitudeTrig::ned_to_body` (what `Pose` does) instead of building the matrix.
+#[divan::bench]
+fn attitude_rotation_and_lookup(b: divan::Bencher) {
+    let lookup = table();
+    let s = states();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut acc = 0.0;
+        for (o, t, a) in &s {
+            acc += lookup.area_ft2_body(&a.trig().ned_to_body(&(o - t)));
+        }
+        divan::black_box(acc)
+    });
+}
+
 /// Bilinear lookup alone on precomputed angles.
 #[divan::bench]
 fn bilinear_only(b: divan::Bencher) {
@@ -95,4 +110,63 @@ fn cached_dcm_transform_and_lookup(b: divan::Bencher) {
         }
         divan::black_box(acc)
     });
+}
+
+/// `math::fast_trig::sin_cos` on angles in (−π, π) (items = calls).
+#[divan::bench]
+fn sin_cos_fast(b: divan::Bencher) {
+    let x = angles();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut acc = 0.0;
+        for &a in &x {
+            let (s, c) = seebeseen::math::fast_trig::sin_cos(a);
+            acc += s + c;
+        }
+        divan::black_box(acc)
+    });
+}
+
+/// libm `f64::sin_cos` on the same angles.
+#[divan::bench]
+fn sin_cos_libm(b: divan::Bencher) {
+    let x = angles();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut acc = 0.0;
+        for &a in &x {
+            let (s, c) = divan::black_box(a).sin_cos();
+            acc += s + c;
+        }
+        divan::black_box(acc)
+    });
+}
+
+/// `math::fast_trig::atan2` on random directions.
+#[divan::bench]
+fn atan2_fast(b: divan::Bencher) {
+    let x = angles();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut acc = 0.0;
+        for w in x.windows(2) {
+            acc += seebeseen::math::fast_trig::atan2(w[0], w[1]);
+        }
+        divan::black_box(acc)
+    });
+}
+
+/// libm `f64::atan2` on the same directions.
+#[divan::bench]
+fn atan2_libm(b: divan::Bencher) {
+    let x = angles();
+    b.counter(ItemsCount::new(N)).bench(|| {
+        let mut acc = 0.0;
+        for w in x.windows(2) {
+            acc += divan::black_box(w[0]).atan2(w[1]);
+        }
+        divan::black_box(acc)
+    });
+}
+
+fn angles() -> Vec<f64> {
+    let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    (0..N).map(|_| r.random_range(-3.1..3.1)).collect()
 }
