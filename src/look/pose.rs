@@ -26,6 +26,11 @@ impl Kinematics {
     /// From NED position (ft), NED velocity (ft/s) and attitude (rad). Errors on any
     /// non-finite component (as [`Pose::ned`]).
     pub fn ned(pos_ned_ft: Vec3, vel_ned_ftps: Vec3, att: Attitude) -> Result<Self, StateError> {
+        // Fast path: x·0 is 0 exactly for every finite x and NaN otherwise.
+        let zero = (pos_ned_ft * 0.0 + vel_ned_ftps * 0.0).sum() + (att.psi_rad + att.theta_rad + att.phi_rad) * 0.0;
+        if zero == 0.0 {
+            return Ok(Self { pos_ned_ft, vel_ned_ftps, att });
+        }
         let fields: [(&'static str, Real); 9] = [
             ("pos_ned_ft.n", pos_ned_ft.x),
             ("pos_ned_ft.e", pos_ned_ft.y),

@@ -320,7 +320,8 @@ pub(super) fn run_with(
         let m = n + 1;
         let t_m = m as f64 * DT_S;
         let held_m = (m / STEPS_PER_TICK).checked_sub(1);
-        let outs = [0, 1].map(|i| held_m.and_then(|k| agents[i].ticks.get(k)).copied().unwrap_or_default());
+        let out_of = |a: &Agent| held_m.and_then(|k| a.ticks.get(k)).copied().unwrap_or_default();
+        let outs = [out_of(&agents[0]), out_of(&agents[1])];
         let looks = match track.filter(|t| !diverged && !outs[0].maneuver && !outs[1].maneuver && m < t.len()) {
             Some(t) => {
                 // Both aircraft fly their scripts: the nominal step (identical arithmetic).

@@ -40,9 +40,13 @@ impl NominalTrack {
     pub fn fly(cfg: &SimConfig, enc: &SimEncounter) -> Result<Self, SimError> {
         let mut steps = Vec::with_capacity(enc.steps() + 1);
         let summary = run_with(cfg, enc, RunMode::Nominal, None, false, |r| {
-            steps.push(r.aircraft.map(|a| Surveillance { state: a.state, rates: a.rates }));
+            let [a, b] = &r.aircraft;
+            steps.push([
+                Surveillance { state: a.state, rates: a.rates },
+                Surveillance { state: b.state, rates: b.rates },
+            ]);
         })?;
-        let poses: Vec<_> = steps.iter().map(|s| s.map(|a| pose(&a.state, &a.rates))).collect();
+        let poses: Vec<_> = steps.iter().map(|[a, b]| [pose(&a.state, &a.rates), pose(&b.state, &b.rates)]).collect();
         let mut looks = Vec::with_capacity(steps.len());
         looks.push([None, None]);
         for m in 1..steps.len() {
