@@ -165,9 +165,9 @@ if [[ $mode == standin ]]; then
 #SBATCH --array=0-3
 #SBATCH --output=$out/slurm/array-%A_%a.out
 set -euo pipefail
-# encounters generate shards are 1-based (I/N); the Slurm array index is 0-based.
+# encounters generate shards are 0-based (I/N), like the Slurm array index.
 exec "$exe" encounters generate --count $count --seed 3 --threads 1 \\
-  --shard "\$((SLURM_ARRAY_TASK_ID + 1))/\$SLURM_ARRAY_TASK_COUNT" --out "$out/shard-\$SLURM_ARRAY_TASK_ID.jsonl"
+  --shard "\$SLURM_ARRAY_TASK_ID/\$SLURM_ARRAY_TASK_COUNT" --out "$out/shard-\$SLURM_ARRAY_TASK_ID.jsonl"
 EOF
   cat >"$out/slurm/merge.sbatch" <<EOF
 #!/bin/bash

@@ -5,9 +5,7 @@ use std::path::PathBuf;
 
 use crate::util::reference;
 use seebeseen::dynamics::{PointMass, fly};
-use seebeseen::encounter::{
-    Bins, EllipticArgument, EncounterConfig, KT_PER_FTPS, hmd_weight, shard_ids, vrelnorm_ftps,
-};
+use seebeseen::encounter::{Bins, EllipticArgument, EncounterConfig, KT_PER_FTPS, Shard, hmd_weight, vrelnorm_ftps};
 
 #[test]
 fn weight_test_vectors_of_spec_3_6() {
@@ -103,8 +101,8 @@ fn determinism_across_counts_threads_and_shards() {
     let (one_thread, _) = pool(1).install(|| g.generate(3, 1..=24, &|| {})).unwrap();
     assert_eq!(all, one_thread);
     let mut sharded = Vec::new();
-    for i in 1..=5 {
-        sharded.extend(g.generate(3, shard_ids(24, i, 5), &|| {}).unwrap().0);
+    for i in 0..5 {
+        sharded.extend(g.generate(3, Shard::new(i, 5).unwrap().ids(24), &|| {}).unwrap().0);
     }
     assert_eq!(all, sharded);
     // A larger count keeps the first encounters unchanged.

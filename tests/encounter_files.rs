@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use seebeseen::dynamics::{PointMass, fly};
-use seebeseen::encounter::{EncounterConfig, read_encounter_file, write_jsonl};
+use seebeseen::encounter::{EncounterConfig, Shard, read_encounter_file, write_jsonl};
 
 fn builtin() -> EncounterConfig {
     EncounterConfig::builtin_synthetic()
@@ -107,12 +107,15 @@ fn cli_generate_stats_and_errors() {
         "--out",
         out.to_str().unwrap(),
         "--shard",
-        "2/2",
+        "1/2",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("SYNTHETIC"));
     let (h, r) = read_encounter_file(&out).unwrap();
-    assert_eq!(h.shard, Some([2, 2]));
+    assert_eq!(h.shard, Some(Shard::new(1, 2).unwrap()));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let first = text.lines().next().unwrap();
+    assert!(first.contains(r#""version":2,"#) && first.contains(r#""shard":{"index":1,"count":2}"#), "{first}");
     assert_eq!(r.iter().map(|r| r.id).collect::<Vec<_>>(), (6..=10).collect::<Vec<_>>());
     let png_dir = dir.path().join("png");
     let o = run(&["encounters", "stats", out.to_str().unwrap(), "--png", png_dir.to_str().unwrap()]);
@@ -125,6 +128,52 @@ fn cli_generate_stats_and_errors() {
     let o = run(&["encounters", "generate", "--count", "0", "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).starts_with("seebeseen: --count 0"));
-    let o = run(&["encounters", "generate", "--count", "5", "--shard", "3/2", "--out", out.to_str().unwrap()]);
+    let o = run(&["encounters", "generate", "--count", "5", "--shard", "2/2", "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stderr).trim_end(),
+        "seebeseen: --shard 2/2: expected I/N with 0 ≤ I < N (0-based shard index, shard count ≥ 1)"
+    );
+    // Shard 0/2 + shard 1/2 = the unsharded set; every shard records its 0-based shard.
+    let whole = dir.path().join("whole.jsonl");
+    let first = dir.path().join("first.jsonl");
+    for (args, file) in [(vec![], &whole), (vec!["--shard", "0/2"], &first)] {
+        let mut a = vec!["encounters", "generate", "--count", "10", "--seed", "2", "--out", file.to_str().unwrap()];
+        a.extend(args);
+        assert!(run(&a).status.success());
+    }
+    let (h0, mut r0) = read_encounter_file(&first).unwrap();
+    let (hw, rw) = read_encounter_file(&whole).unwrap();
+    assert_eq!((h0.shard, hw.shard), (Some(Shard::new(0, 2).unwrap()), None));
+    r0.extend(r);
+    assert_eq!(r0, rw);
+}
+
+/// Files written before format version 2 stored the shard 1-based as `[i, n]`: read as `I = i − 1`.
+#[test]
+fn version_1_headers_with_one_based_shards_are_converted() {
+    let g = builtin().resolve(Path::new("<builtin>"), &[], None).unwrap();
+    let (recs, _) = g.generate(4, 6..=10, &|| {}).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("v1.jsonl");
+    let mut buf = Vec::new();
+    write_jsonl(&mut buf, &g.header(4, 10, Some(Shard::new(1, 2).unwrap())), &recs).unwrap();
+    let text = String::from_utf8(buf).unwrap();
+    let v1 = text.replacen(r#""version":2,"#, r#""version":1,"#, 1).replacen(
+        r#""shard":{"index":1,"count":2}"#,
+        r#""shard":[2,2]"#,
+        1,
+    );
+    assert_ne!(v1, text);
+    std::fs::write(&p, &v1).unwrap();
+    let (h, r) = read_encounter_file(&p).unwrap();
+    assert_eq!((h.version, h.shard, h.count), (1, Some(Shard::new(1, 2).unwrap()), 10));
+    assert_eq!(r, recs);
+    // A 1-based pair out of range is named.
+    std::fs::write(&p, v1.replacen(r#""shard":[2,2]"#, r#""shard":[0,2]"#, 1)).unwrap();
+    let e = read_encounter_file(&p).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!("{}: line 1: invalid JSON: version-1 shard [0, 2]: expected 1 ≤ i ≤ n (1-based)", p.display())
+    );
 }

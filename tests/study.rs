@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::util::reference;
+use seebeseen::encounter::Shard;
 use seebeseen::study::{Experiment, STUDY_TOML, merge, prepare};
 
 /// A small valid experiment: 2 synthetic sets × R {2, 5} (4 configurations).
@@ -195,7 +196,7 @@ fn merged_shards_equal_the_unsharded_run_and_threads_do_not_matter() {
     assert_eq!(reference_tree.len(), 4 + 4);
     let sharded = tmp.path().join("sharded");
     for i in [2, 0, 1] {
-        let s = pool(2).install(|| p.run(&sharded, Some((i, 3)), &|_| {})).unwrap();
+        let s = pool(2).install(|| p.run(&sharded, Some(Shard::new(i, 3).unwrap()), &|_| {})).unwrap();
         assert_eq!(s.work_dir, sharded.join(format!("shard-{i}-of-3")));
         assert!(!sharded.join("configurations.csv").exists(), "a shard writes only its own directory");
     }

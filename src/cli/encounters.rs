@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, bail};
-use seebeseen::encounter::{EncounterConfig, Stats, read_encounter_file, shard_ids, write_jsonl};
+use seebeseen::encounter::{EncounterConfig, Shard, Stats, read_encounter_file, write_jsonl};
 
 /// Arguments of `seebeseen encounters`.
 #[derive(Debug, clap::Args)]
@@ -34,7 +34,8 @@ enum Action {
         /// Output file (.jsonl), written atomically.
         #[arg(long)]
         out: PathBuf,
-        /// Generate only shard I of N (1-based, contiguous id ranges), e.g. 2/4.
+        /// Generate only shard I of N (0-based, 0 ≤ I < N, as for `seebeseen sweep`): the contiguous
+        /// ids ⌊I·count/N⌋+1 ..= ⌊(I+1)·count/N⌋, e.g. 1/4.
         #[arg(long, value_name = "I/N")]
         shard: Option<String>,
         /// Worker threads (default: all cores).
@@ -53,18 +54,6 @@ enum Action {
     },
 }
 
-fn parse_shard(s: &str) -> anyhow::Result<[u64; 2]> {
-    let (i, n) = s.split_once('/').with_context(|| format!("--shard {s:?}: expected I/N, e.g. 1/4"))?;
-    let (i, n): (u64, u64) = (
-        i.trim().parse().with_context(|| format!("--shard {s:?}: I is not an integer"))?,
-        n.trim().parse().with_context(|| format!("--shard {s:?}: N is not an integer"))?,
-    );
-    if n == 0 || i == 0 || i > n {
-        bail!("--shard {s:?}: expected 1 ≤ I ≤ N");
-    }
-    Ok([i, n])
-}
-
 /// Runs `seebeseen encounters`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.action {
@@ -72,7 +61,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             if count == 0 {
                 bail!("--count 0: expected at least 1 encounter");
             }
-            let shard = shard.as_deref().map(parse_shard).transpose()?;
+            let shard = shard.as_deref().map(super::sweep::parse_shard).transpose()?;
             let (cfg, cfg_path) = match &config {
                 Some(p) => (EncounterConfig::read(p)?, p.clone()),
                 None => (EncounterConfig::builtin_synthetic(), PathBuf::from("<builtin synthetic>")),
@@ -84,11 +73,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     "seebeseen: note: SYNTHETIC encounter set (built-in aircraft model, not an MIT LL encounter model)"
                 );
             }
-            let ids = match shard {
-                Some([i, n]) => shard_ids(count, i, n),
-                None => 1..=count,
-            };
-            let n = ids.end().saturating_sub(*ids.start()) + 1;
+            let ids = Shard::ids_of(shard, count);
+            let n = ids.clone().count() as u64;
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build()?;
             let bar = indicatif::ProgressBar::new(n);
             if let Ok(style) =

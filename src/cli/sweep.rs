@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, bail};
+use anyhow::Context;
+use seebeseen::encounter::Shard;
 use seebeseen::study::{Experiment, prepare};
 
 /// Arguments of `seebeseen sweep`.
@@ -30,18 +31,14 @@ pub struct Args {
     quiet: bool,
 }
 
-/// Parses `I/N` (0-based).
-pub fn parse_shard(s: &str) -> anyhow::Result<(u64, u64)> {
-    let parsed =
-        s.split_once('/').and_then(|(i, n)| Some((i.trim().parse::<u64>().ok()?, n.trim().parse::<u64>().ok()?)));
-    match parsed {
-        Some((i, n)) if n >= 1 && i < n => Ok((i, n)),
-        _ => bail!("--shard {s}: expected I/N with 0 ≤ I < N (0-based shard index, shard count ≥ 1)"),
-    }
+/// Parses `--shard I/N` (0-based, [`Shard::parse`]); shared by `sweep`, `study` and
+/// `encounters generate`, so all three give the same message.
+pub fn parse_shard(s: &str) -> anyhow::Result<Shard> {
+    Shard::parse(s).map_err(|e| anyhow::anyhow!("--shard {e}"))
 }
 
 /// `--shard`, else the Slurm array variables when both are set.
-pub fn shard_or_slurm(arg: Option<&str>) -> anyhow::Result<Option<(u64, u64)>> {
+pub fn shard_or_slurm(arg: Option<&str>) -> anyhow::Result<Option<Shard>> {
     if let Some(s) = arg {
         return parse_shard(s).map(Some);
     }
@@ -69,7 +66,7 @@ pub fn execute(
     exp: &Experiment,
     exp_path: &Path,
     out: &Path,
-    shard: Option<(u64, u64)>,
+    shard: Option<Shard>,
     threads: usize,
     no_report: bool,
     quiet: bool,
@@ -95,8 +92,8 @@ pub fn execute(
         stats.work_dir.display()
     );
     match shard {
-        Some((_, n)) => {
-            eprintln!("seebeseen: shard done; after all {n} shards run `seebeseen merge {}`", out.display())
+        Some(s) => {
+            eprintln!("seebeseen: shard done; after all {} shards run `seebeseen merge {}`", s.count(), out.display())
         }
         None if !no_report => report(out)?,
         None => {}

@@ -9,6 +9,7 @@
 use std::io::{BufRead, Write};
 use std::path::Path;
 
+use super::shard::Shard;
 use crate::dynamics::{AircraftState, ControlScript, ScriptError, ScriptRow};
 use crate::io::{Located, Location};
 use crate::math::Real;
@@ -16,7 +17,9 @@ use crate::math::Real;
 /// Format name in the header line.
 pub const FORMAT_NAME: &str = "seebeseen-encounters";
 /// Newest format version this build reads and the one it writes.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version 2 writes the header's `shard` as `{"index": I, "count": N}` (0-based); version 1
+/// wrote `[i, n]` (1-based), still read (converted to 0-based).
+pub const FORMAT_VERSION: u32 = 2;
 
 /// What was wrong with an encounter file.
 #[derive(Debug, thiserror::Error)]
@@ -68,8 +71,9 @@ pub struct FileHeader {
     pub seed: u64,
     /// Total number of encounters of the set (ids 1..=count).
     pub count: u64,
-    /// Shard `[i, n]` (1-based) when this file holds one shard, else `null`.
-    pub shard: Option<[u64; 2]>,
+    /// The shard this file holds (`{"index": I, "count": N}`, 0-based; version-1 `[i, n]`
+    /// 1-based pairs are converted on read), else `null` for the whole set.
+    pub shard: Option<Shard>,
     /// Model provenance per role.
     pub models: Vec<ModelProvenance>,
     /// The resolved generator configuration (echo, for reproducibility).

@@ -6,6 +6,7 @@ use rayon::prelude::*;
 use super::aircraft::AircraftModel;
 use super::format::{EncounterRecord, FORMAT_NAME, FORMAT_VERSION, FileHeader, ModelProvenance};
 use super::pairing::{PairingConfig, PairingError, Rejections, Workspace, generate_one};
+use super::shard::Shard;
 
 /// A resolved encounter-set generator (see [`super::EncounterConfig::resolve`]).
 #[derive(Debug, Clone)]
@@ -16,13 +17,6 @@ pub struct Generator {
     classes: [String; 2],
     provenance: Vec<ModelProvenance>,
     config_echo: serde_json::Value,
-}
-
-/// Shard `index` (1-based) of `count` shards: ids `⌊(i−1)·N/k⌋ + 1 ..= ⌊i·N/k⌋`.
-pub fn shard_ids(total: u64, index: u64, count: u64) -> std::ops::RangeInclusive<u64> {
-    let lo = (index - 1) as u128 * total as u128 / count as u128;
-    let hi = index as u128 * total as u128 / count as u128;
-    (lo as u64 + 1)..=(hi as u64)
 }
 
 impl Generator {
@@ -53,8 +47,8 @@ impl Generator {
         &self.models
     }
 
-    /// File header for a run.
-    pub fn header(&self, seed: u64, count: u64, shard: Option<[u64; 2]>) -> FileHeader {
+    /// File header for a run (`shard`: the 0-based shard this file holds, if any).
+    pub fn header(&self, seed: u64, count: u64, shard: Option<Shard>) -> FileHeader {
         FileHeader {
             format: FORMAT_NAME.into(),
             version: FORMAT_VERSION,
@@ -101,23 +95,5 @@ impl Generator {
             })
             .collect();
         Ok((records, total))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn shards_partition_the_ids() {
-        for (n, k) in [(10u64, 3u64), (7, 7), (5, 8), (100_000, 6)] {
-            let mut next = 1;
-            for i in 1..=k {
-                let r = shard_ids(n, i, k);
-                assert_eq!(*r.start(), next);
-                next = r.end() + 1;
-            }
-            assert_eq!(next, n + 1);
-        }
     }
 }

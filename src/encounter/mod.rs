@@ -14,6 +14,7 @@
 //!    configured minimum (3.5 nmi, enforced explicitly — the tool never enforces it, §3.7 item 2),
 //!    HMD/VMD mismatch, filters, TCA (seconds semantics; [`TcaCheck::IndexCompat`] for the tool's).
 //! 4. [`Generator`] runs ids in parallel; streams are keyed by (seed, id, purpose, trial).
+//!    [`Shard`] (0-based `I/N`) selects a contiguous id range; shared with `study`.
 //! 5. [`write_jsonl`] / [`read_encounter_file`] store and load encounter files; [`read_scripted`]
 //!    reads DEGAS scripted encounters.
 //! 6. [`fetch_models`] downloads the model files at a pinned commit (sha256-verified).
@@ -26,6 +27,7 @@ mod generate;
 mod model_file;
 mod pairing;
 mod screen;
+mod shard;
 mod stats;
 mod synthetic;
 mod weight;
@@ -37,7 +39,7 @@ pub use fetch::{
     FetchError, FetchStatus, MODEL_ASSETS, MODEL_COMMIT, MODEL_REPO, ModelAsset, default_base_url, fetch_models,
 };
 pub use format::*;
-pub use generate::{Generator, shard_ids};
+pub use generate::Generator;
 pub use model_file::{CountTable, EncounterModel, ModelFileError, Network};
 pub use pairing::{
     AircraftFilter, FilterMode, KT_PER_FTPS, PURPOSE_INT, PURPOSE_OWN, PURPOSE_PAIR, PairingConfig, PairingError,
@@ -47,6 +49,7 @@ pub use screen::{
     ScriptScreen, VMD_SCREEN_FACTOR, VMD_SCREEN_MIN_SPEED_FTPS, VMD_SCREEN_SLACK_FT, VmdScreen, screen_script,
     vmd_surely_outside,
 };
+pub use shard::{SHARD_EXPECTED, Shard, ShardError};
 pub use stats::{Histogram, Stats};
 pub use synthetic::SyntheticModel;
 pub use weight::{Bins, EllipticArgument, elliptic_e, hmd_weight, vrelnorm_ftps};

@@ -25,11 +25,6 @@ use crate::io::Location;
 /// First line of a chunk file.
 pub const CHUNK_MAGIC: &str = "seebeseen-study-chunk 1";
 
-/// The id range of shard `index` (0-based) of `count`: `⌊I·N/k⌋+1 ..= ⌊(I+1)·N/k⌋`.
-pub fn shard_range(total: u64, index: u64, count: u64) -> RangeInclusive<u64> {
-    crate::encounter::shard_ids(total, index + 1, count)
-}
-
 /// The chunks of a shard's id range: cut at multiples of `chunk`.
 pub fn chunk_ranges(ids: RangeInclusive<u64>, chunk: u64) -> Vec<(u64, u64)> {
     let (mut lo, hi) = (*ids.start(), *ids.end());
@@ -151,8 +146,6 @@ mod tests {
         assert_eq!(chunk_ranges(1..=2500, 1000), vec![(1, 1000), (1001, 2000), (2001, 2500)]);
         assert_eq!(chunk_ranges(334..=666, 100), vec![(334, 400), (401, 500), (501, 600), (601, 666)]);
         assert_eq!(chunk_ranges(RangeInclusive::new(5, 4), 100), vec![]);
-        assert_eq!(shard_range(10, 0, 3), 1..=3);
-        assert_eq!(shard_range(10, 2, 3), 7..=10);
     }
 
     #[test]

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use super::StudyError;
 use super::results::{Plan, write_results};
 use super::runner::{RunStats, assemble, utc_now, write_timing};
+use crate::encounter::Shard;
 use crate::io::{Location, atomic_write, with_path};
 
 /// What a merge found.
@@ -86,7 +87,8 @@ pub fn merge(dir: &Path) -> Result<MergeStats, StudyError> {
             return Err(invalid(&exp_file, "holds a different experiment than the shards".into()));
         }
     }
-    let shards: Vec<(PathBuf, (u64, u64))> = dirs.iter().cloned().zip((0..n).map(|i| (i, n))).collect();
+    let shards: Vec<(PathBuf, Option<Shard>)> =
+        dirs.iter().cloned().zip((0..n).map(|i| Shard::new(i, n).ok())).collect();
     let (rows, failures) = assemble(&plan, &shards)?;
     atomic_write(&exp_file, toml.as_bytes())?;
     let total: u64 = plan.sets.iter().map(|s| s.count).sum();

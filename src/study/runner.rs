@@ -10,12 +10,12 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use super::StudyError;
-use super::chunks::{Chunk, Failure, chunk_path, chunk_ranges, shard_range};
+use super::chunks::{Chunk, Failure, chunk_path, chunk_ranges};
 use super::experiment::Experiment;
 use super::grid::{Configuration, expand};
 use super::results::{Plan, SetPlan, encounter_row, write_results};
 use super::scenario::{AreaSources, ResolvedSet, Scenario, daa_config, resolve_set};
-use crate::encounter::Workspace;
+use crate::encounter::{Shard, Workspace};
 use crate::io::{Location, atomic_write, sha256_hex, with_path};
 use crate::metrics::WellClearThresholds;
 use crate::sim::{SimConfig, SimEncounter};
@@ -105,9 +105,9 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
 }
 
 /// The work directory of a shard (`DIR/shard-I-of-N`) or DIR itself.
-pub fn work_dir(out: &Path, shard: Option<(u64, u64)>) -> PathBuf {
+pub fn work_dir(out: &Path, shard: Option<Shard>) -> PathBuf {
     match shard {
-        Some((i, n)) => out.join(format!("shard-{i}-of-{n}")),
+        Some(s) => out.join(s.dir_name()),
         None => out.to_path_buf(),
     }
 }
@@ -166,9 +166,8 @@ impl Prepared {
     }
 
     /// Encounters this shard runs (all sets).
-    pub fn encounters(&self, shard: Option<(u64, u64)>) -> u64 {
-        let (i, n) = shard.unwrap_or((0, 1));
-        self.plan.sets.iter().map(|s| shard_range(s.count, i, n).count() as u64).sum()
+    pub fn encounters(&self, shard: Option<Shard>) -> u64 {
+        self.plan.sets.iter().map(|s| Shard::ids_of(shard, s.count).count() as u64).sum()
     }
 
     /// The grid.
@@ -233,7 +232,7 @@ impl Prepared {
     pub fn run(
         &self,
         out: &Path,
-        shard: Option<(u64, u64)>,
+        shard: Option<Shard>,
         progress: &(dyn Fn(u64) + Sync),
     ) -> Result<RunStats, StudyError> {
         let start = Instant::now();
@@ -251,12 +250,11 @@ impl Prepared {
             }
         }
         claim_dir(&dir, &self.toml, &self.plan)?;
-        let (i, n) = shard.unwrap_or((0, 1));
         let (mut computed, mut reused) = (0, 0);
         for (s, set) in self.plan.sets.iter().enumerate() {
             let ks = self.configs_of(s);
             let ids: Vec<&str> = ks.iter().map(|&k| self.plan.configurations[k].id.as_str()).collect();
-            for (lo, hi) in chunk_ranges(shard_range(set.count, i, n), self.plan.chunk_encounters) {
+            for (lo, hi) in chunk_ranges(Shard::ids_of(shard, set.count), self.plan.chunk_encounters) {
                 let path = chunk_path(&dir, &set.short, lo, hi);
                 if Chunk::read(&path, &self.plan.experiment_sha256, &set.short, lo, hi, &ids)?.is_some() {
                     reused += 1;
@@ -269,7 +267,7 @@ impl Prepared {
             }
         }
         if shard.is_none() {
-            let (rows, failures) = assemble(&self.plan, &[(dir.clone(), (0, 1))])?;
+            let (rows, failures) = assemble(&self.plan, &[(dir.clone(), None)])?;
             write_results(&dir, &self.plan, &rows, &failures, self.encounters(None))?;
         }
         let stats = RunStats {
@@ -285,16 +283,19 @@ impl Prepared {
     }
 }
 
-/// Reads every chunk of the given (work dir, shard) pairs into per-configuration rows (id order)
-/// and the failures (sorted by configuration, then encounter id).
-pub fn assemble(plan: &Plan, shards: &[(PathBuf, (u64, u64))]) -> Result<(Vec<Vec<String>>, Vec<Failure>), StudyError> {
+/// Reads every chunk of the given (work dir, shard) pairs (`None`: the whole set) into
+/// per-configuration rows (id order) and the failures (sorted by configuration, then encounter id).
+pub fn assemble(
+    plan: &Plan,
+    shards: &[(PathBuf, Option<Shard>)],
+) -> Result<(Vec<Vec<String>>, Vec<Failure>), StudyError> {
     let mut rows: Vec<Vec<String>> = vec![Vec::new(); plan.configurations.len()];
     let mut failures = Vec::new();
     for (s, set) in plan.sets.iter().enumerate() {
         let ks: Vec<usize> = (0..plan.configurations.len()).filter(|&k| plan.configurations[k].set == s).collect();
         let ids: Vec<&str> = ks.iter().map(|&k| plan.configurations[k].id.as_str()).collect();
-        for (dir, (i, n)) in shards {
-            for (lo, hi) in chunk_ranges(shard_range(set.count, *i, *n), plan.chunk_encounters) {
+        for (dir, shard) in shards {
+            for (lo, hi) in chunk_ranges(Shard::ids_of(*shard, set.count), plan.chunk_encounters) {
                 let path = chunk_path(dir, &set.short, lo, hi);
                 let chunk =
                     Chunk::read(&path, &plan.experiment_sha256, &set.short, lo, hi, &ids)?.ok_or_else(|| {
