@@ -1,0 +1,125 @@
+//! The experiment file (TOML, unit-suffixed keys, unknown keys rejected): seed, encounter sets,
+//! area-table sources, fixed parameters and axes. [`Experiment::parse`] checks everything that
+//! can be checked without loading files, so a bad file fails before any work starts; the
+//! errors name the file, the line, the key and what was expected. [`Experiment::normalised`]
+//! fills in every default; its TOML text is what `DIR/experiment.toml` holds and what the
+//! experiment hash is computed over.
+//!
+//! One job per file:
+//! - `schema`: the TOML tables and their keys (units, defaults, allowed names);
+//! - `keys`: unknown-key suggestions and the line of a key (for located messages);
+//! - `validate`: checks of names, counts, ranges, axes and contradictory settings;
+//! - this file: the [`Experiment`] itself: parse, read, id prefixes, normalisation, TOML text.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::StudyError;
+use crate::io::Location;
+
+mod keys;
+mod schema;
+mod validate;
+
+pub use schema::*;
+
+/// A whole experiment file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Experiment {
+    /// Experiment name.
+    pub name: String,
+    /// Seed of encounter generation, pilot and acquisition streams (shared by all configurations:
+    /// common random numbers) and of the bootstrap (keyed by seed and configuration id).
+    pub seed: u64,
+    /// Bootstrap resamples B (≥ 1, default 1000).
+    #[serde(default = "default_resamples")]
+    pub bootstrap_resamples: usize,
+    /// Encounters per checkpoint chunk (≥ 1, default 1000).
+    #[serde(default = "default_chunk")]
+    pub chunk_encounters: u64,
+    /// DAIDALUS v2.0.1 configuration file (relative to the experiment file); default: built in.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub daa_config: Option<String>,
+    /// Single-valued parameters.
+    #[serde(default)]
+    pub fixed: Fixed,
+    /// Axes.
+    #[serde(default)]
+    pub axes: Axes,
+    /// Encounter sets.
+    #[serde(default, rename = "encounter_set")]
+    pub encounter_sets: Vec<SetSpec>,
+    /// Named area-table sources beside the built-in `seebeseen`.
+    #[serde(default, rename = "area_source", skip_serializing_if = "Vec::is_empty")]
+    pub area_sources: Vec<AreaSourceSpec>,
+}
+
+fn default_resamples() -> usize {
+    DEFAULT_RESAMPLES
+}
+fn default_chunk() -> u64 {
+    DEFAULT_CHUNK
+}
+
+impl Experiment {
+    /// Parses and validates an experiment text (`path` is used in messages only).
+    pub fn parse(text: &str, path: &Path) -> Result<Self, StudyError> {
+        let exp: Experiment = toml::from_str(text).map_err(|e| {
+            let mut loc = Location::file(path);
+            loc.line = e.span().map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            StudyError::Invalid { location: loc, message: keys::unknown_key_message(e.message()) }
+        })?;
+        exp.validate(text, path)?;
+        Ok(exp)
+    }
+
+    /// Reads, parses and validates an experiment file.
+    pub fn read(path: &Path) -> Result<Self, StudyError> {
+        let text = std::fs::read_to_string(path).map_err(|e| StudyError::Invalid {
+            location: Location::file(path),
+            message: format!("cannot read the experiment file: {e}"),
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// The id prefix of set `i` (its `short`, else its name).
+    pub fn short(&self, i: usize) -> &str {
+        let s = &self.encounter_sets[i];
+        s.short.as_deref().unwrap_or(&s.name)
+    }
+
+    /// Every default filled in: `[fixed]` holds each parameter that is not an axis.
+    pub fn normalised(&self) -> Experiment {
+        let mut e = self.clone();
+        let (f, a) = (&mut e.fixed, &e.axes);
+        let fill_num = |v: &mut Option<f64>, axis: bool, d: f64| {
+            if !axis && v.is_none() {
+                *v = Some(d);
+            }
+        };
+        fill_num(&mut f.visual_range_nmi, a.visual_range_nmi.is_some(), 3.0);
+        fill_num(&mut f.beta_per_sr_s, a.beta_per_sr_s.is_some(), 17000.0);
+        fill_num(&mut f.delay_s, a.delay_s.is_some(), 10.0);
+        let fill = |v: &mut Option<String>, axis: bool, d: &str| {
+            if !axis && v.is_none() {
+                *v = Some(d.to_string());
+            }
+        };
+        fill(&mut f.scan, a.scan.is_some(), "weighted");
+        fill(&mut f.fov, a.fov.is_some(), "study");
+        fill(&mut f.area_source, a.area_source.is_some(), BUILTIN_AREA_SOURCE);
+        fill(&mut f.pilot, a.pilot.is_some(), "stochastic");
+        fill(&mut f.see, a.see.is_some(), "both");
+        fill(&mut f.post_acquisition, a.post_acquisition.is_some(), "latch");
+        e
+    }
+
+    /// The normalised TOML text (`DIR/experiment.toml`).
+    pub fn to_toml(&self) -> Result<String, StudyError> {
+        let body = toml::to_string(&self.normalised())
+            .map_err(|e| StudyError::Setup(format!("cannot serialise the experiment: {e}")))?;
+        Ok(format!("# seebeseen experiment (normalised: every default filled in)\n{body}"))
+    }
+}

@@ -1,0 +1,150 @@
+//! The experiment file's tables and keys (`docs/study.md`): every key carries its unit, unknown
+//! keys are rejected (`deny_unknown_fields`), and the allowed names of the named parameters.
+
+use serde::{Deserialize, Serialize};
+
+/// Default bootstrap resamples B (avoidance.md §5.4: B ≥ 1000).
+pub const DEFAULT_RESAMPLES: usize = 1000;
+/// Default checkpoint size, encounters per chunk.
+pub const DEFAULT_CHUNK: u64 = 1000;
+/// The built-in area-table source name (the tables embedded in the binary).
+pub const BUILTIN_AREA_SOURCE: &str = "seebeseen";
+
+/// Scan pattern names (`acquisition::Scan::from_names`, expected-value mode).
+pub const SCANS: &[&str] = &["none", "uniform", "weighted"];
+/// Field-of-view names: the study's (120/80/15/17 deg), DEGAS's (110/90/35/20), unlimited.
+pub const FOVS: &[&str] = &["study", "degas", "unlimited"];
+/// Pilot-model modes.
+pub const PILOTS: &[&str] = &["stochastic", "deterministic"];
+/// Who sees and maneuvers.
+pub const SEES: &[&str] = &["none", "own", "int", "both"];
+/// Behaviour after acquisition.
+pub const POSTS: &[&str] = &["latch", "track-while-in-fov"];
+
+/// How a set's encounters are made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GeneratorKind {
+    /// Built-in synthetic aircraft model on the set's geometry (no files; labelled synthetic).
+    Synthetic,
+    /// MIT LL em-model-manned-bayes model files (found in `model_dir`).
+    MitLl,
+}
+
+/// One `[[encounter_set]]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SetSpec {
+    /// Set name (e.g. "fixed-wing"); the `encounter_set` column.
+    pub name: String,
+    /// Slug prefix of its configuration ids (default: the name), `[a-z0-9_-]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub short: Option<String>,
+    /// `synthetic` or `mit-ll`.
+    pub generator: GeneratorKind,
+    /// Geometry config: built-in `fixed-wing` / `rotary-wing` (configs/encounters/) or a TOML path
+    /// (relative to the experiment file).
+    pub encounter_config: String,
+    /// Encounters in the set (ids 1..=count).
+    pub count: u64,
+    /// `mit-ll`: directory (or file) holding the model files (relative to the experiment file).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model_dir: Option<String>,
+    /// Ownship airframe (ICAO); default from the class (c172 fixed-wing, r22 rotorcraft).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ownship: Option<String>,
+    /// Intruder airframe (ICAO); default as for the ownship.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intruder: Option<String>,
+}
+
+/// One `[[area_source]]`: a DEGAS-format table directory (or CSV / areas.bin) under a name.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AreaSourceSpec {
+    /// Name used by the `area_source` axis (not `seebeseen`, which is built in).
+    pub name: String,
+    /// Path (relative to the experiment file).
+    pub path: String,
+}
+
+/// Single-valued parameters (`[fixed]`); every key may instead be an axis.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fixed {
+    /// Meteorological visual range R, nmi (> 0). Default 3 (the VFR minimum).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub visual_range_nmi: Option<f64>,
+    /// Search effectiveness β, sr⁻¹·s⁻¹ (≥ 0). Default 17000.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beta_per_sr_s: Option<f64>,
+    /// Scan pattern (`none|uniform|weighted`). Default weighted.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scan: Option<String>,
+    /// Field of view (`study|degas|unlimited`). Default study.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fov: Option<String>,
+    /// Delay from acquisition to the pilot trigger, s (≥ 0). Default 10.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delay_s: Option<f64>,
+    /// Ownship airframe for every set (overrides the class default).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ownship: Option<String>,
+    /// Intruder airframe for every set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intruder: Option<String>,
+    /// Area-table source name. Default `seebeseen`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub area_source: Option<String>,
+    /// Pilot model (`stochastic|deterministic`). Default stochastic.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pilot: Option<String>,
+    /// Who sees and maneuvers (`none|own|int|both`). Default both.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub see: Option<String>,
+    /// After acquisition (`latch|track-while-in-fov`). Default latch.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub post_acquisition: Option<String>,
+}
+
+/// Multi-valued parameters (`[axes]`): the grid is their Cartesian product per set.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axes {
+    /// R values, nmi.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub visual_range_nmi: Option<Vec<f64>>,
+    /// β values, sr⁻¹·s⁻¹.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beta_per_sr_s: Option<Vec<f64>>,
+    /// Scan patterns.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scan: Option<Vec<String>>,
+    /// Fields of view.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fov: Option<Vec<String>>,
+    /// Response delays, s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delay_s: Option<Vec<f64>>,
+    /// Ownship airframes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ownship: Option<Vec<String>>,
+    /// Intruder airframes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intruder: Option<Vec<String>>,
+    /// Area-table sources.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub area_source: Option<Vec<String>>,
+    /// Pilot modes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pilot: Option<Vec<String>>,
+    /// Who sees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub see: Option<Vec<String>>,
+    /// Post-acquisition behaviours.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub post_acquisition: Option<Vec<String>>,
+    /// Subset of the declared encounter sets (default: all).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub encounter_set: Option<Vec<String>>,
+}
