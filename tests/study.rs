@@ -318,3 +318,49 @@ count = 150
     assert!(r("c-r2-b4250") > r("c-r5-b4250"), "R helps at β = 4250");
     assert!(r("c-r2-b17000") > r("c-r5-b17000"), "R helps at β = 17000");
 }
+
+/// One results-row schema: a directory written by the study writer is read by the report reader,
+/// and re-serialising what it read gives the files byte for byte.
+#[test]
+fn the_report_reader_reads_what_the_study_writer_writes() {
+    use seebeseen::report::ResultsDir;
+    use seebeseen::study::rows::to_line;
+    use seebeseen::study::{CONFIGURATION_COLUMNS, ENCOUNTER_COLUMNS};
+    let Some(daa) = daa_conf() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let exp_path = tmp.path().join("exp.toml");
+    let exp = Experiment::parse(&small_toml(&daa, 6, 3), &exp_path).unwrap();
+    let p = prepare(&exp, &exp_path).unwrap();
+    let out = tmp.path().join("out");
+    p.run(&out, None, &|_| {}).unwrap();
+    let r = ResultsDir::read(&out).unwrap();
+    let ids: Vec<&str> = r.configurations.iter().map(|c| c.config_id.as_str()).collect();
+    let planned: Vec<&str> = p.configurations().iter().map(|c| c.id.as_str()).collect();
+    assert_eq!(ids, planned);
+    let mut text = format!("{CONFIGURATION_COLUMNS}\n");
+    for c in &r.configurations {
+        assert!(c.extra.is_empty(), "{:?}", c.extra);
+        assert_eq!((c.post_acquisition.as_str(), c.n_encounters, c.n_failed), ("latch", 6.0, 0.0));
+        text += &(to_line(c).unwrap() + "\n");
+        let rows = r.encounters(&c.config_id).unwrap();
+        assert_eq!(rows.iter().map(|e| e.encounter_id).collect::<Vec<_>>(), (1..=6).collect::<Vec<_>>());
+        assert_eq!(rows.iter().filter(|e| e.nom_nmac).count() as f64, c.n_nominal_nmac);
+        let mut enc = format!("{ENCOUNTER_COLUMNS}\n");
+        for e in &rows {
+            enc += &(to_line(e).unwrap() + "\n");
+        }
+        assert_eq!(enc, std::fs::read_to_string(r.encounters_path(&c.config_id)).unwrap());
+    }
+    assert_eq!(text, std::fs::read_to_string(out.join("configurations.csv")).unwrap());
+    // A renamed column is a located error of the reader, not a silently empty figure.
+    let renamed = text.replacen("rr_ci_lo", "rr_low", 1);
+    std::fs::write(out.join("configurations.csv"), renamed).unwrap();
+    let e = ResultsDir::read(&out).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!(
+            "{}: line 1: field rr_ci_lo: missing column (expected header with rr_ci_lo)",
+            out.join("configurations.csv").display()
+        )
+    );
+}

@@ -12,6 +12,7 @@
 //!   once nominal and once mitigated per configuration of its set; rayon over encounters;
 //!   checkpoint chunks (atomic) so a rerun resumes; shards `I/N` run contiguous id ranges.
 //! - [`merge`]: shard directories → the same files as an unsharded run, byte for byte.
+//! - [`rows`]: the results-row schema (column names + row types) shared with `report::results`.
 //!
 //! All configurations share the seed, so they see the same encounters and the same pilot and
 //! acquisition random numbers (common random numbers): differences between configurations are
@@ -23,13 +24,15 @@ pub mod experiment;
 pub mod grid;
 pub mod merge;
 pub mod results;
+pub mod rows;
 pub mod runner;
 pub mod scenario;
 
 pub use experiment::{AreaSourceSpec, Axes, Experiment, Fixed, GeneratorKind, SetSpec};
 pub use grid::{Configuration, expand};
 pub use merge::{MergeStats, merge};
-pub use results::{CONFIGURATION_COLUMNS, ENCOUNTER_COLUMNS, Plan};
+pub use results::Plan;
+pub use rows::{CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow};
 pub use runner::{Prepared, RunStats, prepare, work_dir};
 pub use scenario::{Scenario, default_airframe};
 

@@ -11,21 +11,14 @@ use serde::{Deserialize, Serialize};
 
 use super::StudyError;
 use super::grid::Configuration;
+use super::rows::{
+    CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow, FAILURE_COLUMNS, from_line, header,
+    to_line,
+};
 use crate::io::atomic_write;
 use crate::metrics::{BootstrapConfig, PairedOutcome, RunOutcome, bootstrap_ci, risk_ratio};
 use crate::rng::{fnv1a64, splitmix64};
 use crate::sweep::RunResult;
-
-/// `encounters/<config_id>.csv` header.
-pub const ENCOUNTER_COLUMNS: &str = "encounter_id,weight,nom_nmac,mit_nmac,nom_hmd_ft,nom_vmd_ft,nom_tca_s,mit_hmd_ft,\
-mit_vmd_ft,mit_tca_s,nom_lowc,mit_lowc,own_acquired,own_t_acq_s,int_acquired,int_t_acq_s,own_t_maneuver_s,\
-int_t_maneuver_s";
-
-/// `configurations.csv` header.
-pub const CONFIGURATION_COLUMNS: &str = "config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,\
-beta_per_sr_s,scan,fov,delay_s,pilot,see,post_acquisition,n_encounters,n_failed,n_nominal_nmac,n_mitigated_nmac,rr,\
-rr_unresolved,rr_induced,rr_sigma,rr_ci_lo,rr_ci_hi,unresolved_ci_lo,unresolved_ci_hi,induced_ci_lo,induced_ci_hi,\
-lowc_ratio,p_acq_own,p_acq_int";
 
 /// One encounter set as run (manifest entry).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -66,68 +59,39 @@ pub struct Plan {
     pub configurations: Vec<Configuration>,
 }
 
-fn opt(x: Option<f64>) -> String {
-    x.map_or_else(|| "NaN".to_string(), |v| v.to_string())
+fn opt(x: Option<f64>) -> f64 {
+    x.unwrap_or(f64::NAN)
 }
 
-/// One `encounters/<config_id>.csv` row (no newline).
-pub fn encounter_row(id: u64, weight: f64, nominal: &RunOutcome, mitigated: &RunResult) -> String {
+/// One `encounters/<config_id>.csv` row ([`EncounterRow`]).
+pub fn encounter_row(id: u64, weight: f64, nominal: &RunOutcome, mitigated: &RunResult) -> EncounterRow {
     let (n, m) = (&nominal.common, &mitigated.outcome.common);
     let [own, int] = &mitigated.acquisition;
-    format!(
-        "{id},{weight},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-        u8::from(n.nmac),
-        u8::from(m.nmac),
-        n.hmd_ft,
-        n.vmd_ft,
-        n.tca_s,
-        m.hmd_ft,
-        m.vmd_ft,
-        m.tca_s,
-        u8::from(nominal.well_clear.lowc),
-        u8::from(mitigated.outcome.well_clear.lowc),
-        u8::from(own.acquired),
-        opt(own.t_acquisitions_s.first().copied()),
-        u8::from(int.acquired),
-        opt(int.t_acquisitions_s.first().copied()),
-        opt(own.t_first_maneuver_s),
-        opt(int.t_first_maneuver_s),
-    )
-}
-
-/// The fields of a row the ratios need.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct RowFacts {
-    weight: f64,
-    nom_nmac: bool,
-    mit_nmac: bool,
-    nom_lowc: bool,
-    mit_lowc: bool,
-    own_before_tca: bool,
-    int_before_tca: bool,
-}
-
-fn facts(row: &str) -> Result<RowFacts, String> {
-    let f: Vec<&str> = row.split(',').collect();
-    if f.len() != 18 {
-        return Err(format!("row with {} fields (expected 18): {row}", f.len()));
+    EncounterRow {
+        encounter_id: id,
+        weight,
+        nom_nmac: n.nmac,
+        mit_nmac: m.nmac,
+        nom_hmd_ft: n.hmd_ft,
+        nom_vmd_ft: n.vmd_ft,
+        nom_tca_s: n.tca_s,
+        mit_hmd_ft: m.hmd_ft,
+        mit_vmd_ft: m.vmd_ft,
+        mit_tca_s: m.tca_s,
+        nom_lowc: nominal.well_clear.lowc,
+        mit_lowc: mitigated.outcome.well_clear.lowc,
+        own_acquired: own.acquired,
+        own_t_acq_s: opt(own.t_acquisitions_s.first().copied()),
+        int_acquired: int.acquired,
+        int_t_acq_s: opt(int.t_acquisitions_s.first().copied()),
+        own_t_maneuver_s: opt(own.t_first_maneuver_s),
+        int_t_maneuver_s: opt(int.t_first_maneuver_s),
     }
-    let num = |i: usize| f[i].parse::<f64>().map_err(|_| format!("field {i} `{}` is not a number", f[i]));
-    let flag = |i: usize| match f[i] {
-        "0" => Ok(false),
-        "1" => Ok(true),
-        x => Err(format!("field {i} `{x}` is not 0/1")),
-    };
-    let tca = num(6)?;
-    Ok(RowFacts {
-        weight: num(1)?,
-        nom_nmac: flag(2)?,
-        mit_nmac: flag(3)?,
-        nom_lowc: flag(10)?,
-        mit_lowc: flag(11)?,
-        own_before_tca: num(13)? < tca,
-        int_before_tca: num(15)? < tca,
-    })
+}
+
+/// Acquired before the nominal TCA (NaN times compare false).
+fn before_tca(t_s: f64, r: &EncounterRow) -> bool {
+    t_s < r.nom_tca_s
 }
 
 /// The bootstrap seed of a configuration: keyed by the experiment seed and the configuration
@@ -136,10 +100,16 @@ pub fn bootstrap_seed(seed: u64, config_id: &str) -> u64 {
     splitmix64(seed ^ fnv1a64(config_id.as_bytes()))
 }
 
-/// A `configurations.csv` row from the configuration's rows.
-fn configuration_row(plan: &Plan, c: &Configuration, rows: &[String], n_failed: usize) -> Result<String, String> {
-    let facts: Vec<RowFacts> = rows.iter().map(|r| facts(r)).collect::<Result<_, _>>()?;
-    let pairs = |m: fn(&RowFacts) -> bool, n: fn(&RowFacts) -> bool| -> Vec<PairedOutcome> {
+/// A `configurations.csv` row from the configuration's encounter rows (CSV lines).
+fn configuration_row(
+    plan: &Plan,
+    c: &Configuration,
+    rows: &[String],
+    n_failed: usize,
+) -> Result<ConfigurationRow, String> {
+    let columns = header(ENCOUNTER_COLUMNS);
+    let facts: Vec<EncounterRow> = rows.iter().map(|r| from_line(r, &columns)).collect::<Result<_, _>>()?;
+    let pairs = |m: fn(&EncounterRow) -> bool, n: fn(&EncounterRow) -> bool| -> Vec<PairedOutcome> {
         facts.iter().map(|f| PairedOutcome { weight: f.weight, mitigated: m(f), nominal: n(f) }).collect()
     };
     let nmac = pairs(|f| f.mit_nmac, |f| f.nom_nmac);
@@ -162,51 +132,45 @@ fn configuration_row(plan: &Plan, c: &Configuration, rows: &[String], n_failed: 
     };
     let lowc = risk_ratio(&pairs(|f| f.mit_lowc, |f| f.nom_lowc)).map_or(f64::NAN, |e| e.ratio);
     let sw: f64 = facts.iter().map(|f| f.weight).sum();
-    let p_acq = |sel: fn(&RowFacts) -> bool| {
+    let p_acq = |sel: fn(&EncounterRow) -> bool| {
         if sw > 0.0 { facts.iter().filter(|f| sel(f)).map(|f| f.weight).sum::<f64>() / sw } else { f64::NAN }
     };
     // `+ 0.0` turns the −0 of empty f64 sums into 0.
     let g = |f: fn(&crate::metrics::RatioEstimate) -> f64| est.as_ref().map_or(f64::NAN, f) + 0.0;
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
-        c.id,
-        c.encounter_set,
-        c.area_source,
-        c.ownship,
-        c.intruder,
-        c.visual_range_nmi,
-        c.beta_per_sr_s,
-        c.scan,
-        c.fov,
-        c.delay_s,
-        c.pilot,
-        c.see,
-        c.post_acquisition,
-        facts.len(),
-        n_failed,
-        facts.iter().filter(|f| f.nom_nmac).count(),
-        facts.iter().filter(|f| f.mit_nmac).count(),
-    );
-    let _ = write!(
-        s,
-        "{},{},{},{},{},{},{},{},{},{},{},{},{}",
-        g(|e| e.ratio),
-        g(|e| e.unresolved),
-        g(|e| e.induced),
-        g(|e| e.sigma),
-        rr_lo + 0.0,
-        rr_hi + 0.0,
-        un_lo + 0.0,
-        un_hi + 0.0,
-        in_lo + 0.0,
-        in_hi + 0.0,
-        lowc + 0.0,
-        p_acq(|f| f.own_before_tca) + 0.0,
-        p_acq(|f| f.int_before_tca) + 0.0,
-    );
-    Ok(s)
+    let count = |sel: fn(&EncounterRow) -> bool| facts.iter().filter(|f| sel(f)).count() as f64;
+    Ok(ConfigurationRow {
+        config_id: c.id.clone(),
+        encounter_set: c.encounter_set.clone(),
+        area_source: c.area_source.clone(),
+        ownship: c.ownship.clone(),
+        intruder: c.intruder.clone(),
+        visual_range_nmi: c.visual_range_nmi,
+        beta_per_sr_s: c.beta_per_sr_s,
+        scan: c.scan.clone(),
+        fov: c.fov.clone(),
+        delay_s: c.delay_s,
+        pilot: c.pilot.clone(),
+        see: c.see.clone(),
+        post_acquisition: c.post_acquisition.clone(),
+        n_encounters: facts.len() as f64,
+        n_failed: n_failed as f64,
+        n_nominal_nmac: count(|f| f.nom_nmac),
+        n_mitigated_nmac: count(|f| f.mit_nmac),
+        rr: g(|e| e.ratio),
+        rr_unresolved: g(|e| e.unresolved),
+        rr_induced: g(|e| e.induced),
+        rr_sigma: g(|e| e.sigma),
+        rr_ci_lo: rr_lo + 0.0,
+        rr_ci_hi: rr_hi + 0.0,
+        unresolved_ci_lo: un_lo + 0.0,
+        unresolved_ci_hi: un_hi + 0.0,
+        induced_ci_lo: in_lo + 0.0,
+        induced_ci_hi: in_hi + 0.0,
+        lowc_ratio: lowc + 0.0,
+        p_acq_own: p_acq(|f| before_tca(f.own_t_acq_s, f)) + 0.0,
+        p_acq_int: p_acq(|f| before_tca(f.int_t_acq_s, f)) + 0.0,
+        extra: Default::default(),
+    })
 }
 
 fn csv_field(s: &str) -> String {
@@ -231,7 +195,9 @@ pub fn write_results(
         .zip(rows.par_iter())
         .map(|(c, r)| {
             let n_failed = failures.iter().filter(|f| f.0 == c.id).count();
-            configuration_row(plan, c, r, n_failed).map_err(|m| format!("configuration {}: {m}", c.id))
+            configuration_row(plan, c, r, n_failed)
+                .and_then(|row| to_line(&row))
+                .map_err(|m| format!("configuration {}: {m}", c.id))
         })
         .collect();
     let mut conf = format!("{CONFIGURATION_COLUMNS}\n");
@@ -250,7 +216,7 @@ pub fn write_results(
         atomic_write(&enc_dir.join(format!("{}.csv", c.id)), s.as_bytes())?;
     }
     atomic_write(&out.join("configurations.csv"), conf.as_bytes())?;
-    let mut fail = String::from("config_id,encounter_id,reason\n");
+    let mut fail = format!("{FAILURE_COLUMNS}\n");
     for (c, e, r) in failures {
         let _ = writeln!(fail, "{c},{e},{}", csv_field(r));
     }

@@ -14,6 +14,7 @@ use super::chunks::{Chunk, Failure, chunk_path, chunk_ranges};
 use super::experiment::Experiment;
 use super::grid::{Configuration, expand};
 use super::results::{Plan, SetPlan, encounter_row, write_results};
+use super::rows::to_line;
 use super::scenario::{AreaSources, ResolvedSet, Scenario, daa_config, resolve_set};
 use crate::encounter::{Shard, Workspace};
 use crate::io::{Location, atomic_write, sha256_hex, with_path};
@@ -197,8 +198,8 @@ impl Prepared {
         ks.iter()
             .map(|&k| {
                 run_mitigated(&self.sims[k], &enc, &nominal, th)
-                    .map(|m| encounter_row(id, rec.weight, &nominal.outcome, &m))
                     .map_err(|e| format!("mitigated run: {e}"))
+                    .and_then(|m| to_line(&encounter_row(id, rec.weight, &nominal.outcome, &m)))
             })
             .collect()
     }

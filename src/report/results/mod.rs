@@ -1,15 +1,20 @@
 //! Reader of a study results directory (contracts §2): `manifest.json`, `configurations.csv`,
 //! `encounters/<config_id>.csv`, `failures.csv`, `experiment.toml`, `timing.json`.
 //!
-//! Columns are found by header name, so column order does not matter and unknown columns
-//! (extra sweep axes after `see`) are kept as text in [`ConfigurationRow::extra`]. Numbers are
+//! The row types and column names are the study writer's ([`crate::study::rows`]): one schema,
+//! so a renamed column fails here instead of silently breaking the report. Columns are found by
+//! header name, so column order does not matter and unknown columns (extra sweep axes after
+//! `see`) are kept as text in [`ConfigurationRow::extra`]. Numbers are
 //! Rust `f64` syntax (`NaN` = undefined); booleans 0/1. Every error names the file, the 1-based
 //! line and the column.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::io::{Located, Location};
+use crate::study::rows::{
+    CONFIGURATION_COLUMNS, ENCOUNTER_COLUMNS, FAILURE_COLUMNS, OPTIONAL_CONFIGURATION_COLUMNS, from_record,
+};
+pub use crate::study::rows::{ConfigurationRow, EncounterRow};
 
 mod manifest;
 mod table;
@@ -45,6 +50,9 @@ pub enum ResultsErrorKind {
     /// CSV syntax error.
     #[error("CSV: {0}")]
     Csv(String),
+    /// A value does not parse (the message names the value and what was expected).
+    #[error("{0}")]
+    Invalid(String),
     /// JSON syntax or schema error.
     #[error("JSON: {0}")]
     Json(String),
@@ -63,106 +71,8 @@ pub(crate) fn err(path: &Path, line: Option<usize>, field: Option<&str>, kind: R
     Located::new(loc, kind)
 }
 
-/// One row of `configurations.csv`.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct ConfigurationRow {
-    /// Stable slug.
-    pub config_id: String,
-    /// Encounter set name.
-    pub encounter_set: String,
-    /// Area-table source name.
-    pub area_source: String,
-    /// Ownship airframe.
-    pub ownship: String,
-    /// Intruder airframe.
-    pub intruder: String,
-    /// Meteorological visual range R, nmi.
-    pub visual_range_nmi: f64,
-    /// Search effectiveness β, sr⁻¹·s⁻¹.
-    pub beta_per_sr_s: f64,
-    /// Scan model (`uniform` / `weighted`).
-    pub scan: String,
-    /// Field-of-view model.
-    pub fov: String,
-    /// Delay from acquisition to maneuver, s.
-    pub delay_s: f64,
-    /// Pilot mode.
-    pub pilot: String,
-    /// Who sees and responds.
-    pub see: String,
-    /// Encounters run.
-    pub n_encounters: f64,
-    /// Failed encounters.
-    pub n_failed: f64,
-    /// Nominal NMACs (count).
-    pub n_nominal_nmac: f64,
-    /// Mitigated NMACs (count).
-    pub n_mitigated_nmac: f64,
-    /// Risk ratio (weighted).
-    pub rr: f64,
-    /// Unresolved part of RR.
-    pub rr_unresolved: f64,
-    /// Induced part of RR.
-    pub rr_induced: f64,
-    /// Analytic σ of RR.
-    pub rr_sigma: f64,
-    /// 95 % CI of RR, low.
-    pub rr_ci_lo: f64,
-    /// 95 % CI of RR, high.
-    pub rr_ci_hi: f64,
-    /// 95 % CI of the unresolved part, low.
-    pub unresolved_ci_lo: f64,
-    /// 95 % CI of the unresolved part, high.
-    pub unresolved_ci_hi: f64,
-    /// 95 % CI of the induced part, low.
-    pub induced_ci_lo: f64,
-    /// 95 % CI of the induced part, high.
-    pub induced_ci_hi: f64,
-    /// LoWC ratio.
-    pub lowc_ratio: f64,
-    /// Weighted P(ownship pilot acquires before nominal TCA).
-    pub p_acq_own: f64,
-    /// Weighted P(intruder pilot acquires before nominal TCA).
-    pub p_acq_int: f64,
-    /// Unknown columns (extra axes), header → value.
-    pub extra: BTreeMap<String, String>,
-}
-
-/// One row of `encounters/<config_id>.csv` (times in s from encounter start, NaN = no event).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct EncounterRow {
-    /// Encounter id.
-    pub encounter_id: u64,
-    /// Importance weight.
-    pub weight: f64,
-    /// Nominal NMAC.
-    pub nom_nmac: bool,
-    /// Mitigated NMAC.
-    pub mit_nmac: bool,
-    /// Nominal HMD, ft.
-    pub nom_hmd_ft: f64,
-    /// Nominal VMD, ft.
-    pub nom_vmd_ft: f64,
-    /// Nominal TCA, s.
-    pub nom_tca_s: f64,
-    /// Mitigated HMD, ft.
-    pub mit_hmd_ft: f64,
-    /// Mitigated VMD, ft.
-    pub mit_vmd_ft: f64,
-    /// Mitigated TCA, s.
-    pub mit_tca_s: f64,
-    /// Ownship acquired the intruder.
-    pub own_acquired: bool,
-    /// Ownship acquisition time, s.
-    pub own_t_acq_s: f64,
-    /// Intruder acquired the ownship.
-    pub int_acquired: bool,
-    /// Intruder acquisition time, s.
-    pub int_t_acq_s: f64,
-}
-
-/// One row of `failures.csv`.
-#[derive(Debug, Clone, PartialEq, Default)]
+/// One row of `failures.csv` (columns [`crate::study::rows::FAILURE_COLUMNS`]).
+#[derive(Debug, Clone, PartialEq, Default, serde::Deserialize)]
 pub struct FailureRow {
     /// Configuration.
     pub config_id: String,
@@ -188,9 +98,6 @@ pub struct ResultsDir {
     /// `failures.csv` rows (empty when absent).
     pub failures: Vec<FailureRow>,
 }
-
-const TEXT_COLUMNS: [&str; 9] =
-    ["config_id", "encounter_set", "area_source", "ownship", "intruder", "scan", "fov", "pilot", "see"];
 
 impl ResultsDir {
     /// Reads `dir` (contracts §2). `manifest.json` and `configurations.csv` are required;
@@ -221,131 +128,61 @@ impl ResultsDir {
     }
 }
 
-/// Reads `configurations.csv`.
-pub fn read_configurations(path: &Path) -> Result<Vec<ConfigurationRow>, ResultsError> {
-    let t = Table::read(path)?;
-    let text: Vec<usize> = TEXT_COLUMNS.iter().map(|c| t.col(c)).collect::<Result<_, _>>()?;
-    const NUM: [&str; 20] = [
-        "visual_range_nmi",
-        "beta_per_sr_s",
-        "delay_s",
-        "n_encounters",
-        "n_failed",
-        "n_nominal_nmac",
-        "n_mitigated_nmac",
-        "rr",
-        "rr_unresolved",
-        "rr_induced",
-        "rr_sigma",
-        "rr_ci_lo",
-        "rr_ci_hi",
-        "unresolved_ci_lo",
-        "unresolved_ci_hi",
-        "induced_ci_lo",
-        "induced_ci_hi",
-        "lowc_ratio",
-        "p_acq_own",
-        "p_acq_int",
-    ];
-    let num: Vec<usize> = NUM.iter().map(|c| t.col(c)).collect::<Result<_, _>>()?;
-    let known: Vec<usize> = text.iter().chain(num.iter()).copied().collect();
-    let mut out = Vec::with_capacity(t.rows.len());
-    for (line, row) in &t.rows {
-        let s = |k: usize| row[text[k]].trim().to_string();
-        let mut v = [0.0; 20];
-        for (k, &c) in num.iter().enumerate() {
-            v[k] = t.f64_at(*line, row, c)?;
+/// Unknown columns of one row: (header, value).
+type Extra = Vec<(String, String)>;
+
+/// Reads a CSV file of `R` rows by header name (the shared schema of [`crate::study::rows`]):
+/// every column of `columns` except `optional` must be present; unknown columns are returned as
+/// (header, value) pairs per row. Errors name the file, the line and the column.
+fn read_rows<R: serde::de::DeserializeOwned>(
+    path: &Path,
+    columns: &str,
+    optional: &[&str],
+) -> Result<Vec<(R, Extra)>, ResultsError> {
+    let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
+    let mut rdr =
+        csv::ReaderBuilder::new().has_headers(true).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let header = rdr.headers().map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?.clone();
+    for c in columns.split(',').filter(|c| !optional.contains(c)) {
+        if !header.iter().any(|h| h == c) {
+            return Err(err(path, Some(1), Some(c), ResultsErrorKind::MissingColumn(c.into())));
         }
-        let extra =
-            (0..t.header.len()).filter(|c| !known.contains(c)).map(|c| (t.header[c].clone(), row[c].clone())).collect();
-        out.push(ConfigurationRow {
-            config_id: s(0),
-            encounter_set: s(1),
-            area_source: s(2),
-            ownship: s(3),
-            intruder: s(4),
-            scan: s(5),
-            fov: s(6),
-            pilot: s(7),
-            see: s(8),
-            visual_range_nmi: v[0],
-            beta_per_sr_s: v[1],
-            delay_s: v[2],
-            n_encounters: v[3],
-            n_failed: v[4],
-            n_nominal_nmac: v[5],
-            n_mitigated_nmac: v[6],
-            rr: v[7],
-            rr_unresolved: v[8],
-            rr_induced: v[9],
-            rr_sigma: v[10],
-            rr_ci_lo: v[11],
-            rr_ci_hi: v[12],
-            unresolved_ci_lo: v[13],
-            unresolved_ci_hi: v[14],
-            induced_ci_lo: v[15],
-            induced_ci_hi: v[16],
-            lowc_ratio: v[17],
-            p_acq_own: v[18],
-            p_acq_int: v[19],
-            extra,
-        });
     }
-    if out.is_empty() {
-        return Err(err(path, None, None, ResultsErrorKind::Empty));
+    let known: Vec<&str> = columns.split(',').collect();
+    let unknown: Vec<usize> = (0..header.len()).filter(|&i| !known.contains(&&header[i])).collect();
+    let mut out = Vec::new();
+    for rec in rdr.records() {
+        let rec = rec.map_err(|e| {
+            let line = e.position().map(|p| p.line() as usize);
+            err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
+        })?;
+        let line = rec.position().map_or(0, |p| p.line() as usize);
+        if rec.len() < header.len() {
+            let kind = ResultsErrorKind::ShortRow { found: rec.len(), expected: header.len() };
+            return Err(err(path, Some(line), None, kind));
+        }
+        let row: R = from_record(&header, &rec)
+            .map_err(|e| err(path, Some(line), e.field.as_deref(), ResultsErrorKind::Invalid(e.message)))?;
+        out.push((row, unknown.iter().map(|&i| (header[i].to_string(), rec[i].to_string())).collect()));
     }
     Ok(out)
+}
+
+/// Reads `configurations.csv` (unknown columns go to [`ConfigurationRow::extra`]).
+pub fn read_configurations(path: &Path) -> Result<Vec<ConfigurationRow>, ResultsError> {
+    let rows = read_rows::<ConfigurationRow>(path, CONFIGURATION_COLUMNS, OPTIONAL_CONFIGURATION_COLUMNS)?;
+    if rows.is_empty() {
+        return Err(err(path, None, None, ResultsErrorKind::Empty));
+    }
+    Ok(rows.into_iter().map(|(row, extra)| ConfigurationRow { extra: extra.into_iter().collect(), ..row }).collect())
 }
 
 /// Reads one `encounters/<config_id>.csv`.
 pub fn read_encounters(path: &Path) -> Result<Vec<EncounterRow>, ResultsError> {
-    let t = Table::read(path)?;
-    let names = [
-        "encounter_id",
-        "weight",
-        "nom_nmac",
-        "mit_nmac",
-        "nom_hmd_ft",
-        "nom_vmd_ft",
-        "nom_tca_s",
-        "mit_hmd_ft",
-        "mit_vmd_ft",
-        "mit_tca_s",
-        "own_acquired",
-        "own_t_acq_s",
-        "int_acquired",
-        "int_t_acq_s",
-    ];
-    let c: Vec<usize> = names.iter().map(|n| t.col(n)).collect::<Result<_, _>>()?;
-    let mut out = Vec::with_capacity(t.rows.len());
-    for (line, row) in &t.rows {
-        let l = *line;
-        out.push(EncounterRow {
-            encounter_id: t.u64_at(l, row, c[0])?,
-            weight: t.f64_at(l, row, c[1])?,
-            nom_nmac: t.bool_at(l, row, c[2])?,
-            mit_nmac: t.bool_at(l, row, c[3])?,
-            nom_hmd_ft: t.f64_at(l, row, c[4])?,
-            nom_vmd_ft: t.f64_at(l, row, c[5])?,
-            nom_tca_s: t.f64_at(l, row, c[6])?,
-            mit_hmd_ft: t.f64_at(l, row, c[7])?,
-            mit_vmd_ft: t.f64_at(l, row, c[8])?,
-            mit_tca_s: t.f64_at(l, row, c[9])?,
-            own_acquired: t.bool_at(l, row, c[10])?,
-            own_t_acq_s: t.f64_at(l, row, c[11])?,
-            int_acquired: t.bool_at(l, row, c[12])?,
-            int_t_acq_s: t.f64_at(l, row, c[13])?,
-        });
-    }
-    Ok(out)
+    Ok(read_rows::<EncounterRow>(path, ENCOUNTER_COLUMNS, &[])?.into_iter().map(|(row, _)| row).collect())
 }
 
 /// Reads `failures.csv`.
 pub fn read_failures(path: &Path) -> Result<Vec<FailureRow>, ResultsError> {
-    let t = Table::read(path)?;
-    let (a, b, c) = (t.col("config_id")?, t.col("encounter_id")?, t.col("reason")?);
-    Ok(t.rows
-        .iter()
-        .map(|(_, r)| FailureRow { config_id: r[a].clone(), encounter_id: r[b].clone(), reason: r[c].clone() })
-        .collect())
+    Ok(read_rows::<FailureRow>(path, FAILURE_COLUMNS, &[])?.into_iter().map(|(row, _)| row).collect())
 }

@@ -63,12 +63,4 @@ impl Table {
             }
         }
     }
-
-    pub(crate) fn u64_at(&self, line: usize, row: &[String], col: usize) -> Result<u64, ResultsError> {
-        let v = row[col].trim();
-        v.parse::<u64>().map_err(|_| {
-            let kind = ResultsErrorKind::BadValue { value: v.into(), expected: "a non-negative integer" };
-            err(&self.path, Some(line), Some(&self.header[col]), kind)
-        })
-    }
 }
