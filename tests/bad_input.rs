@@ -361,7 +361,7 @@ fn cases() -> Vec<Case> {
             expected: "seebeseen: --beta NaN: expected a finite number ≥ 0 (per sr per s)",
             run: |d| run_cli(d, &["--beta", "NaN"]) },
         Case { class: "unknown scan pattern", entry: "run --scan",
-            expected: "seebeseen: --scan \"diagonal\": scan.pattern: unknown value \"diagonal\" (expected none, weighted or uniform)",
+            expected: "seebeseen: --scan \"diagonal\": scan: unknown value \"diagonal\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze or weighted-mean-preserving)",
             run: |d| run_cli(d, &["--scan", "diagonal"]) },
         Case { class: "encounter file without encounters", entry: "run --encounters",
             expected: "seebeseen: {d}/e.jsonl: no encounters",

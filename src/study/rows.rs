@@ -22,10 +22,12 @@ int_t_maneuver_s";
 pub const CONFIGURATION_COLUMNS: &str = "config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,\
 beta_per_sr_s,scan,fov,delay_s,pilot,see,post_acquisition,n_encounters,n_failed,n_nominal_nmac,n_mitigated_nmac,rr,\
 rr_unresolved,rr_induced,rr_sigma,rr_ci_lo,rr_ci_hi,unresolved_ci_lo,unresolved_ci_hi,induced_ci_lo,induced_ci_hi,\
-lowc_ratio,p_acq_own,p_acq_int";
+lowc_ratio,p_acq_own,p_acq_int,acquisition_draw";
 
-/// Columns a reader may miss (filled with their default): added after the first results format.
-pub const OPTIONAL_CONFIGURATION_COLUMNS: &[&str] = &["post_acquisition"];
+/// Columns a reader may miss (filled with their default, an empty text): added after the first
+/// results format. Columns added later are appended at the end (`acquisition_draw`), so
+/// positional readers of older files keep working.
+pub const OPTIONAL_CONFIGURATION_COLUMNS: &[&str] = &["post_acquisition", "acquisition_draw"];
 
 /// `failures.csv` header.
 pub const FAILURE_COLUMNS: &str = "config_id,encounter_id,reason";
@@ -175,6 +177,10 @@ pub struct ConfigurationRow {
     /// Weighted P(intruder pilot acquires before nominal TCA).
     #[serde(with = "num")]
     pub p_acq_int: f64,
+    /// Acquisition draw (`per-step` / `degas-cumulative`; empty when the results predate the
+    /// column, which means `per-step`).
+    #[serde(default)]
+    pub acquisition_draw: String,
     /// Unknown columns (extra axes), header → value: filled by readers, never written.
     #[serde(skip)]
     pub extra: BTreeMap<String, String>,
@@ -376,7 +382,7 @@ mod tests {
         assert_eq!(serde_header::<EncounterRow>(), ENCOUNTER_COLUMNS);
         assert_eq!(serde_header::<ConfigurationRow>(), CONFIGURATION_COLUMNS);
         assert_eq!(ENCOUNTER_COLUMNS.split(',').count(), 18);
-        assert_eq!(CONFIGURATION_COLUMNS.split(',').count(), 30);
+        assert_eq!(CONFIGURATION_COLUMNS.split(',').count(), 31);
     }
 
     #[test]

@@ -10,8 +10,8 @@ pub const DEFAULT_CHUNK: u64 = 1000;
 /// The built-in area-table source name (the tables embedded in the binary).
 pub const BUILTIN_AREA_SOURCE: &str = "seebeseen";
 
-/// Scan pattern names (`acquisition::Scan::from_names`, expected-value mode).
-pub const SCANS: &[&str] = &["none", "uniform", "weighted"];
+/// Scan names (`acquisition::Scan::from_name`): a pattern with an optional mode suffix.
+pub const SCANS: &[&str] = crate::acquisition::SCAN_NAMES;
 /// Field-of-view names: the study's (120/80/15/17 deg), DEGAS's (110/90/35/20), unlimited.
 pub const FOVS: &[&str] = &["study", "degas", "unlimited"];
 /// Pilot-model modes.
@@ -20,6 +20,12 @@ pub const PILOTS: &[&str] = &["stochastic", "deterministic"];
 pub const SEES: &[&str] = &["none", "own", "int", "both"];
 /// Behaviour after acquisition.
 pub const POSTS: &[&str] = &["latch", "track-while-in-fov"];
+/// Acquisition draws: the correct per-step draw, or the DEGAS cumulative-probability quirk
+/// (`acquisition::Draw`, sensitivity runs only).
+pub const DRAWS: &[&str] = &["per-step", "degas-cumulative"];
+/// Default acquisition draw. Left out of the normalised `[fixed]` when not given, so
+/// experiments written before the key existed keep their hash.
+pub const DEFAULT_DRAW: &str = "per-step";
 
 /// How a set's encounters are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -105,6 +111,9 @@ pub struct Fixed {
     /// After acquisition (`latch|track-while-in-fov`). Default latch.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub post_acquisition: Option<String>,
+    /// Acquisition draw (`per-step|degas-cumulative`). Default per-step (the correct one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acquisition_draw: Option<String>,
 }
 
 /// Multi-valued parameters (`[axes]`): the grid is their Cartesian product per set.
@@ -144,6 +153,9 @@ pub struct Axes {
     /// Post-acquisition behaviours.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub post_acquisition: Option<Vec<String>>,
+    /// Acquisition draws.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acquisition_draw: Option<Vec<String>>,
     /// Subset of the declared encounter sets (default: all).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub encounter_set: Option<Vec<String>>,

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use super::Experiment;
 use super::keys::line_of;
-use super::schema::{BUILTIN_AREA_SOURCE, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES};
+use super::schema::{BUILTIN_AREA_SOURCE, DRAWS, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES};
 use crate::io::Location;
 use crate::study::StudyError;
 
@@ -60,6 +60,7 @@ fn check_name(key: &str, v: &str) -> Result<(), String> {
         "pilot" => PILOTS,
         "see" => SEES,
         "post_acquisition" => POSTS,
+        "acquisition_draw" => DRAWS,
         _ => {
             return if v.trim().is_empty() {
                 Err("empty name (expected an ICAO designator or a name)".into())
@@ -210,7 +211,7 @@ impl Experiment {
                 }
             }
         }
-        let names: [NameParam<'_>; 8] = [
+        let names: [NameParam<'_>; 9] = [
             ("scan", &f.scan, &a.scan),
             ("fov", &f.fov, &a.fov),
             ("ownship", &f.ownship, &a.ownship),
@@ -219,6 +220,7 @@ impl Experiment {
             ("pilot", &f.pilot, &a.pilot),
             ("see", &f.see, &a.see),
             ("post_acquisition", &f.post_acquisition, &a.post_acquisition),
+            ("acquisition_draw", &f.acquisition_draw, &a.acquisition_draw),
         ];
         for (k, fv, av) in names {
             if fv.is_some() && av.is_some() {
