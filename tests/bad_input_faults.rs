@@ -193,3 +193,108 @@ fn run_outputs_on_a_full_disk_keep_the_previous_results() {
         .collect();
     assert!(left.is_empty(), "temporary files left: {left:?}");
 }
+
+/// `seebeseen run` over `n` generated synthetic encounters into `out` (built-in DAIDALUS config).
+fn run_outputs(tmp: &Path, n: u32, out: &Path) -> (i32, String) {
+    let enc = tmp.join(format!("e{n}.jsonl"));
+    if !enc.exists() {
+        let (code, err) = seebeseen(&[
+            "encounters",
+            "generate",
+            "--count",
+            &n.to_string(),
+            "--threads",
+            "1",
+            "--out",
+            enc.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+    }
+    seebeseen(&[
+        "run",
+        "--encounters",
+        enc.to_str().unwrap(),
+        "--resamples",
+        "10",
+        "--threads",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
+const RUN_FILES: [&str; 3] = ["encounters.csv", "failures.csv", "summary.json"];
+
+fn read_all(dir: &Path) -> Vec<Option<Vec<u8>>> {
+    RUN_FILES.iter().map(|f| std::fs::read(dir.join(f)).ok()).collect()
+}
+
+fn temporaries(dir: &Path) -> Vec<PathBuf> {
+    others(dir, &[])
+        .into_iter()
+        .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().contains(".tmp.")))
+        .collect()
+}
+
+/// `seebeseen run` writes its three outputs all or nothing: when the second of them cannot be
+/// written, the first is not replaced either (before, encounters.csv was already new).
+#[test]
+fn a_run_that_cannot_write_every_output_replaces_none() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("run");
+    let (code, err) = run_outputs(tmp.path(), 3, &out);
+    assert_eq!(code, 0, "{err}");
+    let before = read_all(&out);
+    // Something in the way of failures.csv; the new run (4 encounters) differs in every file.
+    std::fs::remove_file(out.join("failures.csv")).unwrap();
+    std::fs::create_dir(out.join("failures.csv")).unwrap();
+    let (code, err) = run_outputs(tmp.path(), 4, &out);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(
+        err.lines().next().unwrap(),
+        format!("seebeseen: {}/failures.csv: is a directory (expected a file or nothing; remove it)", out.display())
+    );
+    let after = read_all(&out);
+    assert_eq!((&after[0], &after[2]), (&before[0], &before[2]), "encounters.csv and summary.json unchanged");
+    assert!(temporaries(&out).is_empty(), "temporary files left: {:?}", temporaries(&out));
+    // Out of the way, the same run commits all three.
+    std::fs::remove_dir(out.join("failures.csv")).unwrap();
+    let (code, err) = run_outputs(tmp.path(), 4, &out);
+    assert_eq!(code, 0, "{err}");
+    let text = String::from_utf8(std::fs::read(out.join("encounters.csv")).unwrap()).unwrap();
+    assert_eq!(text.lines().count(), 1 + 4);
+    assert!(read_all(&out).iter().all(Option::is_some));
+}
+
+/// A disk that fills up while the new outputs are staged keeps all previous outputs: the tmpfs
+/// holds the previous files plus all but one page of the new ones.
+#[test]
+fn a_run_on_a_disk_that_fills_while_staging_keeps_every_previous_output() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (old, new) = (tmp.path().join("old"), tmp.path().join("new"));
+    for (dir, n) in [(&old, 3), (&new, 4)] {
+        let (code, err) = run_outputs(tmp.path(), n, dir);
+        assert_eq!(code, 0, "{err}");
+    }
+    let pages =
+        |dir: &Path| -> u64 { RUN_FILES.iter().map(|f| dir.join(f).metadata().unwrap().len().div_ceil(4096)).sum() };
+    let size_kib = 4 * (pages(&old) + pages(&new) - 1);
+    let fs = match Tmpfs::mount(&format!("{size_kib}k")) {
+        Ok(fs) => fs,
+        Err(why) => return println!("skipped: {why} (needs root and mount)"),
+    };
+    let out = fs.path().join("run");
+    std::fs::create_dir(&out).unwrap();
+    for f in RUN_FILES {
+        std::fs::copy(old.join(f), out.join(f)).unwrap();
+    }
+    let before = read_all(&out);
+    let (code, err) = run_outputs(tmp.path(), 4, &out);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.starts_with(&format!("seebeseen: {}/", out.display())) && err.contains("No space left on device"),
+        "{err}"
+    );
+    assert_eq!(read_all(&out), before, "every previous output unchanged");
+    assert!(temporaries(&out).is_empty(), "temporary files left: {:?}", temporaries(&out));
+}

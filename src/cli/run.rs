@@ -1,6 +1,7 @@
 //! `seebeseen run`: nominal and mitigated closed-loop runs of every encounter in a file
 //! (issue 6 scope 6). Writes `encounters.csv` (one row per encounter, nominal `nom_*` and
-//! mitigated `mit_*` side by side), `failures.csv` and `summary.json` into `--out`, atomically.
+//! mitigated `mit_*` side by side), `failures.csv` and `summary.json` into `--out`, all or
+//! nothing ([`write_outputs`]): a failed run never leaves a mix of old and new files.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -12,7 +13,7 @@ use seebeseen::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, Po
 use seebeseen::daa::builtin::BUILTIN_NONCOOP_LABEL;
 use seebeseen::daa::{Config as DaaConfig, conf_file};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
-use seebeseen::io::atomic_write;
+use seebeseen::io::with_path;
 use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::{BootstrapConfig, RiskRatioReport, WellClearThresholds, evaluate};
 use seebeseen::pilot::PilotParams;
@@ -413,9 +414,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "risk_ratio": rr,
         "lowc_ratio": lowc,
     });
-    atomic_write(&args.out.join("encounters.csv"), encounters_csv(&result.outcomes).as_bytes())?;
-    atomic_write(&args.out.join("failures.csv"), failures.as_bytes())?;
-    atomic_write(&args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    let summary_text = serde_json::to_string_pretty(&summary)?;
+    write_outputs(
+        &args.out,
+        &[
+            ("encounters.csv", encounters_csv(&result.outcomes).as_bytes()),
+            ("failures.csv", failures.as_bytes()),
+            ("summary.json", summary_text.as_bytes()),
+        ],
+    )?;
     eprintln!(
         "seebeseen: {} encounters ({} failed) in {secs:.2} s → {}",
         encs.len(),
@@ -426,6 +433,39 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("risk ratio {r:.6}");
     } else {
         println!("risk ratio: {}", summary["risk_ratio"]["error"].as_str().unwrap_or("unavailable"));
+    }
+    Ok(())
+}
+
+/// Writes `files` (name, bytes) into `dir` all or nothing. Every file is first staged as a
+/// hidden temporary `.NAME.tmp.PID` in `dir` (written and fsynced); a failure while staging
+/// (disk full, I/O error, a directory in the way) removes the temporaries and leaves every
+/// previous output untouched. Only when all are staged are they renamed over their targets:
+/// those renames (same directory, no new space needed) are the commit point.
+fn write_outputs(dir: &Path, files: &[(&str, &[u8])]) -> anyhow::Result<()> {
+    use std::io::Write as _;
+    let mut staged: Vec<(PathBuf, PathBuf)> = Vec::with_capacity(files.len());
+    let mut stage = || -> anyhow::Result<()> {
+        for (name, bytes) in files {
+            let target = dir.join(name);
+            if target.is_dir() {
+                bail!("{}: is a directory (expected a file or nothing; remove it)", target.display());
+            }
+            let tmp = dir.join(format!(".{name}.tmp.{}", std::process::id()));
+            staged.push((tmp.clone(), target.clone()));
+            let mut f = std::fs::File::create(&tmp).map_err(|e| with_path(e, &target))?;
+            f.write_all(bytes).and_then(|()| f.sync_all()).map_err(|e| with_path(e, &target))?;
+        }
+        Ok(())
+    };
+    if let Err(e) = stage() {
+        for (tmp, _) in &staged {
+            let _ = std::fs::remove_file(tmp);
+        }
+        return Err(e);
+    }
+    for (tmp, target) in &staged {
+        std::fs::rename(tmp, target).map_err(|e| with_path(e, target))?;
     }
     Ok(())
 }
