@@ -5,20 +5,17 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, bail};
-use seebeseen::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
-use seebeseen::daa::builtin::BUILTIN_NONCOOP_LABEL;
-use seebeseen::daa::{Config as DaaConfig, conf_file};
+use clap::ValueEnum as _;
+use seebeseen::acquisition::{FieldOfView, Scan};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
 use seebeseen::io::with_path;
-use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::{BootstrapConfig, RiskRatioReport, WellClearThresholds, evaluate};
-use seebeseen::pilot::PilotParams;
-use seebeseen::sim::{See, SimConfig, SimEncounter, TriggerMode};
+use seebeseen::sim::{SimConfig, SimEncounter, TriggerMode};
 use seebeseen::study::default_airframe;
+use seebeseen::study::scenario::{Scenario as StudyScenario, area_lookup, load_daa_config};
 use seebeseen::sweep::{EncounterOutcome, RunResult, SweepResult, WeightedEncounter, run_all};
 use seebeseen::tables::AirframeLibrary;
 use serde_json::{Value, json};
@@ -324,53 +321,40 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         bail!("--beta {}: expected a finite number ≥ 0 (per sr per s)", sc.beta);
     }
     let fov = parse_fov(&sc.fov)?;
+    Scan::from_name(&sc.scan, 2.0).with_context(|| format!("--scan {:?}", sc.scan))?;
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
     let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
     let int_type = sc.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
-    let (daa, daa_label) = match &sc.daa_config {
-        Some(p) => (conf_file::read(p)?, p.display().to_string()),
-        None => (DaaConfig::builtin_noncoop(), BUILTIN_NONCOOP_LABEL.to_string()),
-    };
-    let trigger = match sc.trigger {
-        TriggerArg::Visual => TriggerMode::Visual,
-        TriggerArg::DaaAlert => TriggerMode::DaaAlert,
-    };
-    let params = match sc.pilot {
-        PilotMode::Stochastic => PilotParams::stochastic(),
-        PilotMode::Deterministic => PilotParams::deterministic(true),
-    };
+    let (daa, daa_label) = load_daa_config(sc.daa_config.as_deref())?;
     let lib = match &sc.area_tables {
         Some(p) => AirframeLibrary::from_path(p)?,
         None => AirframeLibrary::builtin()?,
     };
-    let lookup = |t: &str| -> anyhow::Result<Arc<AreaLookup>> {
-        Ok(Arc::new(AreaLookup::new(lib.get(t).with_context(|| format!("airframe {t}"))?, PoleRows::RowMean)))
-    };
-    let observer = ObserverConfig {
-        hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
-        fov,
-        scan: Scan::from_name(&sc.scan, 2.0).with_context(|| format!("--scan {:?}", sc.scan))?,
-        post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
-        draw: match sc.acquisition_draw {
-            DrawArg::PerStep => Draw::PerStep,
-            DrawArg::DegasCumulative => Draw::DegasCumulative,
+    let lookup = |t: &str| area_lookup(&lib, t).with_context(|| format!("airframe {t}"));
+    // The flags as a study scenario (the value names are the experiment-file names), so `run`
+    // and `study` build their closed loop in one place.
+    let name = |v: Option<clap::builder::PossibleValue>| v.map(|v| v.get_name().to_string()).unwrap_or_default();
+    let scenario = StudyScenario {
+        visual_range_nmi: sc.visual_range_nmi,
+        beta_per_sr_s: sc.beta,
+        scan: sc.scan.clone(),
+        fov: sc.fov.clone(),
+        delay_s: sc.delay_s,
+        pilot: name(sc.pilot.to_possible_value()),
+        see: name(sc.see.to_possible_value()),
+        post_acquisition: if sc.track_while_in_fov { "track-while-in-fov" } else { "latch" }.into(),
+        acquisition_draw: name(sc.acquisition_draw.to_possible_value()),
+        trigger: match sc.trigger {
+            TriggerArg::Visual => TriggerMode::Visual,
+            TriggerArg::DaaAlert => TriggerMode::DaaAlert,
         },
-        ..ObserverConfig::default()
+        seed: sc.seed,
     };
-    let see = match sc.see {
-        SeeArg::None => See::None,
-        SeeArg::Own => See::Own,
-        SeeArg::Int => See::Int,
-        SeeArg::Both => See::Both,
-    };
+    let mut observer = scenario.observer(fov)?;
     // Alerted search (--beta-alerted): β switches after the first DAIDALUS alert.
-    let observer = ObserverConfig {
-        hazard: HazardParams { beta_alerted_per_sr_s: sc.beta_alerted, ..observer.hazard },
-        ..observer
-    };
+    observer.hazard.beta_alerted_per_sr_s = sc.beta_alerted;
     let int_area = lookup(&int_type)?;
-    let targets = [lookup(&own_type)?, int_area];
-    let mut cfg = SimConfig::see_and_avoid(Arc::new(daa), params, trigger, see, sc.delay_s, sc.seed, observer, targets);
+    let mut cfg = scenario.sim_config_with(daa, observer, lookup(&own_type)?, int_area)?;
     cfg.alerted_search = sc.beta_alerted.is_some();
     Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string() })
 }

@@ -1,4 +1,6 @@
-//! One configuration → [`SimConfig`] (the same construction as `seebeseen run`), and the
+//! One configuration → [`SimConfig`] (`seebeseen run` builds its closed loop through
+//! [`Scenario::observer`] and [`Scenario::sim_config_with`] too, with [`area_lookup`] and
+//! [`load_daa_config`]: one construction for both), and the
 //! resolution of an experiment's files: encounter-set generators, area-table libraries with a
 //! cache of lookups, the DAIDALUS configuration.
 
@@ -12,12 +14,12 @@ use super::grid::Configuration;
 use crate::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
 use crate::daa::Config as DaaConfig;
 use crate::daa::builtin::BUILTIN_NONCOOP_LABEL;
-use crate::daa::conf_file;
+use crate::daa::conf_file::{self, ConfFileError};
 use crate::encounter::{EncounterConfig, Generator, SYNTHETIC, SyntheticModel};
 use crate::look::{AreaLookup, PoleRows};
 use crate::pilot::PilotParams;
 use crate::sim::{See, SimConfig, TriggerMode};
-use crate::tables::AirframeLibrary;
+use crate::tables::{AirframeLibrary, LibraryError};
 
 /// Default airframe of fixed-wing classes (anything without "rotor").
 pub const DEFAULT_FIXED_WING: &str = "c172";
@@ -88,18 +90,19 @@ impl Scenario {
         ownship_area: Arc<AreaLookup>,
         intruder_area: Arc<AreaLookup>,
     ) -> Result<SimConfig, StudyError> {
-        let bad = |m: String| StudyError::Setup(m);
-        let params = match self.pilot.as_str() {
-            "stochastic" => PilotParams::stochastic(),
-            "deterministic" => PilotParams::deterministic(true),
-            p => return Err(bad(format!("pilot `{p}` (expected stochastic or deterministic)"))),
-        };
         let fov = match self.fov.as_str() {
             "study" => FieldOfView::default(),
             "degas" => FieldOfView::DEGAS,
             "unlimited" => FieldOfView::UNLIMITED,
-            f => return Err(bad(format!("fov `{f}` (expected study, degas or unlimited)"))),
+            f => return Err(StudyError::Setup(format!("fov `{f}` (expected study, degas or unlimited)"))),
         };
+        self.sim_config_with(daa, self.observer(fov)?, ownship_area, intruder_area)
+    }
+
+    /// The observer of both pilots with field of view `fov` (hazard R and β, scan,
+    /// post-acquisition behaviour, draw); shared by the study and `seebeseen run`.
+    pub fn observer(&self, fov: FieldOfView) -> Result<ObserverConfig, StudyError> {
+        let bad = |m: String| StudyError::Setup(m);
         let post = match self.post_acquisition.as_str() {
             "latch" => PostAcquisition::Latch,
             "track-while-in-fov" => PostAcquisition::TrackWhileInFov,
@@ -110,9 +113,7 @@ impl Scenario {
             "degas-cumulative" => Draw::DegasCumulative,
             d => return Err(bad(format!("acquisition_draw `{d}` (expected per-step or degas-cumulative)"))),
         };
-        let see = See::parse(&self.see)
-            .ok_or_else(|| bad(format!("see `{}` (expected none, own, int or both)", self.see)))?;
-        let observer = ObserverConfig {
+        Ok(ObserverConfig {
             hazard: HazardParams {
                 beta_per_sr_s: self.beta_per_sr_s,
                 visual_range_nmi: self.visual_range_nmi,
@@ -123,7 +124,26 @@ impl Scenario {
             post,
             draw,
             ..ObserverConfig::default()
+        })
+    }
+
+    /// The closed-loop configuration with an explicit `observer` (see [`Scenario::observer`]):
+    /// pilot mode, trigger, who sees, delay and seed from the scenario.
+    pub fn sim_config_with(
+        &self,
+        daa: Arc<DaaConfig>,
+        observer: ObserverConfig,
+        ownship_area: Arc<AreaLookup>,
+        intruder_area: Arc<AreaLookup>,
+    ) -> Result<SimConfig, StudyError> {
+        let bad = |m: String| StudyError::Setup(m);
+        let params = match self.pilot.as_str() {
+            "stochastic" => PilotParams::stochastic(),
+            "deterministic" => PilotParams::deterministic(true),
+            p => return Err(bad(format!("pilot `{p}` (expected stochastic or deterministic)"))),
         };
+        let see = See::parse(&self.see)
+            .ok_or_else(|| bad(format!("see `{}` (expected none, own, int or both)", self.see)))?;
         if !(self.delay_s.is_finite() && self.delay_s >= 0.0) {
             return Err(bad(format!("delay_s {} (expected a finite delay ≥ 0 s)", self.delay_s)));
         }
@@ -137,6 +157,21 @@ impl Scenario {
             observer,
             [ownship_area, intruder_area],
         ))
+    }
+}
+
+/// The area lookup of `airframe` in `lib` (pole rows: row mean): the one construction used by
+/// the study and `seebeseen run`.
+pub fn area_lookup(lib: &AirframeLibrary, airframe: &str) -> Result<Arc<AreaLookup>, LibraryError> {
+    Ok(Arc::new(AreaLookup::new(lib.get(airframe)?, PoleRows::RowMean)))
+}
+
+/// The DAIDALUS configuration and its label: the `.conf` file at `path`, or the built-in noncoop
+/// one (`builtin:noncoop`, equal to `DEGAS_noncoop.conf`) when `None`.
+pub fn load_daa_config(path: Option<&Path>) -> Result<(Arc<DaaConfig>, String), ConfFileError> {
+    match path {
+        Some(p) => Ok((Arc::new(conf_file::read(p)?), p.display().to_string())),
+        None => Ok((Arc::new(DaaConfig::builtin_noncoop()), BUILTIN_NONCOOP_LABEL.to_string())),
     }
 }
 
@@ -274,8 +309,7 @@ impl AreaSources {
         }
         let lib =
             self.libs.get(source).ok_or_else(|| StudyError::Setup(format!("area source `{source}` not loaded")))?;
-        let table = lib.get(airframe).map_err(|e| StudyError::Setup(format!("area source `{source}`: {e}")))?;
-        let l = Arc::new(AreaLookup::new(table, PoleRows::RowMean));
+        let l = area_lookup(lib, airframe).map_err(|e| StudyError::Setup(format!("area source `{source}`: {e}")))?;
         self.lookups.insert(key, l.clone());
         Ok(l)
     }
@@ -284,12 +318,6 @@ impl AreaSources {
 /// The DAIDALUS configuration and its label: the file `daa_config` (relative to `base`) or the
 /// built-in noncoop one (`builtin:noncoop`, equal to `DEGAS_noncoop.conf`).
 pub fn daa_config(exp: &Experiment, base: &Path) -> Result<(Arc<DaaConfig>, String), StudyError> {
-    match &exp.daa_config {
-        Some(p) => {
-            let path = resolve_path(base, p);
-            let c = conf_file::read(&path).map_err(|e| StudyError::Setup(format!("daa_config: {e}")))?;
-            Ok((Arc::new(c), path.display().to_string()))
-        }
-        None => Ok((Arc::new(DaaConfig::builtin_noncoop()), BUILTIN_NONCOOP_LABEL.to_string())),
-    }
+    let path = exp.daa_config.as_ref().map(|p| resolve_path(base, p));
+    load_daa_config(path.as_deref()).map_err(|e| StudyError::Setup(format!("daa_config: {e}")))
 }
