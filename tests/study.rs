@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::util::reference;
+use seebeseen::encounter::Shard;
 use seebeseen::study::{Experiment, STUDY_TOML, merge, prepare};
 
 /// A small valid experiment: 2 synthetic sets × R {2, 5} (4 configurations).
@@ -195,7 +196,7 @@ fn merged_shards_equal_the_unsharded_run_and_threads_do_not_matter() {
     assert_eq!(reference_tree.len(), 4 + 4);
     let sharded = tmp.path().join("sharded");
     for i in [2, 0, 1] {
-        let s = pool(2).install(|| p.run(&sharded, Some((i, 3)), &|_| {})).unwrap();
+        let s = pool(2).install(|| p.run(&sharded, Some(Shard::new(i, 3).unwrap()), &|_| {})).unwrap();
         assert_eq!(s.work_dir, sharded.join(format!("shard-{i}-of-3")));
         assert!(!sharded.join("configurations.csv").exists(), "a shard writes only its own directory");
     }
@@ -297,14 +298,11 @@ count = {count}
     let p = prepare(&Experiment::parse(&text, &exp_path).unwrap(), &exp_path).unwrap();
     let out = tmp.path().join("out");
     p.run(&out, None, &|_| {}).unwrap();
-    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
-    let rr: BTreeMap<String, (f64, usize)> = conf
-        .lines()
-        .skip(1)
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            (f[0].to_string(), (f[17].parse().unwrap(), f[15].parse().unwrap()))
-        })
+    let rr: BTreeMap<String, (f64, usize)> = seebeseen::report::ResultsDir::read(&out)
+        .unwrap()
+        .configurations
+        .into_iter()
+        .map(|c| (c.config_id, (c.rr, c.n_nominal_nmac as usize)))
         .collect();
     println!("{fixed}: {rr:?}");
     assert!(rr.values().all(|&(_, nominal)| nominal as u64 >= count * 2 / 3), "enough nominal NMACs");
@@ -321,6 +319,52 @@ fn risk_ratio_falls_as_visual_range_or_search_effectiveness_grows() {
     assert!(r("c-r5-b4250") > r("c-r5-b17000"), "β helps at R = 5");
     assert!(r("c-r2-b4250") > r("c-r5-b4250"), "R helps at β = 4250");
     assert!(r("c-r2-b17000") > r("c-r5-b17000"), "R helps at β = 17000");
+}
+
+/// One results-row schema: a directory written by the study writer is read by the report reader,
+/// and re-serialising what it read gives the files byte for byte.
+#[test]
+fn the_report_reader_reads_what_the_study_writer_writes() {
+    use seebeseen::report::ResultsDir;
+    use seebeseen::study::rows::to_line;
+    use seebeseen::study::{CONFIGURATION_COLUMNS, ENCOUNTER_COLUMNS};
+    let Some(daa) = daa_conf() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let exp_path = tmp.path().join("exp.toml");
+    let exp = Experiment::parse(&small_toml(&daa, 6, 3), &exp_path).unwrap();
+    let p = prepare(&exp, &exp_path).unwrap();
+    let out = tmp.path().join("out");
+    p.run(&out, None, &|_| {}).unwrap();
+    let r = ResultsDir::read(&out).unwrap();
+    let ids: Vec<&str> = r.configurations.iter().map(|c| c.config_id.as_str()).collect();
+    let planned: Vec<&str> = p.configurations().iter().map(|c| c.id.as_str()).collect();
+    assert_eq!(ids, planned);
+    let mut text = format!("{CONFIGURATION_COLUMNS}\n");
+    for c in &r.configurations {
+        assert!(c.extra.is_empty(), "{:?}", c.extra);
+        assert_eq!((c.post_acquisition.as_str(), c.n_encounters, c.n_failed), ("latch", 6.0, 0.0));
+        text += &(to_line(c).unwrap() + "\n");
+        let rows = r.encounters(&c.config_id).unwrap();
+        assert_eq!(rows.iter().map(|e| e.encounter_id).collect::<Vec<_>>(), (1..=6).collect::<Vec<_>>());
+        assert_eq!(rows.iter().filter(|e| e.nom_nmac).count() as f64, c.n_nominal_nmac);
+        let mut enc = format!("{ENCOUNTER_COLUMNS}\n");
+        for e in &rows {
+            enc += &(to_line(e).unwrap() + "\n");
+        }
+        assert_eq!(enc, std::fs::read_to_string(r.encounters_path(&c.config_id)).unwrap());
+    }
+    assert_eq!(text, std::fs::read_to_string(out.join("configurations.csv")).unwrap());
+    // A renamed column is a located error of the reader, not a silently empty figure.
+    let renamed = text.replacen("rr_ci_lo", "rr_low", 1);
+    std::fs::write(out.join("configurations.csv"), renamed).unwrap();
+    let e = ResultsDir::read(&out).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!(
+            "{}: line 1: field rr_ci_lo: missing column (expected header with rr_ci_lo)",
+            out.join("configurations.csv").display()
+        )
+    );
 }
 
 /// The study's second qualitative finding, "β matters more at small R", appears with the DEGAS

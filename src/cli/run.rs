@@ -1,23 +1,21 @@
 //! `seebeseen run`: nominal and mitigated closed-loop runs of every encounter in a file
 //! (issue 6 scope 6). Writes `encounters.csv` (one row per encounter, nominal `nom_*` and
-//! mitigated `mit_*` side by side), `failures.csv` and `summary.json` into `--out`, atomically.
+//! mitigated `mit_*` side by side), `failures.csv` and `summary.json` into `--out`, all or
+//! nothing ([`write_outputs`]): a failed run never leaves a mix of old and new files.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, bail};
-use seebeseen::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
-use seebeseen::daa::builtin::BUILTIN_NONCOOP_LABEL;
-use seebeseen::daa::{Config as DaaConfig, conf_file};
+use clap::ValueEnum as _;
+use seebeseen::acquisition::{FieldOfView, Scan};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
-use seebeseen::io::atomic_write;
-use seebeseen::look::{AreaLookup, PoleRows};
+use seebeseen::io::with_path;
 use seebeseen::metrics::{BootstrapConfig, RiskRatioReport, WellClearThresholds, evaluate};
-use seebeseen::pilot::PilotParams;
-use seebeseen::sim::{See, SimConfig, SimEncounter, TriggerMode};
+use seebeseen::sim::{SimConfig, SimEncounter, TriggerMode};
 use seebeseen::study::default_airframe;
+use seebeseen::study::scenario::{Scenario as StudyScenario, area_lookup, load_daa_config};
 use seebeseen::sweep::{EncounterOutcome, RunResult, SweepResult, WeightedEncounter, run_all};
 use seebeseen::tables::AirframeLibrary;
 use serde_json::{Value, json};
@@ -323,53 +321,40 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         bail!("--beta {}: expected a finite number ≥ 0 (per sr per s)", sc.beta);
     }
     let fov = parse_fov(&sc.fov)?;
+    Scan::from_name(&sc.scan, 2.0).with_context(|| format!("--scan {:?}", sc.scan))?;
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
     let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
     let int_type = sc.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
-    let (daa, daa_label) = match &sc.daa_config {
-        Some(p) => (conf_file::read(p)?, p.display().to_string()),
-        None => (DaaConfig::builtin_noncoop(), BUILTIN_NONCOOP_LABEL.to_string()),
-    };
-    let trigger = match sc.trigger {
-        TriggerArg::Visual => TriggerMode::Visual,
-        TriggerArg::DaaAlert => TriggerMode::DaaAlert,
-    };
-    let params = match sc.pilot {
-        PilotMode::Stochastic => PilotParams::stochastic(),
-        PilotMode::Deterministic => PilotParams::deterministic(true),
-    };
+    let (daa, daa_label) = load_daa_config(sc.daa_config.as_deref())?;
     let lib = match &sc.area_tables {
         Some(p) => AirframeLibrary::from_path(p)?,
         None => AirframeLibrary::builtin()?,
     };
-    let lookup = |t: &str| -> anyhow::Result<Arc<AreaLookup>> {
-        Ok(Arc::new(AreaLookup::new(lib.get(t).with_context(|| format!("airframe {t}"))?, PoleRows::RowMean)))
-    };
-    let observer = ObserverConfig {
-        hazard: HazardParams { beta_per_sr_s: sc.beta, visual_range_nmi: sc.visual_range_nmi, ..Default::default() },
-        fov,
-        scan: Scan::from_name(&sc.scan, 2.0).with_context(|| format!("--scan {:?}", sc.scan))?,
-        post: if sc.track_while_in_fov { PostAcquisition::TrackWhileInFov } else { PostAcquisition::Latch },
-        draw: match sc.acquisition_draw {
-            DrawArg::PerStep => Draw::PerStep,
-            DrawArg::DegasCumulative => Draw::DegasCumulative,
+    let lookup = |t: &str| area_lookup(&lib, t).with_context(|| format!("airframe {t}"));
+    // The flags as a study scenario (the value names are the experiment-file names), so `run`
+    // and `study` build their closed loop in one place.
+    let name = |v: Option<clap::builder::PossibleValue>| v.map(|v| v.get_name().to_string()).unwrap_or_default();
+    let scenario = StudyScenario {
+        visual_range_nmi: sc.visual_range_nmi,
+        beta_per_sr_s: sc.beta,
+        scan: sc.scan.clone(),
+        fov: sc.fov.clone(),
+        delay_s: sc.delay_s,
+        pilot: name(sc.pilot.to_possible_value()),
+        see: name(sc.see.to_possible_value()),
+        post_acquisition: if sc.track_while_in_fov { "track-while-in-fov" } else { "latch" }.into(),
+        acquisition_draw: name(sc.acquisition_draw.to_possible_value()),
+        trigger: match sc.trigger {
+            TriggerArg::Visual => TriggerMode::Visual,
+            TriggerArg::DaaAlert => TriggerMode::DaaAlert,
         },
-        ..ObserverConfig::default()
+        seed: sc.seed,
     };
-    let see = match sc.see {
-        SeeArg::None => See::None,
-        SeeArg::Own => See::Own,
-        SeeArg::Int => See::Int,
-        SeeArg::Both => See::Both,
-    };
+    let mut observer = scenario.observer(fov)?;
     // Alerted search (--beta-alerted): β switches after the first DAIDALUS alert.
-    let observer = ObserverConfig {
-        hazard: HazardParams { beta_alerted_per_sr_s: sc.beta_alerted, ..observer.hazard },
-        ..observer
-    };
+    observer.hazard.beta_alerted_per_sr_s = sc.beta_alerted;
     let int_area = lookup(&int_type)?;
-    let targets = [lookup(&own_type)?, int_area];
-    let mut cfg = SimConfig::see_and_avoid(Arc::new(daa), params, trigger, see, sc.delay_s, sc.seed, observer, targets);
+    let mut cfg = scenario.sim_config_with(daa, observer, lookup(&own_type)?, int_area)?;
     cfg.alerted_search = sc.beta_alerted.is_some();
     Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string() })
 }
@@ -413,9 +398,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "risk_ratio": rr,
         "lowc_ratio": lowc,
     });
-    atomic_write(&args.out.join("encounters.csv"), encounters_csv(&result.outcomes).as_bytes())?;
-    atomic_write(&args.out.join("failures.csv"), failures.as_bytes())?;
-    atomic_write(&args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    let summary_text = serde_json::to_string_pretty(&summary)?;
+    write_outputs(
+        &args.out,
+        &[
+            ("encounters.csv", encounters_csv(&result.outcomes).as_bytes()),
+            ("failures.csv", failures.as_bytes()),
+            ("summary.json", summary_text.as_bytes()),
+        ],
+    )?;
     eprintln!(
         "seebeseen: {} encounters ({} failed) in {secs:.2} s → {}",
         encs.len(),
@@ -426,6 +417,39 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("risk ratio {r:.6}");
     } else {
         println!("risk ratio: {}", summary["risk_ratio"]["error"].as_str().unwrap_or("unavailable"));
+    }
+    Ok(())
+}
+
+/// Writes `files` (name, bytes) into `dir` all or nothing. Every file is first staged as a
+/// hidden temporary `.NAME.tmp.PID` in `dir` (written and fsynced); a failure while staging
+/// (disk full, I/O error, a directory in the way) removes the temporaries and leaves every
+/// previous output untouched. Only when all are staged are they renamed over their targets:
+/// those renames (same directory, no new space needed) are the commit point.
+fn write_outputs(dir: &Path, files: &[(&str, &[u8])]) -> anyhow::Result<()> {
+    use std::io::Write as _;
+    let mut staged: Vec<(PathBuf, PathBuf)> = Vec::with_capacity(files.len());
+    let mut stage = || -> anyhow::Result<()> {
+        for (name, bytes) in files {
+            let target = dir.join(name);
+            if target.is_dir() {
+                bail!("{}: is a directory (expected a file or nothing; remove it)", target.display());
+            }
+            let tmp = dir.join(format!(".{name}.tmp.{}", std::process::id()));
+            staged.push((tmp.clone(), target.clone()));
+            let mut f = std::fs::File::create(&tmp).map_err(|e| with_path(e, &target))?;
+            f.write_all(bytes).and_then(|()| f.sync_all()).map_err(|e| with_path(e, &target))?;
+        }
+        Ok(())
+    };
+    if let Err(e) = stage() {
+        for (tmp, _) in &staged {
+            let _ = std::fs::remove_file(tmp);
+        }
+        return Err(e);
+    }
+    for (tmp, target) in &staged {
+        std::fs::rename(tmp, target).map_err(|e| with_path(e, target))?;
     }
     Ok(())
 }

@@ -170,7 +170,7 @@ const DEFAULT_DRAW: &str = "per-step";
 
 /// A configuration's acquisition draw (`acquisition_draw` column, else the default).
 fn draw_of(c: &ConfigurationRow) -> String {
-    c.extra.get("acquisition_draw").cloned().unwrap_or_else(|| DEFAULT_DRAW.to_string())
+    if c.acquisition_draw.is_empty() { DEFAULT_DRAW.to_string() } else { c.acquisition_draw.clone() }
 }
 
 /// Writes every figure the results allow into `out_dir` (created if needed).
