@@ -145,7 +145,11 @@ impl Pose {
 
     /// [`Pose::midpoint`] of two rotation-free states (one DCM instead of three).
     pub fn midpoint_of(a: &Kinematics, b: &Kinematics) -> Pose {
-        let mid_angle = |x: Real, y: Real| x + 0.5 * crate::math::wrap_rad_pi(y - x);
+        // Halfway along the shorter arc; the wrap (an fmod) only when the step crosses ±π.
+        let mid_angle = |x: Real, y: Real| {
+            let d = y - x;
+            x + 0.5 * if d.abs() <= std::f64::consts::PI { d } else { crate::math::wrap_rad_pi(d) }
+        };
         let att = Attitude::new(
             mid_angle(a.att.psi_rad, b.att.psi_rad),
             0.5 * (a.att.theta_rad + b.att.theta_rad),
