@@ -1,6 +1,9 @@
 //! Replays every fuzz corpus and regression file of the root-crate targets (fuzz/corpus/<target>/,
 //! fuzz/regressions/<target>/) through the same public parsers as the fuzz harnesses
-//! (fuzz/src/lib.rs), on stable: no input may panic. Fast (a few hundred small files).
+//! (fuzz/src/lib.rs), on stable: no input may panic. Each file is also run as a few mutants
+//! (bit flips, deletions, insertions, duplicated ranges, truncation, numbers replaced by extreme
+//! values) from a seeded stream: the CI's short stable fuzz smoke
+//! (`SEEBESEEN_FUZZ_MUTANTS` per file, default 4; 0 = replay only).
 
 use std::path::{Path, PathBuf};
 
@@ -35,11 +38,62 @@ fn model_file(data: &[u8]) {
     let _ = s.sample(&mut rng, 20);
 }
 
+/// Seeded mutants of one input (deterministic: keyed by the target and the file index).
+fn mutants(target: &str, index: u64, bytes: &[u8], n: usize) -> Vec<Vec<u8>> {
+    use rand::Rng;
+    const EXTREMES: [&[u8]; 8] = [b"1e308", b"-1e308", b"NaN", b"inf", b"-0", b"0", b"18446744073709551616", b"1e-320"];
+    let mut rng = seebeseen::rng::substream(
+        7,
+        index,
+        seebeseen::rng::Purpose("fuzz/mutate"),
+        seebeseen::rng::fnv1a64(target.as_bytes()),
+    );
+    (0..n)
+        .map(|_| {
+            let mut b = bytes.to_vec();
+            for _ in 0..rng.random_range(1..=3) {
+                let len = b.len();
+                let at = if len == 0 { 0 } else { rng.random_range(0..len) };
+                match rng.random_range(0..6) {
+                    0 if len > 0 => b[at] ^= 1 << rng.random_range(0..8),
+                    1 if len > 0 => {
+                        let end = (at + rng.random_range(1..=16)).min(len);
+                        b.drain(at..end);
+                    }
+                    2 => {
+                        let extra: Vec<u8> = (0..rng.random_range(1..=8)).map(|_| rng.random()).collect();
+                        b.splice(at..at, extra);
+                    }
+                    3 if len > 0 => {
+                        let end = (at + rng.random_range(1..=64)).min(len);
+                        let copy = b[at..end].to_vec();
+                        b.splice(at..at, copy);
+                    }
+                    4 => b.truncate(at),
+                    _ => {
+                        // Replace the digit run at or after `at` by an extreme number.
+                        if let Some(start) = b[at.min(len)..].iter().position(u8::is_ascii_digit).map(|k| k + at) {
+                            let end =
+                                b[start..].iter().position(|c| !c.is_ascii_digit()).map_or(b.len(), |k| k + start);
+                            b.splice(start..end, EXTREMES[rng.random_range(0..EXTREMES.len())].iter().copied());
+                        }
+                    }
+                }
+            }
+            b
+        })
+        .collect()
+}
+
 fn replay(target: &str, f: impl Fn(&Path, &[u8])) -> usize {
     let list = files(target);
-    for p in &list {
+    let n: usize = std::env::var("SEEBESEEN_FUZZ_MUTANTS").ok().and_then(|v| v.parse().ok()).unwrap_or(4);
+    for (i, p) in list.iter().enumerate() {
         let bytes = std::fs::read(p).unwrap();
         f(p, &bytes);
+        for m in mutants(target, i as u64, &bytes, n) {
+            f(p, &m);
+        }
     }
     list.len()
 }
