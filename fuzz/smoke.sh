@@ -9,7 +9,7 @@ if ! rustup run nightly rustc --version >/dev/null 2>&1; then echo "fuzz smoke: 
 bins=target/x86_64-unknown-linux-gnu/release
 targets=$(sed -n 's/^name = "\(.*\)"$/\1/p' Cargo.toml | grep -v seebeseen-fuzz)
 for t in $targets; do
-  [[ -x $bins/$t ]] || { echo "fuzz smoke: skipped: harness $t not built (run: cd fuzz && cargo +nightly fuzz build -s none)"; exit 0; }
+  [[ -x $bins/$t ]] || { echo "fuzz smoke (nightly harnesses): skipped: harness $t not built (run: cd fuzz && cargo +nightly fuzz build -s none); the stable mutation smoke ran in cargo test (tests/bad_input_replay.rs)"; exit 0; }
 done
 fail=0
 for t in $targets; do
