@@ -102,7 +102,7 @@ impl Pose {
         h_dot_ftps: Real,
         att: Attitude,
     ) -> Result<Self, StateError> {
-        Self::ned(ned_from_neh(n_ft, e_ft, h_ft), ned_from_neh(n_dot_ftps, e_dot_ftps, h_dot_ftps), att)
+        Kinematics::degas_enu(n_ft, e_ft, h_ft, n_dot_ftps, e_dot_ftps, h_dot_ftps, att).map(|k| k.pose())
     }
 
     /// A stationary pose (zero velocity).

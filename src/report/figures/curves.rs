@@ -34,6 +34,12 @@ pub(super) fn fixed_value(values: &[f64], preferred: Option<f64>) -> Option<f64>
     values.get(values.len().saturating_sub(1) / 2).copied()
 }
 
+/// The (R, β) the per-set figures hold fixed: R = 3 nmi (the VFR minimum) and β = 8500 when
+/// swept, else the middle values.
+fn fixed_point(grid: &Grid) -> Option<(f64, f64)> {
+    Some((fixed_value(&grid.rs, Some(3.0))?, fixed_value(&grid.betas, Some(8500.0))?))
+}
+
 pub(super) fn acquisition_figure(
     w: &mut Writer,
     results: &ResultsDir,
@@ -42,7 +48,7 @@ pub(super) fn acquisition_figure(
     rows: &[&ConfigurationRow],
 ) -> Result<(), PlotError> {
     let grid = Grid::of(rows);
-    let (Some(r_fix), Some(b_fix)) = (fixed_value(&grid.rs, Some(3.0)), fixed_value(&grid.betas, Some(8500.0))) else {
+    let Some((r_fix, b_fix)) = fixed_point(&grid) else {
         return Ok(());
     };
     let mut panels = Vec::new();
@@ -122,7 +128,7 @@ pub(super) fn scatter_figure(
     rows: &[&ConfigurationRow],
 ) -> Result<(), PlotError> {
     let grid = Grid::of(rows);
-    let (Some(r_fix), Some(b_fix)) = (fixed_value(&grid.rs, Some(3.0)), fixed_value(&grid.betas, Some(8500.0))) else {
+    let Some((r_fix, b_fix)) = fixed_point(&grid) else {
         return Ok(());
     };
     let Some(c) = find(rows, r_fix, b_fix) else { return Ok(()) };

@@ -139,10 +139,7 @@ fn read_rows<R: serde::de::DeserializeOwned>(
     columns: &str,
     optional: &[&str],
 ) -> Result<Vec<(R, Extra)>, ResultsError> {
-    let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
-    let mut rdr =
-        csv::ReaderBuilder::new().has_headers(true).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
-    let header = rdr.headers().map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?.clone();
+    let (header, records) = table::read_records(path)?;
     for c in columns.split(',').filter(|c| !optional.contains(c)) {
         if !header.iter().any(|h| h == c) {
             return Err(err(path, Some(1), Some(c), ResultsErrorKind::MissingColumn(c.into())));
@@ -151,16 +148,7 @@ fn read_rows<R: serde::de::DeserializeOwned>(
     let known: Vec<&str> = columns.split(',').collect();
     let unknown: Vec<usize> = (0..header.len()).filter(|&i| !known.contains(&&header[i])).collect();
     let mut out = Vec::new();
-    for rec in rdr.records() {
-        let rec = rec.map_err(|e| {
-            let line = e.position().map(|p| p.line() as usize);
-            err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
-        })?;
-        let line = rec.position().map_or(0, |p| p.line() as usize);
-        if rec.len() < header.len() {
-            let kind = ResultsErrorKind::ShortRow { found: rec.len(), expected: header.len() };
-            return Err(err(path, Some(line), None, kind));
-        }
+    for (line, rec) in records {
         let row: R = from_record(&header, &rec)
             .map_err(|e| err(path, Some(line), e.field.as_deref(), ResultsErrorKind::Invalid(e.message)))?;
         out.push((row, unknown.iter().map(|&i| (header[i].to_string(), rec[i].to_string())).collect()));

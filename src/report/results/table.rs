@@ -12,29 +12,34 @@ pub(crate) struct Table {
     pub(crate) rows: Vec<(usize, Vec<String>)>,
 }
 
+/// A CSV file's header and records (fields trimmed), each with its 1-based line; rows shorter
+/// than the header are an error. Errors name the file and the line.
+pub(crate) fn read_records(path: &Path) -> Result<(csv::StringRecord, Vec<(usize, csv::StringRecord)>), ResultsError> {
+    let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
+    let mut rdr =
+        csv::ReaderBuilder::new().has_headers(true).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let header = rdr.headers().map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?.clone();
+    let mut rows = Vec::new();
+    for rec in rdr.records() {
+        let rec = rec.map_err(|e| {
+            let line = e.position().map(|p| p.line() as usize);
+            err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
+        })?;
+        let line = rec.position().map_or(0, |p| p.line() as usize);
+        if rec.len() < header.len() {
+            let kind = ResultsErrorKind::ShortRow { found: rec.len(), expected: header.len() };
+            return Err(err(path, Some(line), None, kind));
+        }
+        rows.push((line, rec));
+    }
+    Ok((header, rows))
+}
+
 impl Table {
     pub(crate) fn read(path: &Path) -> Result<Self, ResultsError> {
-        let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
-        let mut rdr = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(text.as_bytes());
-        let header = rdr
-            .headers()
-            .map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?
-            .iter()
-            .map(|h| h.trim().to_string())
-            .collect::<Vec<_>>();
-        let mut rows = Vec::new();
-        for rec in rdr.records() {
-            let rec = rec.map_err(|e| {
-                let line = e.position().map(|p| p.line() as usize);
-                err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
-            })?;
-            let line = rec.position().map_or(0, |p| p.line() as usize);
-            if rec.len() < header.len() {
-                let kind = ResultsErrorKind::ShortRow { found: rec.len(), expected: header.len() };
-                return Err(err(path, Some(line), None, kind));
-            }
-            rows.push((line, rec.iter().map(str::to_string).collect()));
-        }
+        let (header, records) = read_records(path)?;
+        let header = header.iter().map(str::to_string).collect();
+        let rows = records.into_iter().map(|(line, rec)| (line, rec.iter().map(str::to_string).collect())).collect();
         Ok(Table { path: path.to_path_buf(), header, rows })
     }
 
