@@ -126,6 +126,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Where the curves start: the time to go at the start range, or 10·τ when it is unbounded, s.
+fn curve_start_tau_s(r_start_ft: f64, v_ftps: f64, tau_s: f64) -> f64 {
+    if r_start_ft.is_finite() { (r_start_ft / v_ftps).max(tau_s) } else { 10.0 * tau_s }
+}
+
 /// The curve of [`write_curve`] as a PNG plot (P vs time to go τ).
 fn write_curve_png(
     path: &std::path::Path,
@@ -136,7 +141,7 @@ fn write_curve_png(
     lambda_at: &dyn Fn(f64) -> f64,
 ) -> anyhow::Result<()> {
     use seebeseen::report::plot::{Chart, Figure, LegendCorner, XyChart, XySeries, write_png};
-    let tau_start = if r_start_ft.is_finite() { (r_start_ft / v_ftps).max(tau_s) } else { 10.0 * tau_s };
+    let tau_start = curve_start_tau_s(r_start_ft, v_ftps, tau_s);
     let points: Vec<(f64, f64)> = (0..=500)
         .map(|k| {
             let tau = tau_s + (tau_start - tau_s) * f64::from(k) / 500.0;
@@ -164,7 +169,7 @@ fn write_curve(
     tau_s: f64,
     lambda_at: &dyn Fn(f64) -> f64,
 ) -> anyhow::Result<()> {
-    let tau_start = if r_start_ft.is_finite() { (r_start_ft / v_ftps).max(tau_s) } else { 10.0 * tau_s };
+    let tau_start = curve_start_tau_s(r_start_ft, v_ftps, tau_s);
     let dt = ((tau_start - tau_s) / 100_000.0).max(0.1);
     let n = ((tau_start - tau_s) / dt).ceil() as usize;
     let mut f = AtomicFile::create(path)?;
