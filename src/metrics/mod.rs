@@ -12,6 +12,8 @@
 //!   (B default 1000, streams keyed by seed and replicate), warnings for RR ≥ 1 and a CI
 //!   half-width > RR/2, error when there is no nominal event. Use it with LoWC indicators for the
 //!   LoWC ratio.
+//! - [`ratio_difference`]: RR_a − RR_b with a bootstrap interval, resampled jointly for two
+//!   configurations on the same encounters or independently for two sets (Figures 6 and 7).
 //! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`].
 //! - [`AcquisitionTracker`] (issue 6 item 4): per observer, acquired, acquisition times, geometry
 //!   at the first acquisition, time inside RLIM / in view before it, first maneuver.
@@ -36,6 +38,7 @@
 
 mod acquisition;
 mod common;
+mod difference;
 mod events;
 mod normal;
 mod risk_ratio;
@@ -48,6 +51,7 @@ pub use common::{
     CommonMetrics, CommonMetricsTracker, NMAC_HORIZONTAL_FT, NMAC_VERTICAL_FT, TrackSample, common_metrics,
     segment_min_distance,
 };
+pub use difference::{DIFFERENCE, DifferenceError, Pairing, RatioDifference, ratio_difference};
 pub use events::{AlertOutcome, AlertTracker, alert_outcome};
 pub use normal::{normal_cdf, normal_quantile};
 pub use risk_ratio::{

@@ -103,7 +103,7 @@ impl std::fmt::Display for RiskRatioWarning {
 }
 
 /// Weighted sums Σw·M and Σw·N of a selection.
-fn sums(pairs: &[PairedOutcome], pick: impl Iterator<Item = usize>) -> (f64, f64) {
+pub(super) fn sums(pairs: &[PairedOutcome], pick: impl Iterator<Item = usize>) -> (f64, f64) {
     let (mut m, mut n) = (0.0, 0.0);
     for i in pick {
         let p = &pairs[i];
@@ -222,13 +222,19 @@ pub fn bootstrap_ci(pairs: &[PairedOutcome], cfg: &BootstrapConfig) -> Result<Co
             stats.push(wm / wn);
         }
     }
+    bc_interval(stats, est.ratio, cfg).ok_or(RiskRatioError::NoNominalEvents { encounters: n })
+}
+
+/// The bias-corrected percentile interval of the replicates `stats` (those with a defined
+/// statistic; `cfg.resamples − stats.len()` were dropped) around the estimate `theta`
+/// (MATLAB `bootci(…, 'cper')`). `None` when no replicate is defined.
+pub(super) fn bc_interval(mut stats: Vec<f64>, theta: f64, cfg: &BootstrapConfig) -> Option<ConfidenceInterval> {
     let used = stats.len();
-    let dropped = cfg.resamples - used;
+    let dropped = cfg.resamples.saturating_sub(used);
     if used == 0 {
-        return Err(RiskRatioError::NoNominalEvents { encounters: n });
+        return None;
     }
     stats.sort_by(f64::total_cmp);
-    let theta = est.ratio;
     let below = stats.iter().filter(|&&x| x < theta).count() as f64;
     let equal = stats.iter().filter(|&&x| x == theta).count() as f64;
     let z0 = normal_quantile(below / used as f64 + equal / (2.0 * used as f64));
@@ -240,7 +246,7 @@ pub fn bootstrap_ci(pairs: &[PairedOutcome], cfg: &BootstrapConfig) -> Result<Co
     } else {
         (alpha / 2.0, 1.0 - alpha / 2.0)
     };
-    Ok(ConfidenceInterval {
+    Some(ConfidenceInterval {
         lo: percentile(&stats, p_lo),
         hi: percentile(&stats, p_hi),
         level: cfg.level,

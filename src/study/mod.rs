@@ -31,7 +31,7 @@ pub mod scenario;
 pub use experiment::{AreaSourceSpec, Axes, Experiment, Fixed, GeneratorKind, SetSpec};
 pub use grid::{Configuration, expand};
 pub use merge::{MergeStats, merge};
-pub use results::Plan;
+pub use results::{Plan, bootstrap_seed};
 pub use rows::{CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow};
 pub use runner::{Prepared, RunStats, prepare, work_dir};
 pub use scenario::{Scenario, default_airframe};

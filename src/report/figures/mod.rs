@@ -16,9 +16,11 @@ use super::plot::{BarChart, BarSeries, CategoryGroup, Chart, Figure, PlotError, 
 use super::results::{ConfigurationRow, EncounterRow, ResultsDir};
 
 mod curves;
+mod differences;
 
 pub use curves::acquisition_curve;
 use curves::{acquisition_figure, scatter_figure};
+use differences::{figure_6, figure_7};
 
 /// A figure written to disk.
 #[derive(Debug, Clone, PartialEq)]
@@ -254,8 +256,8 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     let draw0 = if draws.iter().any(|d| d == DEFAULT_DRAW) { DEFAULT_DRAW.to_string() } else { draws[0].clone() };
     let base: Vec<&ConfigurationRow> =
         configs.iter().filter(|c| c.area_source == area0 && draw_of(c) == draw0).collect();
-    figure_6(&mut w, &base, &sets, &scans)?;
-    figure_7(&mut w, &base, &sets, &scans)?;
+    figure_6(&mut w, results, &base, &sets, &scans)?;
+    figure_7(&mut w, results, &base, &sets, &scans)?;
     let pref_scan = if scans.iter().any(|s| s == "weighted") { "weighted".to_string() } else { scans[0].clone() };
     for set in &sets {
         let rows: Vec<&ConfigurationRow> =
@@ -266,98 +268,9 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     Ok(w.set)
 }
 
-fn figure_6(w: &mut Writer, base: &[&ConfigurationRow], sets: &[String], scans: &[String]) -> Result<(), PlotError> {
-    if !(scans.iter().any(|s| s == "uniform") && scans.iter().any(|s| s == "weighted")) {
-        w.set.notes.push("Figure 6 (weighted vs uniform scan) skipped: the sweep needs both scan models.".into());
-        return Ok(());
-    }
-    let grid = Grid::of(base);
-    let series = sets
-        .iter()
-        .map(|set| {
-            let of = |scan: &str| -> Vec<&ConfigurationRow> {
-                base.iter().copied().filter(|c| &c.encounter_set == set && c.scan == scan).collect()
-            };
-            let (wt, un) = (grid.values(&of("weighted"), |c| c.rr), grid.values(&of("uniform"), |c| c.rr));
-            let values = wt.iter().zip(&un).map(|(a, b)| a - b).collect::<Vec<_>>();
-            BarSeries { name: set.clone(), ci: vec![None; values.len()], values }
-        })
-        .collect();
-    let title = "Increase in risk ratio with weighted vs uniform scan".to_string();
-    let chart = BarChart {
-        title: title.clone(),
-        categories: grid.categories(),
-        groups: grid.groups(),
-        x_label: X_GRID_LABEL.into(),
-        y_label: "RR(weighted) − RR(uniform)".into(),
-        series,
-    };
-    let caption = "Difference of the point estimates RR(weighted scan) − RR(uniform scan) per (R, β) and \
-                   encounter set; positive = the weighted scan is worse."
-        .to_string();
-    w.write("fig6-rr-increase-weighted-vs-uniform".into(), title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))
-}
-
-/// The (minuend, subtrahend) sets of Figure 7: the fixed-wing and rotary-wing sets by name when
-/// present, else the first two.
-fn figure_7_sets(sets: &[String]) -> Option<(String, String)> {
-    let fw = sets.iter().find(|s| s.to_lowercase().contains("fixed"));
-    let rw = sets.iter().find(|s| {
-        let l = s.to_lowercase();
-        l.contains("rotor") || l.contains("rotary") || l.contains("heli")
-    });
-    match (fw, rw) {
-        (Some(a), Some(b)) if a != b => Some((a.clone(), b.clone())),
-        _ if sets.len() >= 2 => Some((sets[0].clone(), sets[1].clone())),
-        _ => None,
-    }
-}
-
-fn figure_7(w: &mut Writer, base: &[&ConfigurationRow], sets: &[String], scans: &[String]) -> Result<(), PlotError> {
-    let Some((a, b)) = figure_7_sets(sets) else {
-        w.set.notes.push("Figure 7 (fixed-wing minus rotary-wing) skipped: the sweep has one encounter set.".into());
-        return Ok(());
-    };
-    let grid = Grid::of(base);
-    let series = scans
-        .iter()
-        .map(|scan| {
-            let of = |set: &str| -> Vec<&ConfigurationRow> {
-                base.iter().copied().filter(|c| c.encounter_set == set && &c.scan == scan).collect()
-            };
-            let (va, vb) = (grid.values(&of(&a), |c| c.rr), grid.values(&of(&b), |c| c.rr));
-            let values = va.iter().zip(&vb).map(|(x, y)| x - y).collect::<Vec<_>>();
-            BarSeries { name: format!("{scan} scan"), ci: vec![None; values.len()], values }
-        })
-        .collect();
-    let title = format!("Risk ratio difference: {a} minus {b}");
-    let chart = BarChart {
-        title: title.clone(),
-        categories: grid.categories(),
-        groups: grid.groups(),
-        x_label: X_GRID_LABEL.into(),
-        y_label: format!("RR({a}) − RR({b})"),
-        series,
-    };
-    let caption = format!("Difference of the point estimates RR({a}) − RR({b}) per (R, β), one series per scan model.");
-    let id = format!("fig7-rr-difference-{}-minus-{}", slug(&a), slug(&b));
-    w.write(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn figure_7_prefers_fixed_wing_minus_rotary_wing() {
-        let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
-        assert_eq!(
-            figure_7_sets(&s(&["rotary-wing", "fixed-wing"])),
-            Some(("fixed-wing".into(), "rotary-wing".into()))
-        );
-        assert_eq!(figure_7_sets(&s(&["a", "b"])), Some(("a".into(), "b".into())));
-        assert_eq!(figure_7_sets(&s(&["a"])), None);
-    }
 
     #[test]
     fn slugs_and_numbers() {

@@ -347,7 +347,9 @@ pub fn tick_label(v: f64, span: f64) -> String {
     }
     let decimals = if span >= 50.0 { 0 } else { (2.0 - span.log10().floor()).clamp(0.0, 6.0) as usize };
     let s = format!("{v:.decimals$}");
-    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+    let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+    // A tick a rounding error away from zero (−1e-17) would print as "-0".
+    if s == "-0" { "0".into() } else { s }
 }
 
 /// Splits points into runs of finite points (a NaN breaks a line).
@@ -379,6 +381,7 @@ mod tests {
         assert_eq!(tick_label(0.25, 0.8), "0.25");
         assert_eq!(tick_label(12500.0, 20000.0), "12500");
         assert_eq!(tick_label(0.0, 1.0), "0");
+        assert_eq!(tick_label(-1e-17, 0.4), "0");
         let runs = finite_runs(&[(0.0, 1.0), (1.0, f64::NAN), (2.0, 2.0), (3.0, 3.0)]);
         assert_eq!(runs, vec![vec![(0.0, 1.0)], vec![(2.0, 2.0), (3.0, 3.0)]]);
     }
