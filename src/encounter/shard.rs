@@ -71,6 +71,12 @@ impl Shard {
     pub fn dir_name(self) -> String {
         format!("shard-{}-of-{}", self.index, self.count)
     }
+
+    /// The shard of a [`Shard::dir_name`] (`None` for any other name, or `I ≥ N`).
+    pub fn from_dir_name(name: &str) -> Option<Self> {
+        let (i, n) = name.strip_prefix("shard-")?.split_once("-of-")?;
+        Self::new(i.parse().ok()?, n.parse().ok()?).ok()
+    }
 }
 
 impl fmt::Display for Shard {
@@ -146,6 +152,15 @@ impl<'de> serde::de::Visitor<'de> for ShardVisitor {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn dir_names_round_trip() {
+        let s = Shard::new(3, 8).unwrap();
+        assert_eq!(Shard::from_dir_name(&s.dir_name()), Some(s));
+        for bad in ["shard-8-of-8", "shard-1-of-", "shard--of-2", "shard-1of-2", "chunks", "shard-a-of-2"] {
+            assert_eq!(Shard::from_dir_name(bad), None, "{bad}");
+        }
+    }
 
     #[test]
     fn shards_partition_the_ids_in_order() {

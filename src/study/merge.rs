@@ -31,10 +31,8 @@ fn shard_dirs(dir: &Path) -> Result<(u64, Vec<PathBuf>), StudyError> {
     for e in std::fs::read_dir(dir).map_err(|e| with_path(e, dir))? {
         let e = e.map_err(|e| with_path(e, dir))?;
         let name = e.file_name().to_string_lossy().into_owned();
-        let Some(rest) = name.strip_prefix("shard-") else { continue };
-        let Some((i, n)) = rest.split_once("-of-") else { continue };
-        let (Ok(i), Ok(n)) = (i.parse::<u64>(), n.parse::<u64>()) else { continue };
-        found.push((n, i, e.path()));
+        let Some(s) = Shard::from_dir_name(&name) else { continue };
+        found.push((s.count(), s.index(), e.path()));
     }
     let Some(&(n, _, _)) = found.first() else {
         return Err(invalid(
@@ -50,8 +48,9 @@ fn shard_dirs(dir: &Path) -> Result<(u64, Vec<PathBuf>), StudyError> {
         match found.iter().find(|(_, j, _)| *j == i) {
             Some((_, _, p)) => dirs.push(p.clone()),
             None => {
+                let missing = Shard::new(i, n).map_or_else(|_| format!("shard-{i}-of-{n}"), Shard::dir_name);
                 return Err(invalid(
-                    &dir.join(format!("shard-{i}-of-{n}")),
+                    &dir.join(missing),
                     format!("missing (expected all {n} shards 0..{}; run that shard first)", n - 1),
                 ));
             }
