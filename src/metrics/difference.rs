@@ -11,7 +11,7 @@ use super::risk_ratio::{BootstrapConfig, ConfidenceInterval, PairedOutcome, Risk
 use crate::rng::{self, Purpose};
 
 /// Bootstrap stream purpose of the differences; replicate b of side s (0 = a, 1 = b; 0 for both
-/// when paired) uses `rng::substream(seed, s, DIFFERENCE, b)`.
+/// when paired) uses `rng::substream(seed, s, DIFFERENCE, b)` (see `Resampler`).
 pub const DIFFERENCE: Purpose = Purpose("metrics/difference");
 
 /// How the two ratios of a difference relate.
@@ -63,11 +63,44 @@ fn ratio_of(pairs: &[PairedOutcome], picks: &[usize]) -> Option<f64> {
     (n > 0.0).then(|| m / n)
 }
 
-fn draw(picks: &mut [usize], seed: u64, side: u64, b: usize) {
-    let n = picks.len();
-    let mut s = rng::substream(seed, side, DIFFERENCE, b as u64);
-    for p in picks.iter_mut() {
-        *p = s.random_range(0..n);
+/// Draws bootstrap resamples of n encounters, keeping only the picks that fall on encounters
+/// carrying an event (the others add nothing to Σw·M or Σw·N). Each of the n uniform picks
+/// lands on one of the k event encounters with probability q = k/n, so the misses before each
+/// hit are Geometric(q) (drawn by inversion, ⌊ln U / ln(1 − q)⌋) and each hit is uniform over
+/// the k: the same distribution as n index draws at O(k) instead of O(n) cost (the study's sets
+/// have ~1 % NMAC encounters).
+struct Resampler {
+    n: u64,
+    events: Vec<usize>,
+}
+
+impl Resampler {
+    /// The encounters of `sides` (index-aligned when several) with M or N on any side.
+    fn of(sides: &[&[PairedOutcome]]) -> Self {
+        let n = sides.first().map_or(0, |s| s.len());
+        let events = (0..n).filter(|&i| sides.iter().any(|s| s[i].mitigated || s[i].nominal)).collect();
+        Resampler { n: n as u64, events }
+    }
+
+    fn draw(&self, picks: &mut Vec<usize>, seed: u64, side: u64, b: usize) {
+        picks.clear();
+        let k = self.events.len();
+        if k == 0 {
+            return;
+        }
+        let mut s = rng::substream(seed, side, DIFFERENCE, b as u64);
+        let ln_miss = (-(k as f64) / self.n as f64).ln_1p();
+        let mut at: u64 = 0;
+        loop {
+            let u: f64 = s.random();
+            // Saturating casts: U = 0 gives +∞ misses (the resample ends); q = 1 gives 0.
+            at = at.saturating_add((u.ln() / ln_miss).floor() as u64);
+            if at >= self.n {
+                break;
+            }
+            picks.push(self.events[s.random_range(0..k)]);
+            at += 1;
+        }
     }
 }
 
@@ -85,14 +118,19 @@ pub fn ratio_difference(
     let ra = super::risk_ratio(a).map_err(|source| DifferenceError::Ratio { side: "first", source })?;
     let rb = super::risk_ratio(b).map_err(|source| DifferenceError::Ratio { side: "second", source })?;
     let value = ra.ratio - rb.ratio;
-    let (mut pa, mut pb) = (vec![0usize; a.len()], vec![0usize; b.len()]);
+    let (mut pa, mut pb) = (Vec::new(), Vec::new());
     let mut stats = Vec::with_capacity(cfg.resamples);
+    let joint = Resampler::of(&[a, b]);
+    let (ra_, rb_) = (Resampler::of(&[a]), Resampler::of(&[b]));
     for r in 0..cfg.resamples {
-        draw(&mut pa, cfg.seed, 0, r);
         let (x, y) = match pairing {
-            Pairing::SameEncounters => (ratio_of(a, &pa), ratio_of(b, &pa)),
+            Pairing::SameEncounters => {
+                joint.draw(&mut pa, cfg.seed, 0, r);
+                (ratio_of(a, &pa), ratio_of(b, &pa))
+            }
             Pairing::Independent => {
-                draw(&mut pb, cfg.seed, 1, r);
+                ra_.draw(&mut pa, cfg.seed, 0, r);
+                rb_.draw(&mut pb, cfg.seed, 1, r);
                 (ratio_of(a, &pa), ratio_of(b, &pb))
             }
         };
@@ -162,6 +200,26 @@ mod tests {
         let expected = 2.0 * 1.96 * (2.0 * 0.25 / 100.0f64).sqrt();
         let width = d.ci.hi - d.ci.lo;
         assert!((width / expected - 1.0).abs() < 0.12, "width {width}, binomial {expected}");
+    }
+
+    #[test]
+    fn resampled_event_hits_are_binomial() {
+        // n = 1000 encounters, k = 10 with events: hits ~ Binomial(1000, 0.01), mean 10, var 9.9.
+        let p: Vec<PairedOutcome> = (0..1000).map(|i| pair(1.0, false, i % 100 == 7)).collect();
+        let r = Resampler::of(&[&p]);
+        let mut picks = Vec::new();
+        let counts: Vec<f64> = (0..20_000)
+            .map(|b| {
+                r.draw(&mut picks, 11, 0, b);
+                assert!(picks.iter().all(|&i| i % 100 == 7));
+                picks.len() as f64
+            })
+            .collect();
+        let mean = counts.iter().sum::<f64>() / counts.len() as f64;
+        let var = counts.iter().map(|c| (c - mean).powi(2)).sum::<f64>() / (counts.len() - 1) as f64;
+        // 4σ bounds: σ(mean) = √(9.9/20000) = 0.022; σ(var) ≈ var·√(2/20000) = 0.099.
+        assert!((mean - 10.0).abs() < 0.09, "mean {mean}");
+        assert!((var - 9.9).abs() < 0.4, "var {var}");
     }
 
     #[test]
