@@ -141,7 +141,32 @@ fn full_grid_report_has_every_figure_and_table() {
         assert!(ids.contains(&want), "{want} missing from {ids:?}");
     }
     assert!(files.notes.is_empty(), "{:?}", files.notes);
+    // Figures 6 and 7 carry their numbers (CSV + table): 16 (R, β) cells × 2 series, values from
+    // the configuration rows, intervals from the per-encounter files around them.
+    for (id, series, minuend, subtrahend) in [
+        ("fig6-rr-increase-weighted-vs-uniform", "fixed-wing", ("fixed-wing", "weighted"), ("fixed-wing", "uniform")),
+        (
+            "fig7-rr-difference-fixed-wing-minus-rotary-wing",
+            "weighted scan",
+            ("fixed-wing", "weighted"),
+            ("rotary-wing", "weighted"),
+        ),
+    ] {
+        let f = files.figures.iter().find(|f| f.id == id).unwrap();
+        let v = f.values.as_ref().unwrap_or_else(|| panic!("{id} has no values"));
+        assert_eq!(v.rows.len(), 16, "{id}");
+        let j = v.series.iter().position(|s| s == series).unwrap();
+        let row = v.rows.iter().find(|r| r.visual_range_nmi == 3.0 && r.beta_per_sr_s == 8500.0).unwrap();
+        let want = made_up_rr(minuend.0, minuend.1, 3.0, 8500.0) - made_up_rr(subtrahend.0, subtrahend.1, 3.0, 8500.0);
+        assert!((row.cells[j].0 - want).abs() < 1e-12, "{id}: {} vs {want}", row.cells[j].0);
+        let with_ci = v.rows.iter().flat_map(|r| &r.cells).filter(|(_, ci)| ci.is_some_and(|(l, h)| l <= h)).count();
+        assert_eq!(with_ci, 32, "{id}: every cell has an interval");
+        let csv = std::fs::read_to_string(&v.csv).unwrap();
+        assert!(csv.starts_with("visual_range_nmi,beta_per_sr_s,series,value,ci_lo,ci_hi\n"), "{id}");
+        assert_eq!(csv.lines().count(), 1 + 32, "{id}");
+    }
     let html = std::fs::read_to_string(&files.html).unwrap();
+    assert_eq!(html.matches("<table class=\"values\" data-values=").count(), 2);
     for f in &files.figures {
         assert_eq!(png_size(&f.png), f.size_px, "{}", f.id);
         let svg = std::fs::read_to_string(&f.svg).unwrap();

@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use super::figures::{FigureSet, num};
+use super::figures::{FigureSet, ValueTable, num};
 use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
 
@@ -74,6 +74,34 @@ d.setAttribute('data-images-ok',(k===im.length&&k>0)?'yes':'no');});";
 
 fn yes_no(b: bool) -> &'static str {
     if b { "<span class=\"ok\">yes</span>" } else { "<span class=\"no\">no</span>" }
+}
+
+/// The numbers of a difference figure: R, β, then per series "value [lo, hi]".
+fn value_table(h: &mut String, id: &str, v: &ValueTable) {
+    let _ = write!(
+        h,
+        "<details><summary>Numbers of this figure (also <a href=\"figures/{}.csv\">CSV</a>)</summary>\n\
+         <table class=\"values\" data-values=\"{}\"><tr><th>R (nmi)</th><th>β (sr⁻¹ s⁻¹)</th>",
+        escape(id),
+        escape(id)
+    );
+    for s in &v.series {
+        let _ = write!(h, "<th>{} [95 % CI]</th>", escape(s));
+    }
+    h.push_str("</tr>\n");
+    for r in &v.rows {
+        let _ = write!(h, "<tr><td>{}</td><td>{}</td>", num(r.visual_range_nmi), num(r.beta_per_sr_s));
+        for (x, ci) in &r.cells {
+            let cell = match (x.is_finite(), ci) {
+                (false, _) => "–".to_string(),
+                (true, Some((lo, hi))) => format!("{x:.4} [{lo:.4}, {hi:.4}]"),
+                (true, None) => format!("{x:.4}"),
+            };
+            let _ = write!(h, "<td>{cell}</td>");
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table></details>\n");
 }
 
 /// Renders the report page. `pngs` are the figure PNG bytes in `figures` order.
@@ -144,6 +172,9 @@ pub fn render(results: &ResultsDir, figures: &FigureSet, pngs: &[Vec<u8>], safet
             t = escape(&f.title),
             c = escape(&f.caption)
         );
+        if let Some(v) = &f.values {
+            value_table(&mut h, &f.id, v);
+        }
     }
     if !figures.notes.is_empty() {
         h.push_str("<h3>Figures not drawn</h3>\n<ul id=\"figure-notes\">\n");

@@ -24,7 +24,7 @@ pub mod summary;
 mod text;
 pub mod trace_plot;
 
-pub use figures::{FigureFile, FigureSet};
+pub use figures::{FigureFile, FigureSet, ValueRow, ValueTable};
 pub use plot::PlotError;
 pub use results::{ResultsDir, ResultsError};
 pub use safety_case::{SafetyCaseSummary, SafetyConstants, safety_case};

@@ -13,7 +13,7 @@ use std::collections::HashMap;
 
 use super::super::plot::{BarChart, BarSeries, Chart, Figure, PlotError};
 use super::super::results::{ConfigurationRow, EncounterRow, ResultsDir};
-use super::{BAR_SIZE, Grid, Writer, X_GRID_LABEL, find, slug};
+use super::{BAR_SIZE, Grid, ValueRow, Writer, X_GRID_LABEL, find, slug};
 use crate::metrics::{BootstrapConfig, PairedOutcome, Pairing, ratio_difference};
 use crate::study::bootstrap_seed;
 
@@ -126,6 +126,19 @@ fn series(
     out
 }
 
+/// The value rows of `series` over `grid` (categories ordered by R, then β).
+fn value_rows(grid: &Grid, series: &[BarSeries]) -> Vec<ValueRow> {
+    let cells = grid.rs.iter().flat_map(|r| grid.betas.iter().map(move |b| (*r, *b)));
+    cells
+        .enumerate()
+        .map(|(j, (r, b))| ValueRow {
+            visual_range_nmi: r,
+            beta_per_sr_s: b,
+            cells: series.iter().map(|s| (s.values[j], s.ci[j])).collect(),
+        })
+        .collect()
+}
+
 pub(super) fn figure_6(
     w: &mut Writer,
     results: &ResultsDir,
@@ -146,6 +159,7 @@ pub(super) fn figure_6(
         .map(|set| Difference { name: set.clone(), minuend: of(set, "weighted"), subtrahend: of(set, "uniform") })
         .collect();
     let series = series(w, results, &grid, Pairing::SameEncounters, diffs);
+    let (names, rows) = (series.iter().map(|s| s.name.clone()).collect(), value_rows(&grid, &series));
     let title = "Increase in risk ratio with weighted vs uniform scan".to_string();
     let chart = BarChart {
         title: title.clone(),
@@ -160,7 +174,8 @@ pub(super) fn figure_6(
          Whiskers: 95 % bias-corrected bootstrap interval of the difference, {RESAMPLES} resamples of the \
          encounters drawn jointly for both scans (same encounters, shared nominal runs)."
     );
-    w.write("fig6-rr-increase-weighted-vs-uniform".into(), title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))
+    let id = "fig6-rr-increase-weighted-vs-uniform".to_string();
+    w.write_with_values(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE), names, rows)
 }
 
 /// The (minuend, subtrahend) sets of Figure 7: the fixed-wing and rotary-wing sets by name when
@@ -198,6 +213,7 @@ pub(super) fn figure_7(
         .map(|scan| Difference { name: format!("{scan} scan"), minuend: of(&a, scan), subtrahend: of(&b, scan) })
         .collect();
     let series = series(w, results, &grid, Pairing::Independent, diffs);
+    let (names, rows) = (series.iter().map(|s| s.name.clone()).collect(), value_rows(&grid, &series));
     let title = format!("Risk ratio difference: {a} minus {b}");
     let chart = BarChart {
         title: title.clone(),
@@ -212,7 +228,7 @@ pub(super) fn figure_7(
          interval of the difference, {RESAMPLES} resamples, the two sets resampled independently."
     );
     let id = format!("fig7-rr-difference-{}-minus-{}", slug(&a), slug(&b));
-    w.write(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE))
+    w.write_with_values(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE), names, rows)
 }
 
 #[cfg(test)]

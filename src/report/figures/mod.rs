@@ -37,6 +37,48 @@ pub struct FigureFile {
     pub svg: PathBuf,
     /// Size in pixels.
     pub size_px: (u32, u32),
+    /// The plotted numbers, for figures whose values are not in the configurations table
+    /// (Figures 6 and 7); also written as `<id>.csv` next to the PNG.
+    pub values: Option<ValueTable>,
+}
+
+/// Plotted values with their intervals: one row per (R, β) cell, one column per series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValueTable {
+    /// Series names (columns).
+    pub series: Vec<String>,
+    /// Per cell: R (nmi), β (sr⁻¹ s⁻¹), and per series the value with its 95 % interval.
+    pub rows: Vec<ValueRow>,
+    /// Path of the CSV copy.
+    pub csv: PathBuf,
+}
+
+/// One (R, β) cell of a [`ValueTable`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValueRow {
+    /// Visual range, nmi.
+    pub visual_range_nmi: f64,
+    /// Search effectiveness, sr⁻¹ s⁻¹.
+    pub beta_per_sr_s: f64,
+    /// Per series: value and (lo, hi) interval (NaN value: no such configuration).
+    pub cells: Vec<(f64, Option<(f64, f64)>)>,
+}
+
+impl ValueTable {
+    /// The CSV text: `visual_range_nmi,beta_per_sr_s,series,value,ci_lo,ci_hi` (empty interval
+    /// fields when there is none).
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from("visual_range_nmi,beta_per_sr_s,series,value,ci_lo,ci_hi\n");
+        let q =
+            |s: &str| if s.contains([',', '"']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() };
+        for r in &self.rows {
+            for (name, (v, ci)) in self.series.iter().zip(&r.cells) {
+                let (lo, hi) = ci.map_or((String::new(), String::new()), |(l, h)| (l.to_string(), h.to_string()));
+                out.push_str(&format!("{},{},{},{v},{lo},{hi}\n", r.visual_range_nmi, r.beta_per_sr_s, q(name)));
+            }
+        }
+        out
+    }
 }
 
 /// All figures plus notes on the ones skipped.
@@ -162,7 +204,28 @@ impl Writer<'_> {
         let svg = self.dir.join(format!("{id}.svg"));
         write_png(&figure, &png)?;
         write_svg(&figure, &svg)?;
-        self.set.figures.push(FigureFile { id, title, caption, png, svg, size_px: figure.size_px });
+        self.set.figures.push(FigureFile { id, title, caption, png, svg, size_px: figure.size_px, values: None });
+        Ok(())
+    }
+
+    /// [`Writer::write`] plus the plotted values as `<id>.csv` and in the [`FigureFile`].
+    pub(super) fn write_with_values(
+        &mut self,
+        id: String,
+        title: String,
+        caption: String,
+        figure: Figure,
+        series: Vec<String>,
+        rows: Vec<ValueRow>,
+    ) -> Result<(), PlotError> {
+        let csv = self.dir.join(format!("{id}.csv"));
+        let table = ValueTable { series, rows, csv: csv.clone() };
+        crate::io::atomic_write(&csv, table.to_csv().as_bytes())
+            .map_err(|source| PlotError::Io { path: csv.clone(), source })?;
+        self.write(id, title, caption, figure)?;
+        if let Some(f) = self.set.figures.last_mut() {
+            f.values = Some(table);
+        }
         Ok(())
     }
 }
