@@ -139,6 +139,43 @@ fn value_rows(grid: &Grid, series: &[BarSeries]) -> Vec<ValueRow> {
         .collect()
 }
 
+/// What a difference figure shows.
+struct Spec {
+    id: String,
+    title: String,
+    y_label: String,
+    caption: String,
+    pairing: Pairing,
+}
+
+/// The bars of `diffs` over the (R, β) grid of `base`, with whiskers, PNG/SVG and the numbers.
+fn write_difference_figure(
+    w: &mut Writer,
+    results: &ResultsDir,
+    base: &[&ConfigurationRow],
+    spec: Spec,
+    diffs: Vec<Difference<'_>>,
+) -> Result<(), PlotError> {
+    let grid = Grid::of(base);
+    let series = series(w, results, &grid, spec.pairing, diffs);
+    let (names, rows) = (series.iter().map(|s| s.name.clone()).collect(), value_rows(&grid, &series));
+    let chart = BarChart {
+        title: spec.title.clone(),
+        categories: grid.categories(),
+        groups: grid.groups(),
+        x_label: X_GRID_LABEL.into(),
+        y_label: spec.y_label,
+        series,
+    };
+    let figure = Figure::single(Chart::Bars(chart), BAR_SIZE);
+    w.write_with_values(spec.id, spec.title, spec.caption, figure, names, rows)
+}
+
+/// The configurations of `base` in `set` with `scan`.
+fn of<'a>(base: &[&'a ConfigurationRow], set: &str, scan: &str) -> Vec<&'a ConfigurationRow> {
+    base.iter().copied().filter(|c| c.encounter_set == set && c.scan == scan).collect()
+}
+
 pub(super) fn figure_6(
     w: &mut Writer,
     results: &ResultsDir,
@@ -150,32 +187,26 @@ pub(super) fn figure_6(
         w.set.notes.push("Figure 6 (weighted vs uniform scan) skipped: the sweep needs both scan models.".into());
         return Ok(());
     }
-    let grid = Grid::of(base);
-    let of = |set: &str, scan: &str| -> Vec<&ConfigurationRow> {
-        base.iter().copied().filter(|c| c.encounter_set == set && c.scan == scan).collect()
-    };
     let diffs = sets
         .iter()
-        .map(|set| Difference { name: set.clone(), minuend: of(set, "weighted"), subtrahend: of(set, "uniform") })
+        .map(|set| Difference {
+            name: set.clone(),
+            minuend: of(base, set, "weighted"),
+            subtrahend: of(base, set, "uniform"),
+        })
         .collect();
-    let series = series(w, results, &grid, Pairing::SameEncounters, diffs);
-    let (names, rows) = (series.iter().map(|s| s.name.clone()).collect(), value_rows(&grid, &series));
-    let title = "Increase in risk ratio with weighted vs uniform scan".to_string();
-    let chart = BarChart {
-        title: title.clone(),
-        categories: grid.categories(),
-        groups: grid.groups(),
-        x_label: X_GRID_LABEL.into(),
+    let spec = Spec {
+        id: "fig6-rr-increase-weighted-vs-uniform".into(),
+        title: "Increase in risk ratio with weighted vs uniform scan".into(),
         y_label: "RR(weighted) − RR(uniform)".into(),
-        series,
+        caption: format!(
+            "RR(weighted scan) − RR(uniform scan) per (R, β) and encounter set; positive = the weighted scan is \
+             worse. Whiskers: 95 % bias-corrected bootstrap interval of the difference, {RESAMPLES} resamples of \
+             the encounters drawn jointly for both scans (same encounters, shared nominal runs)."
+        ),
+        pairing: Pairing::SameEncounters,
     };
-    let caption = format!(
-        "RR(weighted scan) − RR(uniform scan) per (R, β) and encounter set; positive = the weighted scan is worse. \
-         Whiskers: 95 % bias-corrected bootstrap interval of the difference, {RESAMPLES} resamples of the \
-         encounters drawn jointly for both scans (same encounters, shared nominal runs)."
-    );
-    let id = "fig6-rr-increase-weighted-vs-uniform".to_string();
-    w.write_with_values(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE), names, rows)
+    write_difference_figure(w, results, base, spec, diffs)
 }
 
 /// The (minuend, subtrahend) sets of Figure 7: the fixed-wing and rotary-wing sets by name when
@@ -204,31 +235,25 @@ pub(super) fn figure_7(
         w.set.notes.push("Figure 7 (fixed-wing minus rotary-wing) skipped: the sweep has one encounter set.".into());
         return Ok(());
     };
-    let grid = Grid::of(base);
-    let of = |set: &str, scan: &str| -> Vec<&ConfigurationRow> {
-        base.iter().copied().filter(|c| c.encounter_set == set && c.scan == scan).collect()
-    };
     let diffs = scans
         .iter()
-        .map(|scan| Difference { name: format!("{scan} scan"), minuend: of(&a, scan), subtrahend: of(&b, scan) })
+        .map(|scan| Difference {
+            name: format!("{scan} scan"),
+            minuend: of(base, &a, scan),
+            subtrahend: of(base, &b, scan),
+        })
         .collect();
-    let series = series(w, results, &grid, Pairing::Independent, diffs);
-    let (names, rows) = (series.iter().map(|s| s.name.clone()).collect(), value_rows(&grid, &series));
-    let title = format!("Risk ratio difference: {a} minus {b}");
-    let chart = BarChart {
-        title: title.clone(),
-        categories: grid.categories(),
-        groups: grid.groups(),
-        x_label: X_GRID_LABEL.into(),
+    let spec = Spec {
+        id: format!("fig7-rr-difference-{}-minus-{}", slug(&a), slug(&b)),
+        title: format!("Risk ratio difference: {a} minus {b}"),
         y_label: format!("RR({a}) − RR({b})"),
-        series,
+        caption: format!(
+            "RR({a}) − RR({b}) per (R, β), one series per scan model. Whiskers: 95 % bias-corrected bootstrap \
+             interval of the difference, {RESAMPLES} resamples, the two sets resampled independently."
+        ),
+        pairing: Pairing::Independent,
     };
-    let caption = format!(
-        "RR({a}) − RR({b}) per (R, β), one series per scan model. Whiskers: 95 % bias-corrected bootstrap \
-         interval of the difference, {RESAMPLES} resamples, the two sets resampled independently."
-    );
-    let id = format!("fig7-rr-difference-{}-minus-{}", slug(&a), slug(&b));
-    w.write_with_values(id, title, caption, Figure::single(Chart::Bars(chart), BAR_SIZE), names, rows)
+    write_difference_figure(w, results, base, spec, diffs)
 }
 
 #[cfg(test)]
