@@ -12,7 +12,8 @@
 //!   (B default 1000, streams keyed by seed and replicate), warnings for RR ≥ 1 and a CI
 //!   half-width > RR/2, error when there is no nominal event. Use it with LoWC indicators for the
 //!   LoWC ratio.
-//! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`].
+//! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`]; its separation
+//!   part ([`SeparationTracker`]: CommonMetrics + well clear) can be snapshotted and restored.
 //! - [`AcquisitionTracker`] (issue 6 item 4): per observer, acquired, acquisition times, geometry
 //!   at the first acquisition, time inside RLIM / in view before it, first maneuver.
 //! - [`SafetyCase`] (§5.5): P(MAC) = P(NMAC) × RR × P(MAC|NMAC) (0.025), ASTM F3442 RR ≤ 0.30.
@@ -54,6 +55,6 @@ pub use risk_ratio::{
     BOOTSTRAP, BootstrapConfig, ConfidenceInterval, PairedOutcome, RatioEstimate, RiskRatioError, RiskRatioReport,
     RiskRatioWarning, bootstrap_ci, evaluate, risk_ratio,
 };
-pub use run::{RunOutcome, RunTracker};
+pub use run::{RunOutcome, RunTracker, SeparationTracker};
 pub use safety::{ASTM_F3442_MAX_RISK_RATIO, P_MAC_GIVEN_NMAC, SafetyCase};
 pub use well_clear::{WellClearOutcome, WellClearThresholds, WellClearTracker, is_lowc, is_wcv};

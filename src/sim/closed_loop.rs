@@ -98,6 +98,59 @@ pub struct RunSummary {
     pub t_first_raw_alert_s: [Option<f64>; 2],
 }
 
+/// A step of a run on a nominal track whose states are still the track's (no pilot command
+/// flown yet): only the flags and the observer facts are the run's own; states and rates are
+/// `track.step_states(n)` ([`NominalTrack`]).
+#[derive(Debug, Clone, Copy)]
+pub struct TrackStep<'a> {
+    /// Step index n.
+    pub n: usize,
+    /// t = n·0.1 s.
+    pub t_s: f64,
+    /// AvoidFlag the dynamics see, [ownship, intruder].
+    pub avoid_flag: [bool; 2],
+    /// ManeuverFlag the dynamics see, [ownship, intruder].
+    pub maneuver_flag: [bool; 2],
+    /// The visual observers, [ownship, intruder].
+    pub observer: &'a [Option<ObserverStep>; 2],
+}
+
+impl TrackStep<'_> {
+    /// The full record of this step (states and rates from `track`).
+    pub fn record(&self, track: &NominalTrack) -> StepRecord {
+        let s = track.step_states(self.n);
+        let a = |i: usize| AircraftStep {
+            state: s[i].state,
+            rates: s[i].rates,
+            avoid_flag: self.avoid_flag[i],
+            maneuver_flag: self.maneuver_flag[i],
+            observer: self.observer[i],
+        };
+        StepRecord { n: self.n, t_s: self.t_s, aircraft: [a(0), a(1)] }
+    }
+}
+
+/// The consumer of a run's 10 Hz steps, in order n = 0, 1, …. Every `FnMut(&StepRecord)` is
+/// one. A run on a nominal track reports the steps whose states are the track's through
+/// [`StepSink::track_step`] (always a prefix of the run), the rest through
+/// [`StepSink::step`]; the default `track_step` builds the full record, so every sink sees
+/// the same records as from [`run`].
+pub trait StepSink {
+    /// One step with everything.
+    fn step(&mut self, r: &StepRecord);
+
+    /// One step of a run on `track` whose states and rates are the track's step `s.n`.
+    fn track_step(&mut self, track: &NominalTrack, s: &TrackStep<'_>) {
+        self.step(&s.record(track));
+    }
+}
+
+impl<F: FnMut(&StepRecord)> StepSink for F {
+    fn step(&mut self, r: &StepRecord) {
+        self(r)
+    }
+}
+
 #[derive(Debug, Clone, Copy, Default)]
 struct TickOut {
     cmd: Command,
@@ -192,9 +245,9 @@ pub fn run(
     cfg: &SimConfig,
     enc: &SimEncounter,
     mode: RunMode,
-    sink: impl FnMut(&StepRecord),
+    mut sink: impl FnMut(&StepRecord),
 ) -> Result<RunSummary, SimError> {
-    run_with(cfg, enc, mode, None, true, sink)
+    run_with(cfg, enc, mode, None, true, &mut sink)
 }
 
 /// [`run`] reusing the nominal track of `enc` (from [`NominalTrack::fly`]): bit-identical
@@ -209,7 +262,19 @@ pub fn run_on_track(
     enc: &SimEncounter,
     mode: RunMode,
     track: &NominalTrack,
-    sink: impl FnMut(&StepRecord),
+    mut sink: impl FnMut(&StepRecord),
+) -> Result<RunSummary, SimError> {
+    run_on_track_with(cfg, enc, mode, track, &mut sink)
+}
+
+/// [`run_on_track`] into a [`StepSink`]: the steps on the track go to
+/// [`StepSink::track_step`] (no state copies), the rest to [`StepSink::step`].
+pub fn run_on_track_with<S: StepSink + ?Sized>(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    mode: RunMode,
+    track: &NominalTrack,
+    sink: &mut S,
 ) -> Result<RunSummary, SimError> {
     track.check(cfg, enc)?;
     run_with(cfg, enc, mode, Some(track), true, sink)
@@ -217,13 +282,13 @@ pub fn run_on_track(
 
 /// The loop. `track`: reuse a nominal track while not diverged; `observers`: run the visual
 /// observers (off only to fly the observer-free nominal track).
-pub(super) fn run_with(
+pub(super) fn run_with<S: StepSink + ?Sized>(
     cfg: &SimConfig,
     enc: &SimEncounter,
     mode: RunMode,
     track: Option<&NominalTrack>,
     observers: bool,
-    mut sink: impl FnMut(&StepRecord),
+    sink: &mut S,
 ) -> Result<RunSummary, SimError> {
     let visual = cfg.trigger == TriggerMode::Visual;
     match (cfg.trigger, cfg.pilot.trigger) {
@@ -273,42 +338,58 @@ pub(super) fn run_with(
     let mut latched = false;
     let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
     let mut last_poses: Option<[Option<Kinematics>; 2]> = None;
-    // States equal the track's until the first step flown with a pilot command.
+    // States equal the track's until the first step flown with a pilot command; while they do,
+    // they are read from the track (`states`/`rates` are loaded when the run leaves it).
     let mut diverged = track.is_none();
     for n in 0..=n_steps {
         let t_s = n as f64 * DT_S;
+        let on_track = track.filter(|_| !diverged);
         if n % STEPS_PER_TICK == 0 {
             let k = n / STEPS_PER_TICK;
+            let both = match on_track {
+                Some(t) => *t.step_states(n),
+                None => [0, 1].map(|i| Surveillance { state: states[i], rates: rates[i] }),
+            };
             for i in 0..2 {
-                let j = 1 - i;
-                let own = Surveillance { state: states[i], rates: rates[i] };
-                let other = Surveillance { state: states[j], rates: rates[j] };
-                let on_track = track.filter(|_| !diverged);
+                // On the track the shadow (nominal) state is the track's state.
+                let shadow = if on_track.is_some() { both[i].state } else { agents[i].shadow };
                 let known = on_track.and_then(|t| t.raw_alert(k, i));
                 let memo = on_track.and_then(|t| t.guidance_memo(k, i));
                 let raw = RawAlert { window: window.as_ref(), known, memo };
-                tick(cfg, enc, &mut agents[i], i, k, &own, &other, raw, &mut summary)?;
+                tick(cfg, enc, &mut agents[i], i, k, &both[i], &both[1 - i], &shadow, raw, &mut summary)?;
             }
         }
         let held = (n / STEPS_PER_TICK).checked_sub(1);
-        let mut rec = StepRecord { n, t_s, aircraft: Default::default() };
-        for i in 0..2 {
-            let out = held.and_then(|k| agents[i].ticks.get(k)).copied().unwrap_or_default();
-            rec.aircraft[i] = AircraftStep {
-                state: states[i],
-                rates: rates[i],
-                avoid_flag: out.avoid,
-                maneuver_flag: out.maneuver,
-                observer: obs_steps[i],
-            };
+        let flags = |a: &Agent| held.and_then(|k| a.ticks.get(k)).map_or((false, false), |o| (o.avoid, o.maneuver));
+        let (f0, f1) = (flags(&agents[0]), flags(&agents[1]));
+        match on_track {
+            Some(t) => sink.track_step(
+                t,
+                &TrackStep { n, t_s, avoid_flag: [f0.0, f1.0], maneuver_flag: [f0.1, f1.1], observer: &obs_steps },
+            ),
+            None => {
+                let a = |i: usize, f: (bool, bool)| AircraftStep {
+                    state: states[i],
+                    rates: rates[i],
+                    avoid_flag: f.0,
+                    maneuver_flag: f.1,
+                    observer: obs_steps[i],
+                };
+                sink.step(&StepRecord { n, t_s, aircraft: [a(0, f0), a(1, f1)] });
+            }
         }
-        sink(&rec);
         summary.steps = n + 1;
         summary.t_end_s = t_s;
         if cfg.stop_conditions {
-            let (dn, de) = (states[1].n_ft - states[0].n_ft, states[1].e_ft - states[0].e_ft);
-            let inside = dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT
-                && (states[1].h_ft - states[0].h_ft).abs() < STOP_DH_FT;
+            let (s0, s1) = match on_track {
+                Some(t) => {
+                    let s = t.step_states(n);
+                    (&s[0].state, &s[1].state)
+                }
+                None => (&states[0], &states[1]),
+            };
+            let (dn, de) = (s1.n_ft - s0.n_ft, s1.e_ft - s0.e_ft);
+            let inside = dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT && (s1.h_ft - s0.h_ft).abs() < STOP_DH_FT;
             if latched && !inside {
                 summary.stopped_early = n < n_steps;
                 break;
@@ -324,20 +405,20 @@ pub(super) fn run_with(
         let held_m = (m / STEPS_PER_TICK).checked_sub(1);
         let out_of = |a: &Agent| held_m.and_then(|k| a.ticks.get(k)).copied().unwrap_or_default();
         let outs = [out_of(&agents[0]), out_of(&agents[1])];
-        let looks = match track.filter(|t| !diverged && !outs[0].maneuver && !outs[1].maneuver && m < t.len()) {
-            Some(t) => {
-                // Both aircraft fly their scripts: the nominal step (identical arithmetic).
-                for (i, a) in agents.iter_mut().enumerate() {
-                    let s = t.surveillance(m, i);
-                    (states[i], rates[i]) = (s.state, s.rates);
-                    if a.responds {
-                        a.shadow = s.state;
+        let computed;
+        let looks: &[Option<Look>; 2] = match on_track.filter(|t| !outs[0].maneuver && !outs[1].maneuver && m < t.len())
+        {
+            // Both aircraft fly their scripts: the nominal step (identical arithmetic).
+            Some(t) => t.looks_at(m),
+            None => {
+                if let Some(t) = on_track {
+                    // Leaving the track: the states at n are the track's.
+                    let s = t.step_states(n);
+                    for (i, a) in agents.iter_mut().enumerate() {
+                        (states[i], rates[i]) = (s[i].state, s[i].rates);
+                        a.shadow = s[i].state;
                     }
                 }
-                last_poses = None;
-                t.looks(m)
-            }
-            None => {
                 diverged = true;
                 let before =
                     last_poses.take().unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]);
@@ -351,7 +432,7 @@ pub(super) fn run_with(
                         // The shadow flies the script from the initial state: it is the nominal
                         // track's state (same arithmetic) while the track lasts.
                         match track.filter(|t| m < t.len()) {
-                            Some(t) => a.shadow = t.surveillance(m, i).state,
+                            Some(t) => a.shadow = t.step_states(m)[i].state,
                             None => {
                                 let c = a.shadow_cursor.command_at(script, t_m);
                                 dyn_.step(&mut a.shadow, &c);
@@ -361,19 +442,19 @@ pub(super) fn run_with(
                 }
                 let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
                 let needed = [agents[0].observer.is_some(), agents[1].observer.is_some()];
-                let looks = looks_between(&before, &after, needed);
+                computed = looks_between(&before, &after, needed);
                 last_poses = Some(after);
-                looks
+                &computed
             }
         };
         for i in 0..2 {
             let agent = &mut agents[i];
             let Some((proc_, area)) = agent.observer.as_mut() else { continue };
-            let Some(look) = looks[i] else {
+            let Some(look) = looks[i].as_ref() else {
                 return Err(SimError::NonFinite { id: enc.id, t_s: t_m, aircraft: i, field: "pose", value: f64::NAN });
             };
             let a_ft2 = area.area_ft2(look.view_az_deg, look.view_el_deg);
-            let out = proc_.step(&look, a_ft2).map_err(|e| SimError::Observer {
+            let out = proc_.step(look, a_ft2).map_err(|e| SimError::Observer {
                 id: enc.id,
                 t_s: t_m,
                 aircraft: i,
@@ -424,6 +505,7 @@ fn tick(
     k: usize,
     own: &Surveillance,
     other: &Surveillance,
+    shadow: &AircraftState,
     alert: RawAlert<'_>,
     summary: &mut RunSummary,
 ) -> Result<(), SimError> {
@@ -492,7 +574,7 @@ fn tick(
     };
     let row = row_at(&enc.aircraft[i].script, t_s);
     let nominal = AircraftCommand::nominal_script(row.dh_ftps, row.dpsi_radps, row.dv_ftps2);
-    let cmd = a.fmt.format(&cfg.pilot, &out, &own_state, &nominal, a.shadow.vertical_speed_ftps());
+    let cmd = a.fmt.format(&cfg.pilot, &out, &own_state, &nominal, shadow.vertical_speed_ftps());
     a.ticks.push(TickOut { cmd: to_dynamics(&cmd), maneuver: out.maneuver_flag, avoid: f > 0 });
     Ok(())
 }

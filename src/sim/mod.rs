@@ -41,8 +41,8 @@ mod track;
 
 pub use alert_window::AlertWindow;
 pub use closed_loop::{
-    AircraftStep, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT, StepRecord, run,
-    run_on_track, to_dynamics,
+    AircraftStep, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT, StepRecord, StepSink,
+    TrackStep, run, run_on_track, run_on_track_with, to_dynamics,
 };
 pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
 pub use daa_tick::{

@@ -41,7 +41,7 @@ impl NominalTrack {
     /// alerts (alerter 1, with `cfg.daa_prefilter`). Errors: non-finite states, as [`super::run`].
     pub fn fly(cfg: &SimConfig, enc: &SimEncounter) -> Result<Self, SimError> {
         let mut steps = Vec::with_capacity(enc.steps() + 1);
-        let summary = run_with(cfg, enc, RunMode::Nominal, None, false, |r| {
+        let summary = run_with(cfg, enc, RunMode::Nominal, None, false, &mut |r: &super::StepRecord| {
             let [a, b] = &r.aircraft;
             steps.push([
                 Surveillance { state: a.state, rates: a.rates },
@@ -93,9 +93,19 @@ impl NominalTrack {
         self.steps[n][i]
     }
 
+    /// Both aircraft at step `n` (panics when out of range).
+    pub fn step_states(&self, n: usize) -> &[Surveillance; 2] {
+        &self.steps[n]
+    }
+
     /// Both observers' looks over the step ending at `m ≥ 1`.
     pub fn looks(&self, m: usize) -> [Option<Look>; 2] {
         self.looks[m]
+    }
+
+    /// [`NominalTrack::looks`] by reference (no copy in the loop).
+    pub fn looks_at(&self, m: usize) -> &[Option<Look>; 2] {
+        &self.looks[m]
     }
 
     /// Raw alert of aircraft `i` at tick `k`, when the track reaches that tick.
