@@ -15,7 +15,7 @@ use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotI
 use super::SimError;
 use super::alert_window::AlertWindow;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{GuidanceMemo, Surveillance, TickGuidance, raw_alert};
+use super::daa_tick::{DaaCache, GuidanceMemo, KeyedMemo, Surveillance, TickGuidance, raw_alert};
 use super::encounter::{SimEncounter, row_at};
 use super::track::NominalTrack;
 
@@ -169,6 +169,8 @@ struct Agent {
     shadow: AircraftState,
     shadow_cursor: ScriptCursor,
     observer: Option<(AcquisitionProcess, Arc<AreaLookup>)>,
+    /// The target areas along the nominal track ([`NominalTrack::target_areas`]), on a track.
+    track_areas: Option<Arc<[f64]>>,
     first_acq_s: Option<f64>,
 }
 
@@ -200,6 +202,12 @@ fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), Si
         None => Ok(()),
         Some((field, value)) => Err(SimError::NonFinite { id, t_s, aircraft: i, field, value: *value }),
     }
+}
+
+/// DEGAS StopConditions: the aircraft are inside the 5 nmi / 5000 ft cylinder.
+pub(super) fn inside_stop_cylinder(s0: &AircraftState, s1: &AircraftState) -> bool {
+    let (dn, de) = (s1.n_ft - s0.n_ft, s1.e_ft - s0.e_ft);
+    dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT && (s1.h_ft - s0.h_ft).abs() < STOP_DH_FT
 }
 
 /// Aircraft `s` with rates `r` as a rotation-free look state (`None` when non-finite).
@@ -312,6 +320,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             }
             None => None,
         };
+        let track_areas = track.zip(observer.as_ref()).map(|(t, (_, area))| t.target_areas(i, area));
         let key = PilotKey { seed: cfg.seed, encounter_id: enc.id, aircraft: i as u64 };
         agents.push(Agent {
             responds,
@@ -324,6 +333,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             shadow: enc.aircraft[i].initial,
             shadow_cursor: ScriptCursor::default(),
             observer,
+            track_areas,
             first_acq_s: None,
         });
     }
@@ -351,12 +361,13 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 None => [0, 1].map(|i| Surveillance { state: states[i], rates: rates[i] }),
             };
             for i in 0..2 {
-                // On the track the shadow (nominal) state is the track's state.
-                let shadow = if on_track.is_some() { both[i].state } else { agents[i].shadow };
+                // On the track the shadow (nominal) state is the aircraft's own state.
+                let shadow = if on_track.is_some() { None } else { Some(agents[i].shadow) };
                 let known = on_track.and_then(|t| t.raw_alert(k, i));
                 let memo = on_track.and_then(|t| t.guidance_memo(k, i));
-                let raw = RawAlert { window: window.as_ref(), known, memo };
-                tick(cfg, enc, &mut agents[i], i, k, &both[i], &both[1 - i], &shadow, raw, &mut summary)?;
+                let cache = track.map(NominalTrack::daa_cache).filter(|_| on_track.is_none());
+                let raw = RawAlert { window: window.as_ref(), known, memo, cache };
+                tick(cfg, enc, &mut agents[i], i, k, &both[i], &both[1 - i], shadow.as_ref(), raw, &mut summary)?;
             }
         }
         let held = (n / STEPS_PER_TICK).checked_sub(1);
@@ -381,15 +392,10 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
         summary.steps = n + 1;
         summary.t_end_s = t_s;
         if cfg.stop_conditions {
-            let (s0, s1) = match on_track {
-                Some(t) => {
-                    let s = t.step_states(n);
-                    (&s[0].state, &s[1].state)
-                }
-                None => (&states[0], &states[1]),
+            let inside = match on_track {
+                Some(t) => t.inside_stop_cylinder(n),
+                None => inside_stop_cylinder(&states[0], &states[1]),
             };
-            let (dn, de) = (s1.n_ft - s0.n_ft, s1.e_ft - s0.e_ft);
-            let inside = dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT && (s1.h_ft - s0.h_ft).abs() < STOP_DH_FT;
             if latched && !inside {
                 summary.stopped_early = n < n_steps;
                 break;
@@ -403,11 +409,11 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
         let m = n + 1;
         let t_m = m as f64 * DT_S;
         let held_m = (m / STEPS_PER_TICK).checked_sub(1);
-        let out_of = |a: &Agent| held_m.and_then(|k| a.ticks.get(k)).copied().unwrap_or_default();
-        let outs = [out_of(&agents[0]), out_of(&agents[1])];
+        let maneuvers = |a: &Agent| held_m.and_then(|k| a.ticks.get(k)).is_some_and(|o| o.maneuver);
+        let maneuver = [maneuvers(&agents[0]), maneuvers(&agents[1])];
         let computed;
-        let looks: &[Option<Look>; 2] = match on_track.filter(|t| !outs[0].maneuver && !outs[1].maneuver && m < t.len())
-        {
+        let stays = on_track.filter(|t| !maneuver[0] && !maneuver[1] && m < t.len());
+        let looks: &[Option<Look>; 2] = match stays {
             // Both aircraft fly their scripts: the nominal step (identical arithmetic).
             Some(t) => t.looks_at(m),
             None => {
@@ -425,7 +431,8 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 for (i, a) in agents.iter_mut().enumerate() {
                     let script = &enc.aircraft[i].script;
                     let nominal = a.cursor.command_at(script, t_m);
-                    let c = if outs[i].maneuver { outs[i].cmd } else { nominal };
+                    let held = held_m.and_then(|k| a.ticks.get(k)).filter(|o| o.maneuver);
+                    let c = held.map_or(nominal, |o| o.cmd);
                     rates[i] = dyn_.step(&mut states[i], &c);
                     check_finite(enc.id, t_m, i, &states[i])?;
                     if a.responds {
@@ -453,7 +460,10 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             let Some(look) = looks[i].as_ref() else {
                 return Err(SimError::NonFinite { id: enc.id, t_s: t_m, aircraft: i, field: "pose", value: f64::NAN });
             };
-            let a_ft2 = area.area_ft2(look.view_az_deg, look.view_el_deg);
+            let a_ft2 = match (stays, &agent.track_areas) {
+                (Some(_), Some(a)) => a[m],
+                _ => area.area_ft2(look.view_az_deg, look.view_el_deg),
+            };
             let out = proc_.step(look, a_ft2).map_err(|e| SimError::Observer {
                 id: enc.id,
                 t_s: t_m,
@@ -493,6 +503,8 @@ struct RawAlert<'w> {
     known: Option<Option<u8>>,
     /// The nominal track's guidance memo of this tick, while on the track.
     memo: Option<&'w GuidanceMemo>,
+    /// The track's cache of DAIDALUS answers, once the run has left the track.
+    cache: Option<&'w DaaCache>,
 }
 
 /// One aircraft's 1 Hz tick k (§1 steps 2–5).
@@ -505,7 +517,7 @@ fn tick(
     k: usize,
     own: &Surveillance,
     other: &Surveillance,
-    shadow: &AircraftState,
+    shadow: Option<&AircraftState>,
     alert: RawAlert<'_>,
     summary: &mut RunSummary,
 ) -> Result<(), SimError> {
@@ -514,10 +526,16 @@ fn tick(
     }
     let t_s = k as f64;
     let sdr = false;
-    let raw = alert
-        .known
-        .unwrap_or_else(|| raw_alert(&cfg.daa, own, other, alert.window))
-        .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?;
+    // Off the track, the answers for these exact inputs come from (or go to) the track's cache.
+    let mut keyed: Option<Arc<KeyedMemo>> = None;
+    let raw = match (alert.known, alert.cache) {
+        (Some(known), _) => known,
+        (None, Some(c)) if !alert.window.is_some_and(|w| w.alert_impossible(own, other)) => {
+            keyed.get_or_insert_with(|| c.entry(own, other)).alert(&cfg.daa, own, other)
+        }
+        (None, _) => raw_alert(&cfg.daa, own, other, alert.window),
+    }
+    .ok_or_else(|| SimError::Config("DAIDALUS configuration has no alerter 1".into()))?;
     if raw > 0 && summary.t_first_raw_alert_s[i].is_none() {
         summary.t_first_raw_alert_s[i] = Some(t_s);
     }
@@ -538,8 +556,9 @@ fn tick(
         && cfg.track_loss == TrackLoss::HoldLastManeuver
         && a.first_acq_s.is_some()
         && !tracking);
-    let own_state =
-        OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own.state.vertical_speed_ftps() };
+    let own_vs_ftps = own.state.vertical_speed_ftps();
+    let shadow_vs_ftps = shadow.map_or(own_vs_ftps, AircraftState::vertical_speed_ftps);
+    let own_state = OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own_vs_ftps };
     fn with<'g>(base: &PilotInput<'_>, guidance: &'g Guidance) -> PilotInput<'g> {
         PilotInput { guidance, ..*base }
     }
@@ -551,7 +570,11 @@ fn tick(
     // tick decides: a probe copy of the pilot ticks on the heading-only G first (exact, see
     // `StagedGuidance::heading_only`); if it makes no decision, it is the pilot's new state.
     let out = if a.triggered {
-        match TickGuidance::new(&cfg.daa, own, other, sdr, alert.memo) {
+        if let (None, Some(c)) = (alert.memo, alert.cache) {
+            keyed.get_or_insert_with(|| c.entry(own, other));
+        }
+        let memo = alert.memo.or(keyed.as_deref().map(|m| &m.guidance));
+        match TickGuidance::new(&cfg.daa, own, other, sdr, memo) {
             None => a.pilot.tick(&base),
             Some(sg) => {
                 let probed = sg.heading_only().and_then(|g| {
@@ -574,7 +597,7 @@ fn tick(
     };
     let row = row_at(&enc.aircraft[i].script, t_s);
     let nominal = AircraftCommand::nominal_script(row.dh_ftps, row.dpsi_radps, row.dv_ftps2);
-    let cmd = a.fmt.format(&cfg.pilot, &out, &own_state, &nominal, shadow.vertical_speed_ftps());
+    let cmd = a.fmt.format(&cfg.pilot, &out, &own_state, &nominal, shadow_vs_ftps);
     a.ticks.push(TickOut { cmd: to_dynamics(&cmd), maneuver: out.maneuver_flag, avoid: f > 0 });
     Ok(())
 }

@@ -10,7 +10,8 @@ use crate::units::degas::{FT_PER_NMI, FTPS_PER_KT};
 
 use super::alert_window::AlertWindow;
 use std::cell::OnceCell;
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Surveillance of one aircraft at step n: position y(n) and the state-rate velocity
 /// f(y(n−1)) = (pos(n) − pos(n−1))/dt (§1 step 1).
@@ -192,6 +193,79 @@ pub struct GuidanceMemo {
     full: OnceLock<Option<Box<Guidance>>>,
 }
 
+/// The exact inputs of one loop DAIDALUS call: the bit patterns of both aircraft's positions
+/// and state-rate velocities (own first), a superset of what [`user_states`] reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(super) struct DaaKey([u64; 12]);
+
+impl DaaKey {
+    /// The key of a call with ownship `own` and intruder `intr`.
+    pub(super) fn of(own: &Surveillance, intr: &Surveillance) -> Self {
+        let f = |s: &Surveillance| {
+            [
+                s.state.n_ft.to_bits(),
+                s.state.e_ft.to_bits(),
+                s.state.h_ft.to_bits(),
+                s.rates.n_dot_ftps.to_bits(),
+                s.rates.e_dot_ftps.to_bits(),
+                s.rates.h_dot_ftps.to_bits(),
+            ]
+        };
+        let (a, b) = (f(own), f(intr));
+        DaaKey([a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3], b[4], b[5]])
+    }
+}
+
+/// The DAIDALUS answers for one [`DaaKey`]: the alert level of [`evaluate`] (no prefilter;
+/// `None`: no alerter 1) and the two guidance stages.
+#[derive(Debug, Default)]
+pub(super) struct KeyedMemo {
+    alert: OnceLock<Option<u8>>,
+    /// The guidance stages (as on the nominal track).
+    pub(super) guidance: GuidanceMemo,
+}
+
+impl KeyedMemo {
+    /// The alert level of `evaluate(cfg, own, intr, false, false)`, computed once.
+    pub(super) fn alert(&self, cfg: &Config, own: &Surveillance, intr: &Surveillance) -> Option<u8> {
+        *self.alert.get_or_init(|| evaluate(cfg, own, intr, false, false).map(|(a, _)| a))
+    }
+}
+
+/// DAIDALUS answers of the runs that left a nominal track, keyed by their exact inputs and
+/// shared by every run on the track (all configurations of an encounter). The alert and the
+/// guidance are pure functions of the DAIDALUS configuration (tied to the track by
+/// [`super::NominalTrack::check`]) and of the two surveillance states, so a run that reaches
+/// the same states as an earlier one (e.g. two configurations whose pilots were triggered at the
+/// same tick) reuses its answers bit for bit. Thread-safe (the lock is held only for the lookup).
+#[derive(Debug, Default)]
+pub(super) struct DaaCache {
+    map: Mutex<HashMap<DaaKey, Arc<KeyedMemo>>>,
+}
+
+impl DaaCache {
+    /// The memo of these inputs (created empty on first use).
+    pub(super) fn entry(&self, own: &Surveillance, intr: &Surveillance) -> Arc<KeyedMemo> {
+        let key = DaaKey::of(own, intr);
+        // A poisoned lock only means another run panicked while inserting: the map is intact.
+        let mut map = self.map.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        map.entry(key).or_default().clone()
+    }
+
+    /// Number of distinct inputs seen.
+    #[cfg(test)]
+    pub(super) fn len(&self) -> usize {
+        self.map.lock().unwrap_or_else(std::sync::PoisonError::into_inner).len()
+    }
+}
+
+impl Clone for DaaCache {
+    /// An empty cache (answers are recomputed on demand, so the clone behaves identically).
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
 /// The staged guidance of one tick ([`StagedGuidance`]), evaluated lazily and, on a nominal
 /// track, through its [`GuidanceMemo`]: bit-identical to computing it afresh.
 pub struct TickGuidance<'a> {
@@ -312,5 +386,31 @@ mod tests {
         }
         let none = Config { alerters: Vec::new(), ..Config::builtin_noncoop() };
         assert!(TickGuidance::new(&none, &cases[0].0, &cases[0].1, false, None).is_none());
+    }
+
+    /// The keyed cache: equal inputs share one memo, whose answers equal the fresh ones;
+    /// different inputs (one bit of one field) get their own.
+    #[test]
+    fn keyed_cache_answers_equal_fresh_ones() {
+        let cfg = Config::builtin_noncoop();
+        let cache = DaaCache::default();
+        let own = surv(0.0, 0.0, 3000.0, 200.0, 0.0, 0.0);
+        let intr = surv(2500.0, 200.0, 3050.0, -180.0, 10.0, -5.0);
+        let mut moved = intr;
+        moved.rates.h_dot_ftps = f64::from_bits(moved.rates.h_dot_ftps.to_bits() + 1);
+        for (o, i) in [(&own, &intr), (&own, &moved), (&intr, &own)] {
+            let want_alert = evaluate(&cfg, o, i, false, false).map(|(a, _)| a);
+            let fresh = TickGuidance::new(&cfg, o, i, false, None).expect("alerter 1");
+            let (want_h, want_f) = (fresh.heading_only(), fresh.full());
+            for _ in 0..2 {
+                let m = cache.entry(o, i);
+                assert_eq!(m.alert(&cfg, o, i), want_alert);
+                let t = TickGuidance::new(&cfg, o, i, false, Some(&m.guidance)).expect("alerter 1");
+                assert_eq!((t.heading_only(), t.full()), (want_h.clone(), want_f.clone()));
+            }
+        }
+        assert_eq!(cache.len(), 3);
+        assert!(Arc::ptr_eq(&cache.entry(&own, &intr), &cache.entry(&own, &intr)));
+        assert_eq!(cache.clone().len(), 0);
     }
 }

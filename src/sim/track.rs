@@ -5,18 +5,32 @@
 //! response delay, pilot model or airframe areas — only on the encounter, the dynamics, the
 //! DAIDALUS configuration and the StopConditions setting.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::daa::Config as DaaConfig;
 use crate::dynamics::PointMass;
-use crate::look::Look;
+use crate::look::{AreaLookup, Look};
 
 use super::SimError;
 use super::alert_window::AlertWindow;
-use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, looks_between, pose, run_with};
+use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, inside_stop_cylinder, looks_between, pose, run_with};
 use super::config::SimConfig;
-use super::daa_tick::{GuidanceMemo, Surveillance, raw_alert};
+use super::daa_tick::{DaaCache, GuidanceMemo, Surveillance, raw_alert};
 use super::encounter::SimEncounter;
+
+/// Target areas per (observer, area table) along a track; a clone starts empty (the areas
+/// are recomputed on demand, identically).
+#[derive(Debug, Default)]
+struct AreaCache(Mutex<Vec<TargetAreas>>);
+
+/// Observer index, the target's area table and the areas along the track.
+type TargetAreas = (usize, Arc<AreaLookup>, Arc<[f64]>);
+
+impl Clone for AreaCache {
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
 
 /// See the module documentation. Built by [`NominalTrack::fly`], used by
 /// [`super::run_on_track`].
@@ -33,6 +47,12 @@ pub struct NominalTrack {
     raw: Vec<[Option<u8>; 2]>,
     /// Per tick k: both aircraft's guidance, filled by the first run that needs it.
     guidance: Vec<[GuidanceMemo; 2]>,
+    /// Per step n: the aircraft are inside the StopConditions cylinder.
+    inside: Vec<bool>,
+    /// DAIDALUS answers after runs left the track, keyed by their exact inputs.
+    daa_cache: DaaCache,
+    /// Target areas along the track per (observer, area table).
+    areas: AreaCache,
     summary: RunSummary,
 }
 
@@ -61,6 +81,7 @@ impl NominalTrack {
             .map(|s| [0, 1].map(|i| raw_alert(&cfg.daa, &s[i], &s[1 - i], window.as_ref())))
             .collect();
         let guidance = raw.iter().map(|_| Default::default()).collect();
+        let inside = steps.iter().map(|s| inside_stop_cylinder(&s[0].state, &s[1].state)).collect();
         Ok(NominalTrack {
             id: enc.id,
             dynamics: cfg.dynamics,
@@ -69,6 +90,9 @@ impl NominalTrack {
             looks,
             raw,
             guidance,
+            inside,
+            daa_cache: DaaCache::default(),
+            areas: AreaCache::default(),
             summary,
         })
     }
@@ -119,6 +143,31 @@ impl NominalTrack {
         self.guidance.get(k).map(|g| &g[i])
     }
 
+    /// Whether the aircraft are inside the StopConditions cylinder at step `n`
+    /// (`inside_stop_cylinder` of the track's states).
+    pub(super) fn inside_stop_cylinder(&self, n: usize) -> bool {
+        self.inside[n]
+    }
+
+    /// The area observer `i` sees of its target (table `area`) at every step m ≥ 1 of the track
+    /// (`area.area_ft2` of the view angles of `looks(m)[i]`; NaN where there is no look),
+    /// computed once per (observer, table) and shared by all runs on the track.
+    pub(super) fn target_areas(&self, i: usize, area: &Arc<AreaLookup>) -> Arc<[f64]> {
+        let mut cache = self.areas.0.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some((_, _, a)) = cache.iter().find(|(j, l, _)| *j == i && Arc::ptr_eq(l, area)) {
+            return a.clone();
+        }
+        let a: Arc<[f64]> =
+            self.looks.iter().map(|l| l[i].map_or(f64::NAN, |l| area.area_ft2(l.view_az_deg, l.view_el_deg))).collect();
+        cache.push((i, area.clone(), a.clone()));
+        a
+    }
+
+    /// DAIDALUS answers of runs that left the track ([`DaaCache`]).
+    pub(super) fn daa_cache(&self) -> &DaaCache {
+        &self.daa_cache
+    }
+
     /// The loop summary of the observer-free nominal run.
     pub fn summary(&self) -> &RunSummary {
         &self.summary
@@ -142,5 +191,43 @@ impl NominalTrack {
             )));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tables::{AreaTable, AzElGrid};
+
+    /// The per-track target areas and stop-cylinder flags equal the per-step computations,
+    /// and the areas are computed once per (observer, table).
+    #[test]
+    fn track_areas_and_stop_flags_equal_per_step_values() {
+        let g = crate::encounter::EncounterConfig::builtin_synthetic()
+            .resolve(std::path::Path::new("builtin"), &[], None)
+            .expect("builtin set");
+        let (records, _) = g.generate(5, 1..=3, &|| {}).expect("generated");
+        let cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
+        let grid = AzElGrid::default();
+        let cells: Vec<f64> =
+            grid.cells().map(|(az, el)| 20.0 + 30.0 * (1.0 + az.to_radians().cos()) + 0.2 * el.abs()).collect();
+        let area =
+            Arc::new(AreaLookup::new(&AreaTable::new(grid, cells).expect("table"), crate::look::PoleRows::RowMean));
+        for r in &records {
+            let enc = SimEncounter::from_record(r).expect("encounter");
+            let t = NominalTrack::fly(&cfg, &enc).expect("track");
+            for i in 0..2 {
+                let a = t.target_areas(i, &area);
+                assert!(Arc::ptr_eq(&a, &t.target_areas(i, &area)));
+                for m in 1..t.len() {
+                    let l = t.looks(m)[i].expect("finite look");
+                    assert_eq!(a[m].to_bits(), area.area_ft2(l.view_az_deg, l.view_el_deg).to_bits());
+                }
+            }
+            for n in 0..t.len() {
+                let s = t.step_states(n);
+                assert_eq!(t.inside_stop_cylinder(n), inside_stop_cylinder(&s[0].state, &s[1].state));
+            }
+        }
     }
 }
