@@ -30,7 +30,11 @@
 //! alerts of both aircraft) is configuration-independent; a run on it is bit-identical to
 //! [`run`] but takes states, looks and alerts from the track until the first maneuver. The raw
 //! alert is skipped exactly when [`AlertWindow`] rules out every level, and the altitude bands
-//! are computed only at deciding ticks ([`StagedGuidance`]).
+//! are computed only at deciding ticks ([`StagedGuidance`]). Steps on the track reach a
+//! [`StepSink`] as [`TrackStep`]s (no state copies; the default rebuilds the full record). The
+//! track also holds what its runs share: the guidance per tick before divergence, the DAIDALUS
+//! answers after divergence keyed by their exact inputs, the target areas along the track and
+//! the StopConditions flags, so the configurations of an encounter compute each of them once.
 
 mod alert_window;
 mod closed_loop;

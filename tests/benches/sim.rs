@@ -179,3 +179,22 @@ fn mitigated_on_track(b: divan::Bencher) {
             .sum::<usize>()
     });
 }
+
+/// `mitigated_on_track` on fresh clones of the tracks (cloned outside the timing): a clone
+/// starts with empty DAIDALUS / area caches, so no sample reuses the answers of an earlier
+/// sample (in `mitigated_on_track` every sample after the first replays cached answers).
+#[divan::bench(sample_count = 5)]
+fn mitigated_on_fresh_track(b: divan::Bencher) {
+    let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
+    let tracks: Vec<NominalTrack> =
+        encs.iter().map(|e| NominalTrack::fly(&cfg, &e.encounter).expect("track")).collect();
+    b.counter(ItemsCount::new(N)).with_inputs(|| tracks.clone()).bench_local_values(|tracks| {
+        encs.iter()
+            .zip(&tracks)
+            .map(|(e, t)| {
+                run_on_track(&cfg, &e.encounter, RunMode::Mitigated, t, |r| _ = divan::black_box(r))
+                    .map_or(0, |s| s.steps)
+            })
+            .sum::<usize>()
+    });
+}
