@@ -131,7 +131,13 @@ impl Hazard {
     /// β_eff > 0 gives +∞ (certain acquisition), never NaN.
     #[inline]
     pub fn rate_per_s(&self, beta_eff_per_sr_s: Real, a_ft2: Real, range_ft: Real) -> Real {
-        if beta_eff_per_sr_s <= 0.0 || range_ft > self.rlim_ft(a_ft2) {
+        self.rate_within_rlim(beta_eff_per_sr_s, a_ft2, range_ft, self.rlim_ft(a_ft2))
+    }
+
+    /// [`Hazard::rate_per_s`] with RLIM(A) already computed (`rlim_ft = self.rlim_ft(a_ft2)`).
+    #[inline]
+    pub fn rate_within_rlim(&self, beta_eff_per_sr_s: Real, a_ft2: Real, range_ft: Real, rlim_ft: Real) -> Real {
+        if beta_eff_per_sr_s <= 0.0 || range_ft > rlim_ft {
             return 0.0;
         }
         beta_eff_per_sr_s * self.gain * a_ft2 / (range_ft * range_ft) * (-self.k_per_ft * range_ft).exp()

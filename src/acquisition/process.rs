@@ -130,6 +130,8 @@ pub struct StepOutcome {
     pub acquired: bool,
     /// The target is acquired (tracked) at the end of the step.
     pub tracking: bool,
+    /// The slant range was within RLIM(A) (spec §1.2).
+    pub in_rlim: bool,
 }
 
 /// The acquisition state machine of one observer watching one target.
@@ -238,9 +240,10 @@ impl AcquisitionProcess {
         let right = self.crew.pr > 0.0 && self.fov.right_seat_sees(b, e);
         let in_view = left || right;
         let weight = self.seat_weight(left, right, b, dt);
-        let in_rlim = mid.range_ft <= self.hazard.rlim_ft(a_ft2);
+        let rlim_ft = self.hazard.rlim_ft(a_ft2);
+        let in_rlim = mid.range_ft <= rlim_ft;
         let beta = self.hazard.beta_per_sr_s(self.alerted);
-        let lambda = self.hazard.rate_per_s(beta * weight, a_ft2, mid.range_ft);
+        let lambda = self.hazard.rate_within_rlim(beta * weight, a_ft2, mid.range_ft, rlim_ft);
         let integral = lambda * dt;
         self.cumulative_hazard += integral;
         self.t_s += dt;
@@ -255,14 +258,16 @@ impl AcquisitionProcess {
             self.in_rlim_s += if in_rlim { dt } else { 0.0 };
             self.in_view_s += if in_view { dt } else { 0.0 };
             self.visible_s += if in_rlim && in_view { dt } else { 0.0 };
-            let p = match self.draw {
-                Draw::PerStep if integral > 0.0 => -(-integral).exp_m1(),
-                Draw::DegasCumulative if self.cumulative_hazard > 0.0 => -(-self.cumulative_hazard).exp_m1(),
-                _ => 0.0,
+            // Acquire when U < p = 1 − exp(−x), x the hazard drawn against (a U is drawn only when
+            // x > 0, exactly when p > 0). p ≤ x, so U ≥ x already decides "no" without the
+            // `expm1` (bit-identical decisions; most steps have x ≪ 1).
+            let x = match self.draw {
+                Draw::PerStep => integral,
+                Draw::DegasCumulative => self.cumulative_hazard,
             };
-            if p > 0.0 {
+            if x > 0.0 {
                 let u: Real = self.streams.draw.random();
-                if u < p {
+                if u < x && u < -(-x).exp_m1() {
                     acquired = true;
                     self.tracking = true;
                     self.events.push(AcquisitionEvent {
@@ -280,7 +285,7 @@ impl AcquisitionProcess {
                 }
             }
         }
-        Ok(StepOutcome { hazard_integral: integral, in_view, acquired, tracking: self.tracking })
+        Ok(StepOutcome { hazard_integral: integral, in_view, acquired, tracking: self.tracking, in_rlim })
     }
 
     /// [`AcquisitionProcess::step`] from the two aircraft at the step midpoint (see

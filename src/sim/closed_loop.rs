@@ -470,7 +470,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 aircraft: i,
                 reason: e.to_string(),
             })?;
-            let inside_rlim = look.range_ft <= proc_.hazard().rlim_ft(a_ft2);
+            let inside_rlim = out.in_rlim;
             if out.acquired && agent.first_acq_s.is_none() {
                 agent.first_acq_s = Some(t_m);
             }

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::StudyError;
 use super::grid::Configuration;
 use super::rows::{
-    CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow, FAILURE_COLUMNS, from_line, header,
+    CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow, FAILURE_COLUMNS, from_lines, header,
     to_line,
 };
 use crate::io::atomic_write;
@@ -108,7 +108,7 @@ fn configuration_row(
     n_failed: usize,
 ) -> Result<ConfigurationRow, String> {
     let columns = header(ENCOUNTER_COLUMNS);
-    let facts: Vec<EncounterRow> = rows.iter().map(|r| from_line(r, &columns)).collect::<Result<_, _>>()?;
+    let facts: Vec<EncounterRow> = from_lines(rows, &columns)?;
     let pairs = |m: fn(&EncounterRow) -> bool, n: fn(&EncounterRow) -> bool| -> Vec<PairedOutcome> {
         facts.iter().map(|f| PairedOutcome { weight: f.weight, mitigated: m(f), nominal: n(f) }).collect()
     };

@@ -207,6 +207,71 @@ pub fn from_line<R: serde::de::DeserializeOwned>(line: &str, columns: &csv::Stri
     from_record(columns, &rec).map_err(|e| e.to_string())
 }
 
+/// Parses lines written by [`to_line`] (one row each) with one CSV reader (building a reader
+/// per line cost 4 % of a study's CPU).
+pub fn from_lines<R: serde::de::DeserializeOwned>(
+    lines: &[String],
+    columns: &csv::StringRecord,
+) -> Result<Vec<R>, String> {
+    let mut rdr = csv::ReaderBuilder::new().has_headers(false).flexible(true).from_reader(LinesReader::new(lines));
+    let mut out = Vec::with_capacity(lines.len());
+    let mut rec = csv::StringRecord::new();
+    for line in lines {
+        if !rdr.read_record(&mut rec).map_err(|e| e.to_string())? {
+            return Err(format!("missing row: {line}"));
+        }
+        if rec.len() != columns.len() {
+            return Err(format!("row with {} fields (expected {}): {line}", rec.len(), columns.len()));
+        }
+        out.push(from_record(columns, &rec).map_err(|e| e.to_string())?);
+    }
+    if rdr.read_record(&mut rec).map_err(|e| e.to_string())? {
+        return Err(format!("a row spans several lines or a line holds several rows near: {:?}", rec));
+    }
+    Ok(out)
+}
+
+/// `lines` as one byte stream, each followed by `\n`, without joining them into one buffer.
+struct LinesReader<'a> {
+    lines: std::slice::Iter<'a, String>,
+    current: &'a [u8],
+    newline_due: bool,
+}
+
+impl<'a> LinesReader<'a> {
+    fn new(lines: &'a [String]) -> Self {
+        LinesReader { lines: lines.iter(), current: &[], newline_due: false }
+    }
+}
+
+impl std::io::Read for LinesReader<'_> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        loop {
+            if !self.current.is_empty() {
+                let n = self.current.len().min(buf.len());
+                buf[..n].copy_from_slice(&self.current[..n]);
+                self.current = &self.current[n..];
+                return Ok(n);
+            }
+            if self.newline_due {
+                self.newline_due = false;
+                if buf.is_empty() {
+                    return Ok(0);
+                }
+                buf[0] = b'\n';
+                return Ok(1);
+            }
+            match self.lines.next() {
+                Some(l) => {
+                    self.current = l.as_bytes();
+                    self.newline_due = true;
+                }
+                None => return Ok(0),
+            }
+        }
+    }
+}
+
 /// Why a row does not match its type: the column (when known) and the message.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{}{message}", field.as_ref().map(|f| format!("column {f}: ")).unwrap_or_default())]
@@ -402,6 +467,13 @@ mod tests {
         let line = to_line(&r).unwrap();
         assert_eq!(line, "7,0.30000000000000004,1,0,250,-0,60.5,0,0,0,0,0,0,NaN,0,0.0000001,inf,0");
         let back: EncounterRow = from_line(&line, &header(ENCOUNTER_COLUMNS)).unwrap();
+        let many: Vec<EncounterRow> =
+            from_lines(&[line.clone(), line.clone(), line.clone()], &header(ENCOUNTER_COLUMNS)).unwrap();
+        // Debug text compares NaN fields too.
+        assert_eq!(format!("{many:?}"), format!("{:?}", vec![back; 3]));
+        let short = line.rsplit_once(',').unwrap().0.to_string();
+        let e = from_lines::<EncounterRow>(&[line.clone(), short], &header(ENCOUNTER_COLUMNS)).unwrap_err();
+        assert!(e.starts_with("row with "), "{e}");
         assert_eq!(to_line(&back).unwrap(), line);
         assert!(back.own_t_acq_s.is_nan() && back.weight == r.weight);
         let e = from_line::<EncounterRow>(&line.replacen(",1,0,", ",yes,0,", 1), &header(ENCOUNTER_COLUMNS));
