@@ -7,9 +7,11 @@
 //!   `b = R1(φ)·R2(θ)·R3(ψ)·v_ned`.
 //! * DEGAS states are ENU-like `(n_ft, e_ft, h_ft)` with h up: NED = (n, e, −h).
 //!
-//! [`fast_trig`] holds the branch-free `sin_cos`/`atan2` of the per-step geometry.
+//! [`fast_trig`] holds the branch-free `sin_cos`/`atan2` of the per-step geometry, [`lanes`] their
+//! bit-identical lane (batched) versions.
 
 pub mod fast_trig;
+pub mod lanes;
 
 /// Scalar type of the whole simulator.
 pub type Real = f64;

@@ -87,6 +87,19 @@ impl AreaLookup {
         a_lo + fv * (a_hi - a_lo)
     }
 
+    /// [`AreaLookup::area_ft2`] of every (az, el) pair (deg) into `out`, ft² (the batched
+    /// looks' last stage, [`super::batch`]).
+    ///
+    /// # Panics
+    /// When the slices differ in length.
+    #[inline]
+    pub fn areas_ft2(&self, az_deg: &[Real], el_deg: &[Real], out: &mut [Real]) {
+        assert!(az_deg.len() == out.len() && el_deg.len() == out.len(), "areas_ft2: slice lengths differ");
+        for ((a, az), el) in out.iter_mut().zip(az_deg).zip(el_deg) {
+            *a = self.area_ft2(*az, *el);
+        }
+    }
+
     /// Area seen along `los_body`, the direction from the target to the viewer in the
     /// target's body frame (any length), ft².
     #[inline]
@@ -177,6 +190,21 @@ mod tests {
             let t = rough();
             let l = AreaLookup::new(&t, PoleRows::AsTabulated);
             prop_assert_eq!(l.area_ft2(az, el), flat_reference(&t, az, el));
+        }
+
+        /// The slice lookup equals the scalar one bit for bit (wrap, clamp, poles, NaN).
+        #[test]
+        fn slice_lookup_equals_scalar(v in prop::collection::vec((-1000.0f64..1000.0, -120.0f64..120.0), 0..20)) {
+            let l = AreaLookup::new(&rough(), PoleRows::RowMean);
+            let (mut az, mut el): (Vec<f64>, Vec<f64>) = v.into_iter().unzip();
+            az.extend([0.0, 360.0, -0.0, 359.999_999_999_999_94, -1e-300, f64::NAN, 15.0]);
+            el.extend([90.0, -90.0, 89.999_999_999, -90.0, 0.0, 0.0, f64::NAN]);
+            let mut out = vec![0.0; az.len()];
+            l.areas_ft2(&az, &el, &mut out);
+            for k in 0..az.len() {
+                let want = l.area_ft2(az[k], el[k]);
+                prop_assert!(out[k].to_bits() == want.to_bits() || (out[k].is_nan() && want.is_nan()));
+            }
         }
 
         #[test]

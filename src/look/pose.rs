@@ -15,7 +15,8 @@ pub struct StateError {
 /// One aircraft's position (NED ft), velocity (NED ft/s) and 3-2-1 attitude (rad), checked
 /// finite, **without** the rotation matrix: the cheap endpoint state of a step, from which
 /// only the pose a look needs (the step midpoint, [`Pose::midpoint_of`]) builds its DCM.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `Default`: at rest at the origin, level, heading north.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Kinematics {
     pos_ned_ft: Vec3,
     vel_ned_ftps: Vec3,
@@ -145,6 +146,21 @@ impl Pose {
 
     /// [`Pose::midpoint`] of two rotation-free states (one DCM instead of three).
     pub fn midpoint_of(a: &Kinematics, b: &Kinematics) -> Pose {
+        Kinematics::midpoint(a, b).pose()
+    }
+
+    /// Position, velocity and attitude without the rotation.
+    pub fn kinematics(&self) -> Kinematics {
+        Kinematics { pos_ned_ft: self.pos_ned_ft, vel_ned_ftps: self.vel_ned_ftps, att: self.att }
+    }
+}
+
+impl Kinematics {
+    /// The state halfway between `a` and `b` (midpoint rule), without the rotation: positions
+    /// and velocities averaged, angles averaged along the shorter arc (heading and bank wrap at
+    /// ±π). [`Pose::midpoint_of`] is this plus its sines and cosines.
+    #[inline]
+    pub fn midpoint(a: &Kinematics, b: &Kinematics) -> Kinematics {
         // Halfway along the shorter arc; the wrap (an fmod) only when the step crosses ±π.
         let mid_angle = |x: Real, y: Real| {
             let d = y - x;
@@ -155,17 +171,26 @@ impl Pose {
             0.5 * (a.att.theta_rad + b.att.theta_rad),
             mid_angle(a.att.phi_rad, b.att.phi_rad),
         );
-        Pose {
+        Kinematics {
             pos_ned_ft: 0.5 * (a.pos_ned_ft + b.pos_ned_ft),
             vel_ned_ftps: 0.5 * (a.vel_ned_ftps + b.vel_ned_ftps),
             att,
-            trig: att.trig(),
         }
     }
 
-    /// Position, velocity and attitude without the rotation.
-    pub fn kinematics(&self) -> Kinematics {
-        Kinematics { pos_ned_ft: self.pos_ned_ft, vel_ned_ftps: self.vel_ned_ftps, att: self.att }
+    /// Position, NED ft.
+    pub fn pos_ned_ft(&self) -> Vec3 {
+        self.pos_ned_ft
+    }
+
+    /// Velocity, NED ft/s.
+    pub fn vel_ned_ftps(&self) -> Vec3 {
+        self.vel_ned_ftps
+    }
+
+    /// Attitude, rad.
+    pub fn attitude(&self) -> Attitude {
+        self.att
     }
 }
 

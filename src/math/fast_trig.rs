@@ -22,16 +22,16 @@
 use super::Real;
 
 /// π/2 head with 33 significant bits (k·`PIO2_HI` is exact for |k| < 2^20).
-const PIO2_HI: Real = 1.570_796_326_734_125_6;
+pub(super) const PIO2_HI: Real = 1.570_796_326_734_125_6;
 /// π/2 − `PIO2_HI`, rounded (residual 3.5e-27).
-const PIO2_LO: Real = 6.077_100_506_506_192e-11;
+pub(super) const PIO2_LO: Real = 6.077_100_506_506_192e-11;
 /// 1.5·2^52: adding and subtracting it rounds to the nearest integer (|v| < 2^51).
-const ROUND_MAGIC: Real = 6_755_399_441_055_744.0;
+pub(super) const ROUND_MAGIC: Real = 6_755_399_441_055_744.0;
 /// Largest |x| on the polynomial path of [`sin_cos`], rad.
 pub const SIN_COS_FAST_MAX_RAD: Real = 1e5;
 
 /// sin(r) = r + r·z·S(z), z = r², |r| ≤ π/4.
-const S: [Real; 6] = [
+pub(super) const S: [Real; 6] = [
     -0.16666666666666666,
     0.008333333333330948,
     -0.00019841269836758574,
@@ -40,7 +40,7 @@ const S: [Real; 6] = [
     1.5918129294866608e-10,
 ];
 /// cos(r) = 1 − z/2 + z²·C(z), z = r², |r| ≤ π/4.
-const C: [Real; 6] = [
+pub(super) const C: [Real; 6] = [
     0.041666666666666664,
     -0.0013888888888887398,
     2.480158729876569e-05,
@@ -49,7 +49,7 @@ const C: [Real; 6] = [
     -1.1382632425521717e-11,
 ];
 /// atan(t) = t + t·z·A(z), z = t², |t| ≤ ½.
-const A: [Real; 12] = [
+pub(super) const A: [Real; 12] = [
     -0.33333333333333326,
     0.199999999999916,
     -0.14285714284106285,
@@ -63,20 +63,9 @@ const A: [Real; 12] = [
     -0.02895352123252625,
     0.011152908092096216,
 ];
-/// m·π/4 for m = 0…4, the double nearest to it (padded to 8 for a check-free index).
-const OCTANT_HI: [Real; 8] = [
-    0.0,
-    std::f64::consts::FRAC_PI_4,
-    std::f64::consts::FRAC_PI_2,
-    2.356194490192345, // fl(3π/4)
-    std::f64::consts::PI,
-    0.0,
-    0.0,
-    0.0,
-];
-/// m·π/4 − `OCTANT_HI[m]`.
-const OCTANT_LO: [Real; 8] =
-    [0.0, 3.061616997868383e-17, 6.123233995736766e-17, 9.184850993605148e-17, 1.2246467991473532e-16, 0.0, 0.0, 0.0];
+/// π/4 − fl(π/4): the octant offsets m·π/4 (m = 0…4) are m·fl(π/4) + m·`PI4_LO`, both
+/// products exact (each equals the double nearest to m·π/4, resp. to its remainder).
+const PI4_LO: Real = 3.061616997868383e-17;
 
 /// Flips the sign of `x` when bit 1 of `q` is set.
 #[inline(always)]
@@ -94,11 +83,27 @@ fn blend(a: Real, b: Real, mask: u64) -> Real {
 #[inline]
 pub fn sin_cos(x: Real) -> (Real, Real) {
     // Also taken by NaN and ±∞.
-    if x.is_nan() || x.abs() > SIN_COS_FAST_MAX_RAD {
+    if !fast_range(x) {
         return x.sin_cos();
     }
-    let kf = (x * std::f64::consts::FRAC_2_PI + ROUND_MAGIC) - ROUND_MAGIC;
-    let q = kf as i64 as u64;
+    sin_cos_poly(x)
+}
+
+/// Whether [`sin_cos`] takes the polynomial path for `x` (|x| ≤ 1e5 rad; false for NaN).
+#[inline(always)]
+pub(crate) fn fast_range(x: Real) -> bool {
+    x.abs() <= SIN_COS_FAST_MAX_RAD
+}
+
+/// The polynomial path of [`sin_cos`], branch free; only meaningful where [`fast_range`].
+#[inline(always)]
+pub(crate) fn sin_cos_poly(x: Real) -> (Real, Real) {
+    // v + 1.5·2^52 has ulp 1, so its low mantissa bits are k mod 2^51 (two's complement): the
+    // quadrant comes from the bits, without a float → integer conversion (which SSE2 cannot
+    // do two at a time).
+    let kb = x * std::f64::consts::FRAC_2_PI + ROUND_MAGIC;
+    let kf = kb - ROUND_MAGIC;
+    let q = kb.to_bits();
     // x − k·head is exact (Sterbenz); the tail's product and subtraction are carried in δ.
     let r1 = x - kf * PIO2_HI;
     let w = kf * PIO2_LO;
@@ -119,18 +124,24 @@ pub fn sin_cos(x: Real) -> (Real, Real) {
     (flip_if_bit1(blend(s, c, odd), q), flip_if_bit1(blend(c, s, odd), q.wrapping_add(1)))
 }
 
+/// 1.0 where `c` holds, 0.0 elsewhere.
+#[inline(always)]
+fn one_if(c: bool) -> Real {
+    Real::from(u8::from(c))
+}
+
 /// atan2(y, x) in rad, (−π, π]. See the module documentation for the accuracy contract.
-#[inline]
+/// Branch free (selects only), so loops over it vectorise.
+#[inline(always)]
 pub fn atan2(y: Real, x: Real) -> Real {
     let (ax, ay) = (x.abs(), y.abs());
-    let swap = u64::from(ay > ax);
+    let swap = one_if(ay > ax);
     let (mn, mx) = (ax.min(ay), ax.max(ay));
-    let big = u64::from(mn > 0.5 * mx);
-    let bigf = big as Real;
+    let big = one_if(mn > 0.5 * mx);
     // t ∈ [0, ½] directly, or (t − 1)/(t + 1) ∈ (−⅓, 0] (exact numerator by Sterbenz);
     // multiplying by 0.0 or 1.0 selects without a branch.
-    let num = mn - bigf * mx;
-    let den = mx + bigf * mn;
+    let num = mn - big * mx;
+    let den = mx + big * mn;
     let t = num / if den == 0.0 { 1.0 } else { den };
     let z = t * t;
     let z2 = z * z;
@@ -141,14 +152,117 @@ pub fn atan2(y: Real, x: Real) -> Real {
     let q2 = (A[8] + A[9] * z) + (A[10] + A[11] * z) * z2;
     let p = t + t * z * ((q0 + q1 * z4) + q2 * z8);
     // Result = m·π/4 ± p: |y| > |x| reflects about π/4 (m → 2 − m, sign flips), x < 0 about
-    // π/2 (m → 4 − m, sign flips).
-    let xneg = x.to_bits() >> 63;
-    let m1 = big + swap * (2 - 2 * big);
-    let m = m1 + xneg * (4 - 2 * m1);
-    let neg = swap ^ xneg;
-    let i = (m & 7) as usize;
-    let a = OCTANT_HI[i] + (Real::from_bits(p.to_bits() ^ (neg << 63)) + OCTANT_LO[i]);
+    // π/2 (m → 4 − m, sign flips). m ∈ {0, …, 4} and the sign as exact small-integer floats.
+    let xneg = one_if(x.is_sign_negative());
+    let m1 = big + swap * (2.0 - 2.0 * big);
+    let m = m1 + xneg * (4.0 - 2.0 * m1);
+    let neg = swap + xneg - 2.0 * swap * xneg;
+    let a = m * std::f64::consts::FRAC_PI_4 + (p * (1.0 - 2.0 * neg) + m * PI4_LO);
     a.copysign(y)
+}
+
+/// The previous implementation (integer quadrant, octant tables), kept as the oracle of the
+/// exact rewrites in `sin_cos_poly` and `atan2`.
+#[cfg(test)]
+mod previous {
+    #![allow(clippy::all)]
+    use super::*;
+
+    /// m·π/4 for m = 0…4, the double nearest to it (padded to 8 for a check-free index).
+    const OCTANT_HI: [Real; 8] = [
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        std::f64::consts::FRAC_PI_2,
+        2.356194490192345, // fl(3π/4)
+        std::f64::consts::PI,
+        0.0,
+        0.0,
+        0.0,
+    ];
+    /// m·π/4 − `OCTANT_HI[m]`.
+    const OCTANT_LO: [Real; 8] = [
+        0.0,
+        3.061616997868383e-17,
+        6.123233995736766e-17,
+        9.184850993605148e-17,
+        1.2246467991473532e-16,
+        0.0,
+        0.0,
+        0.0,
+    ];
+
+    /// Flips the sign of `x` when bit 1 of `q` is set.
+    #[inline(always)]
+    fn flip_if_bit1(x: Real, q: u64) -> Real {
+        Real::from_bits(x.to_bits() ^ ((q & 2) << 62))
+    }
+
+    /// `b` where `mask` is all ones, `a` where it is zero (bitwise blend, no branch).
+    #[inline(always)]
+    fn blend(a: Real, b: Real, mask: u64) -> Real {
+        Real::from_bits((a.to_bits() & !mask) | (b.to_bits() & mask))
+    }
+
+    /// (sin x, cos x). See the module documentation for the accuracy contract.
+    #[inline]
+    pub(super) fn sin_cos(x: Real) -> (Real, Real) {
+        // Also taken by NaN and ±∞.
+        if x.is_nan() || x.abs() > SIN_COS_FAST_MAX_RAD {
+            return x.sin_cos();
+        }
+        let kf = (x * std::f64::consts::FRAC_2_PI + ROUND_MAGIC) - ROUND_MAGIC;
+        let q = kf as i64 as u64;
+        // x − k·head is exact (Sterbenz); the tail's product and subtraction are carried in δ.
+        let r1 = x - kf * PIO2_HI;
+        let w = kf * PIO2_LO;
+        let r = r1 - w;
+        let delta = (r1 - r) - w;
+        let z = r * r;
+        // Estrin form: short dependency chains (the look is latency-bound).
+        let z2 = z * z;
+        let z4 = z2 * z2;
+        let ps = (S[0] + S[1] * z) + (S[2] + S[3] * z) * z2 + (S[4] + S[5] * z) * z4;
+        let pc = (C[0] + C[1] * z) + (C[2] + C[3] * z) * z2 + (C[4] + C[5] * z) * z4;
+        let s = r + (r * z * ps + delta * (1.0 - 0.5 * z));
+        let hz = 0.5 * z;
+        let wc = 1.0 - hz;
+        let c = wc + (((1.0 - wc) - hz) + (z2 * pc - r * delta));
+        // Odd quadrants swap sine and cosine.
+        let odd = 0u64.wrapping_sub(q & 1);
+        (flip_if_bit1(blend(s, c, odd), q), flip_if_bit1(blend(c, s, odd), q.wrapping_add(1)))
+    }
+
+    /// atan2(y, x) in rad, (−π, π]. See the module documentation for the accuracy contract.
+    #[inline]
+    pub(super) fn atan2(y: Real, x: Real) -> Real {
+        let (ax, ay) = (x.abs(), y.abs());
+        let swap = u64::from(ay > ax);
+        let (mn, mx) = (ax.min(ay), ax.max(ay));
+        let big = u64::from(mn > 0.5 * mx);
+        let bigf = big as Real;
+        // t ∈ [0, ½] directly, or (t − 1)/(t + 1) ∈ (−⅓, 0] (exact numerator by Sterbenz);
+        // multiplying by 0.0 or 1.0 selects without a branch.
+        let num = mn - bigf * mx;
+        let den = mx + bigf * mn;
+        let t = num / if den == 0.0 { 1.0 } else { den };
+        let z = t * t;
+        let z2 = z * z;
+        let z4 = z2 * z2;
+        let z8 = z4 * z4;
+        let q0 = (A[0] + A[1] * z) + (A[2] + A[3] * z) * z2;
+        let q1 = (A[4] + A[5] * z) + (A[6] + A[7] * z) * z2;
+        let q2 = (A[8] + A[9] * z) + (A[10] + A[11] * z) * z2;
+        let p = t + t * z * ((q0 + q1 * z4) + q2 * z8);
+        // Result = m·π/4 ± p: |y| > |x| reflects about π/4 (m → 2 − m, sign flips), x < 0 about
+        // π/2 (m → 4 − m, sign flips).
+        let xneg = x.to_bits() >> 63;
+        let m1 = big + swap * (2 - 2 * big);
+        let m = m1 + xneg * (4 - 2 * m1);
+        let neg = swap ^ xneg;
+        let i = (m & 7) as usize;
+        let a = OCTANT_HI[i] + (Real::from_bits(p.to_bits() ^ (neg << 63)) + OCTANT_LO[i]);
+        a.copysign(y)
+    }
 }
 
 #[cfg(test)]
@@ -247,6 +361,26 @@ mod tests {
         assert!(worst <= 2, "worst {worst} ulp");
     }
 
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    #[test]
+    fn rewrites_equal_previous_at_edges() {
+        let mut v = vec![0.0, -0.0, 1e5, -1e5, 1e300, 5e-324, f64::NAN, f64::INFINITY, -f64::INFINITY, 0.5, 2.0];
+        for k in -12..=12 {
+            let b = f64::from(k) * FRAC_PI_4;
+            v.extend([b, b.next_up(), b.next_down(), b + 1e-12, b - 1e-9]);
+        }
+        for &x in &v {
+            let ((s, c), (s0, c0)) = (sin_cos(x), previous::sin_cos(x));
+            assert!(same(s, s0) && same(c, c0), "sin_cos({x:e})");
+            for &y in &v {
+                assert!(same(atan2(y, x), previous::atan2(y, x)), "atan2({y:e}, {x:e})");
+            }
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(20_000))]
 
@@ -258,6 +392,18 @@ mod tests {
         #[test]
         fn sin_cos_matches_std_full_range(x in -1e5f64..1e5) {
             prop_assert!(check_sin_cos(x).is_ok(), "{:?}", check_sin_cos(x));
+        }
+
+        /// The bit-level quadrant and the arithmetic octant offset are exact rewrites.
+        #[test]
+        fn rewrites_equal_previous(x in -2e5f64..2e5, y in -1e6f64..1e6, e in -300i32..300) {
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = previous::sin_cos(x);
+            prop_assert!(same(s, s0) && same(c, c0), "sin_cos({})", x);
+            let yb = y * 10f64.powi(e);
+            for (a, b) in [(y, x), (yb, x), (x, yb), (x, x), (-x, x), (y, -y)] {
+                prop_assert!(same(atan2(a, b), previous::atan2(a, b)), "atan2({}, {})", a, b);
+            }
         }
 
         #[test]

@@ -10,10 +10,11 @@ use std::sync::Arc;
 use crate::daa::Config as DaaConfig;
 use crate::dynamics::PointMass;
 use crate::look::Look;
+use crate::look::batch::step_pair_looks;
 
 use super::SimError;
 use super::alert_window::AlertWindow;
-use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, looks_between, pose, run_with};
+use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, pose, run_with};
 use super::config::SimConfig;
 use super::daa_tick::{GuidanceMemo, Surveillance, raw_alert};
 use super::encounter::SimEncounter;
@@ -49,11 +50,10 @@ impl NominalTrack {
             ]);
         })?;
         let poses: Vec<_> = steps.iter().map(|[a, b]| [pose(&a.state, &a.rates), pose(&b.state, &b.rates)]).collect();
+        // Both observers at every step midpoint, batched (bit-identical to `looks_between`).
         let mut looks = Vec::with_capacity(steps.len());
         looks.push([None, None]);
-        for m in 1..steps.len() {
-            looks.push(looks_between(&poses[m - 1], &poses[m], [true, true]));
-        }
+        step_pair_looks(&poses, &mut looks);
         let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
         let raw: Vec<[Option<u8>; 2]> = steps
             .iter()

@@ -6,7 +6,8 @@ use divan::counter::ItemsCount;
 use seebeseen::acquisition::{
     AcquisitionProcess, HazardParams, ObserverConfig, ObserverStreams, Scan, ScanMode, ScanPattern,
 };
-use seebeseen::look::{AreaLookup, Look, PoleRows, Pose};
+use seebeseen::look::batch::step_pair_looks;
+use seebeseen::look::{AreaLookup, Kinematics, Look, PoleRows, Pose};
 use seebeseen::math::{Attitude, Vec3};
 use seebeseen::tables::{AreaTable, AzElGrid};
 use seebeseen::units::visual::FTPS_PER_KT;
@@ -118,5 +119,55 @@ fn pair_step_from_poses(b: divan::Bencher) {
             divan::black_box(q.step(&to, lookup.area_ft2(to.view_az_deg, to.view_el_deg)).unwrap());
         }
         p.cumulative_hazard() + q.cumulative_hazard()
+    });
+}
+
+/// A turning, climbing pair over N + 1 steps of 0.1 s (the nominal track's states).
+fn track_states() -> Vec<[Option<Kinematics>; 2]> {
+    (0..=N)
+        .map(|k| {
+            let t = k as f64 * 0.1;
+            let own = Kinematics::ned(
+                Vec3::new(250.0 * t, 30.0 * t, -1000.0 - 5.0 * t),
+                Vec3::new(250.0, 30.0, -5.0),
+                Attitude::new(0.12 + 0.01 * t, 0.02, 0.3 * (0.05 * t).sin()),
+            );
+            let intr = Kinematics::ned(
+                Vec3::new(30_000.0 - 240.0 * t, 2_000.0 - 20.0 * t, -1200.0),
+                Vec3::new(-240.0, -20.0, 0.0),
+                Attitude::new(3.0 - 0.02 * t, -0.01, -0.2),
+            );
+            [own.ok(), intr.ok()]
+        })
+        .collect()
+}
+
+/// Both observers' looks at every step midpoint of a track, scalar: per step two
+/// `Pose::midpoint_of` and one `Look::pair` (items = looks, two per step).
+#[divan::bench]
+fn track_looks_scalar(b: divan::Bencher) {
+    let steps = track_states();
+    let mut out = Vec::with_capacity(N);
+    b.counter(ItemsCount::new(2 * N)).bench_local(|| {
+        out.clear();
+        for m in 1..steps.len() {
+            let mid = |i: usize| Pose::midpoint_of(&steps[m - 1][i].unwrap(), &steps[m][i].unwrap());
+            let (a, b) = Look::pair(&mid(0), &mid(1));
+            out.push([Some(a), Some(b)]);
+        }
+        out.len()
+    });
+}
+
+/// The same looks batched (`look::batch::step_pair_looks`, what `NominalTrack::fly` uses;
+/// bit-identical).
+#[divan::bench]
+fn track_looks_batched(b: divan::Bencher) {
+    let steps = track_states();
+    let mut out = Vec::with_capacity(N);
+    b.counter(ItemsCount::new(2 * N)).bench_local(|| {
+        out.clear();
+        step_pair_looks(&steps, &mut out);
+        out.len()
     });
 }

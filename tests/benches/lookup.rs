@@ -4,6 +4,7 @@
 
 use divan::counter::ItemsCount;
 use rand::{Rng, SeedableRng};
+use seebeseen::look::batch::{ViewArea, view_areas, view_areas_chunked};
 use seebeseen::look::{AreaLookup, Look, PoleRows, Pose};
 use seebeseen::math::{Attitude, Vec3};
 use seebeseen::tables::{AreaTable, AzElGrid};
@@ -79,6 +80,35 @@ fn attitude_rotation_and_lookup(b: divan::Bencher) {
             acc += lookup.area_ft2_body(&a.trig().ned_to_body(&(o - t)));
         }
         divan::black_box(acc)
+    });
+}
+
+/// The same work as `attitude_rotation_and_lookup` on the same inputs, batched
+/// (`look::batch::view_areas`, chunks of 32; bit-identical results): the issue-3 figure.
+#[divan::bench]
+fn batched_attitude_transform_and_lookup(b: divan::Bencher) {
+    let lookup = table();
+    let s = states();
+    let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
+    let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
+    let mut out = vec![ViewArea::default(); N];
+    b.counter(ItemsCount::new(N)).bench_local(|| {
+        view_areas(&lookup, &att, &los, &mut out);
+        divan::black_box(&out);
+    });
+}
+
+/// `batched_attitude_transform_and_lookup` with chunks of `C` looks (`view_areas_chunked`).
+#[divan::bench(consts = [4, 8, 16, 32, 64])]
+fn batched_chunk<const C: usize>(b: divan::Bencher) {
+    let lookup = table();
+    let s = states();
+    let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
+    let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
+    let mut out = vec![ViewArea::default(); N];
+    b.counter(ItemsCount::new(N)).bench_local(|| {
+        view_areas_chunked(&lookup, &att, &los, &mut out, C);
+        divan::black_box(&out);
     });
 }
 
