@@ -17,10 +17,10 @@
 
 use super::angles::az_of_bearing;
 use super::{AreaLookup, Kinematics, Look, Pose};
-use crate::math::{Attitude, Real, Vec3, lanes};
+use crate::math::{Attitude, Real, Vec3, fast_trig, lanes};
 use crate::units::DEG_PER_RAD;
 
-/// Looks per chunk (measured: 16 and 32 equal, 4 and 8 slower; docs/acquisition.md).
+/// Looks per chunk (measured: 16–64 about equal, 4 and 8 slower; docs/acquisition.md).
 pub const CHUNK: usize = 32;
 /// Largest chunk [`view_areas_chunked`] accepts.
 pub const MAX_CHUNK: usize = 64;
@@ -104,9 +104,8 @@ impl Scratch {
             xs[m + k] = (bx[k] * bx[k] + by[k] * by[k]).sqrt();
         }
         let at = &mut self.at[..2 * m];
-        lanes::atan2(ys, xs, at);
-        for a in at {
-            *a *= DEG_PER_RAD;
+        for ((a, y), x) in at.iter_mut().zip(&*ys).zip(&*xs) {
+            *a = fast_trig::atan2(*y, *x) * DEG_PER_RAD;
         }
     }
 }
@@ -145,9 +144,13 @@ pub fn view_areas_chunked(
         }
         s.rotate(0, n);
         s.bearing_el(n);
+        let (mut az, mut a) = ([0.0; MAX_CHUNK], [0.0; MAX_CHUNK]);
+        for (az, b) in az[..n].iter_mut().zip(&s.at[..n]) {
+            *az = az_of_bearing(*b);
+        }
+        lookup.areas_ft2(&az[..n], &s.at[n..2 * n], &mut a[..n]);
         for (k, o) in o.iter_mut().enumerate() {
-            let (view_az_deg, view_el_deg) = (az_of_bearing(s.at[k]), s.at[n + k]);
-            *o = ViewArea { view_az_deg, view_el_deg, a_ft2: lookup.area_ft2(view_az_deg, view_el_deg) };
+            *o = ViewArea { view_az_deg: az[k], view_el_deg: s.at[n + k], a_ft2: a[k] };
         }
     }
 }

@@ -4,6 +4,16 @@
 use crate::math::{Real, Vec3};
 use crate::tables::AreaTable;
 
+/// 2^52: x + 2^52 − 2^52 rounds x ∈ [0, 2^52) to the nearest integer exactly.
+const TWO_52: Real = 4_503_599_627_370_496.0;
+
+/// ⌊x⌋ for x ∈ [0, 2^52) (equal to `x as usize` there), branch free.
+#[inline(always)]
+fn floor_small(x: Real) -> Real {
+    let t = (x + TWO_52) - TWO_52;
+    t - Real::from(u8::from(t > x))
+}
+
 /// How the degenerate el = ±90° rows are used.
 ///
 /// At el = ±90° the azimuth is undefined, so a silhouette table should be constant along
@@ -87,17 +97,58 @@ impl AreaLookup {
         a_lo + fv * (a_hi - a_lo)
     }
 
-    /// [`AreaLookup::area_ft2`] of every (az, el) pair (deg) into `out`, ft² (the batched
-    /// looks' last stage, [`super::batch`]).
+    /// [`AreaLookup::area_ft2`] of every (az, el) pair (deg) into `out`, ft², bit-identical
+    /// (the batched looks' last stage, [`super::batch`]). The cell indices and weights of all
+    /// pairs are computed in one branch-free loop (floor by the 2^52 rounding trick, exact for
+    /// the in-range u, v); azimuths outside [0, 360) and NaN take the scalar path.
     ///
     /// # Panics
     /// When the slices differ in length.
-    #[inline]
     pub fn areas_ft2(&self, az_deg: &[Real], el_deg: &[Real], out: &mut [Real]) {
         assert!(az_deg.len() == out.len() && el_deg.len() == out.len(), "areas_ft2: slice lengths differ");
-        for ((a, az), el) in out.iter_mut().zip(az_deg).zip(el_deg) {
-            *a = self.area_ft2(*az, *el);
+        const M: usize = 64;
+        for ((az, el), out) in az_deg.chunks(M).zip(el_deg.chunks(M)).zip(out.chunks_mut(M)) {
+            let n = out.len();
+            let (mut cell, mut fu, mut fv) = ([0.0; M], [0.0; M], [0.0; M]);
+            if !self.cell_weights(az, el, &mut cell[..n], &mut fu[..n], &mut fv[..n]) {
+                for ((a, az), el) in out.iter_mut().zip(az).zip(el) {
+                    *a = self.area_ft2(*az, *el);
+                }
+                continue;
+            }
+            let mut c = [[0.0; 4]; M];
+            for (c, k) in c.iter_mut().zip(&cell[..n]) {
+                // The index is an exact small integer in the low mantissa bits of k + 2^52.
+                let i = ((k + TWO_52).to_bits() & 0xFFFF_FFFF) as usize;
+                *c = self.cells.get(i).copied().unwrap_or([Real::NAN; 4]);
+            }
+            for k in 0..n {
+                let a_lo = c[k][0] + fu[k] * (c[k][1] - c[k][0]);
+                let a_hi = c[k][2] + fu[k] * (c[k][3] - c[k][2]);
+                out[k] = a_lo + fv[k] * (a_hi - a_lo);
+            }
         }
+    }
+
+    /// Cell index (as an exact float) and bilinear weights of each pair, as [`Self::area_ft2`]
+    /// computes them; false when a pair needs the scalar path (az outside [0, 360), NaN).
+    #[inline]
+    fn cell_weights(&self, az: &[Real], el: &[Real], cell: &mut [Real], fu: &mut [Real], fv: &mut [Real]) -> bool {
+        let n = cell.len();
+        let (az, el, fu, fv) = (&az[..n], &el[..n], &mut fu[..n], &mut fv[..n]);
+        let (n_az, last_i) = (self.n_az as Real, (self.n_az - 1) as Real);
+        let (last_v, last_j) = ((self.n_el - 1) as Real, (self.n_el - 2) as Real);
+        let mut ok = true;
+        for k in 0..n {
+            let u = az[k] * self.inv_step_per_deg;
+            ok &= (0.0..n_az).contains(&u) & !el[k].is_nan();
+            let i = floor_small(u).min(last_i);
+            let v = ((el[k] + 90.0) * self.inv_step_per_deg).clamp(0.0, last_v);
+            let j = floor_small(v).min(last_j);
+            (fu[k], fv[k]) = (u - i, v - j);
+            cell[k] = j * n_az + i;
+        }
+        ok
     }
 
     /// Area seen along `los_body`, the direction from the target to the viewer in the
