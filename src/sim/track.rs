@@ -157,8 +157,17 @@ impl NominalTrack {
         if let Some((_, _, a)) = cache.iter().find(|(j, l, _)| *j == i && Arc::ptr_eq(l, area)) {
             return a.clone();
         }
-        let a: Arc<[f64]> =
-            self.looks.iter().map(|l| l[i].map_or(f64::NAN, |l| area.area_ft2(l.view_az_deg, l.view_el_deg))).collect();
+        // Batched bilinear lookups (bit-identical to `area_ft2` per step); NaN where no look.
+        let az: Vec<f64> = self.looks.iter().map(|l| l[i].map_or(0.0, |l| l.view_az_deg)).collect();
+        let el: Vec<f64> = self.looks.iter().map(|l| l[i].map_or(0.0, |l| l.view_el_deg)).collect();
+        let mut out = vec![0.0; az.len()];
+        area.areas_ft2(&az, &el, &mut out);
+        for (o, l) in out.iter_mut().zip(&self.looks) {
+            if l[i].is_none() {
+                *o = f64::NAN;
+            }
+        }
+        let a: Arc<[f64]> = out.into();
         cache.push((i, area.clone(), a.clone()));
         a
     }
