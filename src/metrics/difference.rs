@@ -120,22 +120,21 @@ pub fn ratio_difference(
     let value = ra.ratio - rb.ratio;
     let (mut pa, mut pb) = (Vec::new(), Vec::new());
     let mut stats = Vec::with_capacity(cfg.resamples);
-    let joint = Resampler::of(&[a, b]);
-    let (ra_, rb_) = (Resampler::of(&[a]), Resampler::of(&[b]));
-    for r in 0..cfg.resamples {
-        let (x, y) = match pairing {
-            Pairing::SameEncounters => {
+    match pairing {
+        Pairing::SameEncounters => {
+            let joint = Resampler::of(&[a, b]);
+            for r in 0..cfg.resamples {
                 joint.draw(&mut pa, cfg.seed, 0, r);
-                (ratio_of(a, &pa), ratio_of(b, &pa))
+                stats.extend(ratio_of(a, &pa).zip(ratio_of(b, &pa)).map(|(x, y)| x - y));
             }
-            Pairing::Independent => {
-                ra_.draw(&mut pa, cfg.seed, 0, r);
-                rb_.draw(&mut pb, cfg.seed, 1, r);
-                (ratio_of(a, &pa), ratio_of(b, &pb))
+        }
+        Pairing::Independent => {
+            let (sa, sb) = (Resampler::of(&[a]), Resampler::of(&[b]));
+            for r in 0..cfg.resamples {
+                sa.draw(&mut pa, cfg.seed, 0, r);
+                sb.draw(&mut pb, cfg.seed, 1, r);
+                stats.extend(ratio_of(a, &pa).zip(ratio_of(b, &pb)).map(|(x, y)| x - y));
             }
-        };
-        if let (Some(x), Some(y)) = (x, y) {
-            stats.push(x - y);
         }
     }
     let ci = bc_interval(stats, value, cfg).ok_or(DifferenceError::NoReplicate)?;

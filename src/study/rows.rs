@@ -213,7 +213,8 @@ pub fn from_lines<R: serde::de::DeserializeOwned>(
     lines: &[String],
     columns: &csv::StringRecord,
 ) -> Result<Vec<R>, String> {
-    let mut rdr = csv::ReaderBuilder::new().has_headers(false).flexible(true).from_reader(LinesReader::new(lines));
+    let text = lines.join("\n");
+    let mut rdr = csv::ReaderBuilder::new().has_headers(false).flexible(true).from_reader(text.as_bytes());
     let mut out = Vec::with_capacity(lines.len());
     let mut rec = csv::StringRecord::new();
     for line in lines {
@@ -229,47 +230,6 @@ pub fn from_lines<R: serde::de::DeserializeOwned>(
         return Err(format!("a row spans several lines or a line holds several rows near: {:?}", rec));
     }
     Ok(out)
-}
-
-/// `lines` as one byte stream, each followed by `\n`, without joining them into one buffer.
-struct LinesReader<'a> {
-    lines: std::slice::Iter<'a, String>,
-    current: &'a [u8],
-    newline_due: bool,
-}
-
-impl<'a> LinesReader<'a> {
-    fn new(lines: &'a [String]) -> Self {
-        LinesReader { lines: lines.iter(), current: &[], newline_due: false }
-    }
-}
-
-impl std::io::Read for LinesReader<'_> {
-    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        loop {
-            if !self.current.is_empty() {
-                let n = self.current.len().min(buf.len());
-                buf[..n].copy_from_slice(&self.current[..n]);
-                self.current = &self.current[n..];
-                return Ok(n);
-            }
-            if self.newline_due {
-                self.newline_due = false;
-                if buf.is_empty() {
-                    return Ok(0);
-                }
-                buf[0] = b'\n';
-                return Ok(1);
-            }
-            match self.lines.next() {
-                Some(l) => {
-                    self.current = l.as_bytes();
-                    self.newline_due = true;
-                }
-                None => return Ok(0),
-            }
-        }
-    }
 }
 
 /// Why a row does not match its type: the column (when known) and the message.

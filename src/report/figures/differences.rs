@@ -10,6 +10,7 @@
 //! drawn without a whisker and a note says why.
 
 use std::collections::HashMap;
+use std::rc::Rc;
 
 use super::super::plot::{BarChart, BarSeries, Chart, Figure, PlotError};
 use super::super::results::{ConfigurationRow, EncounterRow, ResultsDir};
@@ -23,17 +24,16 @@ const RESAMPLES: usize = 1000;
 /// Per-encounter rows by configuration id, read once.
 struct Encounters<'r> {
     results: &'r ResultsDir,
-    cache: HashMap<String, Result<Vec<EncounterRow>, String>>,
+    cache: HashMap<String, Result<Rc<[EncounterRow]>, String>>,
 }
 
 impl Encounters<'_> {
-    fn of(&mut self, config_id: &str) -> Result<&[EncounterRow], String> {
+    fn of(&mut self, config_id: &str) -> Result<Rc<[EncounterRow]>, String> {
         let results = self.results;
-        let entry = self
-            .cache
+        self.cache
             .entry(config_id.to_string())
-            .or_insert_with(|| results.encounters(config_id).map_err(|e| e.to_string()));
-        entry.as_deref().map_err(Clone::clone)
+            .or_insert_with(|| results.encounters(config_id).map(Rc::from).map_err(|e| e.to_string()))
+            .clone()
     }
 }
 
@@ -56,14 +56,13 @@ fn interval(
     b: &ConfigurationRow,
     pairing: Pairing,
 ) -> Result<(f64, f64), String> {
-    let ra = enc.of(&a.config_id)?.to_vec();
-    let rb = enc.of(&b.config_id)?;
+    let (ra, rb) = (enc.of(&a.config_id)?, enc.of(&b.config_id)?);
     let (pa, pb) = match pairing {
         Pairing::SameEncounters => {
-            let (x, y) = aligned(&ra, rb);
+            let (x, y) = aligned(&ra, &rb);
             (nmac(&x), nmac(&y))
         }
-        Pairing::Independent => (nmac(&ra), nmac(rb)),
+        Pairing::Independent => (nmac(&ra), nmac(&rb)),
     };
     let cfg = BootstrapConfig {
         resamples: RESAMPLES,

@@ -68,16 +68,27 @@ impl ValueTable {
     /// The CSV text: `visual_range_nmi,beta_per_sr_s,series,value,ci_lo,ci_hi` (empty interval
     /// fields when there is none).
     pub fn to_csv(&self) -> String {
-        let mut out = String::from("visual_range_nmi,beta_per_sr_s,series,value,ci_lo,ci_hi\n");
-        let q =
-            |s: &str| if s.contains([',', '"']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() };
+        let mut w = csv::Writer::from_writer(Vec::new());
+        let mut rows =
+            vec![["visual_range_nmi", "beta_per_sr_s", "series", "value", "ci_lo", "ci_hi"].map(String::from)];
         for r in &self.rows {
             for (name, (v, ci)) in self.series.iter().zip(&r.cells) {
                 let (lo, hi) = ci.map_or((String::new(), String::new()), |(l, h)| (l.to_string(), h.to_string()));
-                out.push_str(&format!("{},{},{},{v},{lo},{hi}\n", r.visual_range_nmi, r.beta_per_sr_s, q(name)));
+                rows.push([
+                    r.visual_range_nmi.to_string(),
+                    r.beta_per_sr_s.to_string(),
+                    name.clone(),
+                    v.to_string(),
+                    lo,
+                    hi,
+                ]);
             }
         }
-        out
+        // Writing to memory cannot fail; the records all have six fields.
+        for row in &rows {
+            let _ = w.write_record(row);
+        }
+        w.into_inner().ok().and_then(|b| String::from_utf8(b).ok()).unwrap_or_default()
     }
 }
 
