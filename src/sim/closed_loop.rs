@@ -188,7 +188,7 @@ pub fn to_dynamics(c: &AircraftCommand) -> Command {
     }
 }
 
-fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
+pub(super) fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
     let f = [
         ("v_ftps", s.v_ftps),
         ("n_ft", s.n_ft),
@@ -288,6 +288,14 @@ pub fn run_on_track_with<S: StepSink + ?Sized>(
     run_with(cfg, enc, mode, Some(track), true, sink)
 }
 
+/// Errors unless the sim trigger mode and the pilot trigger agree.
+pub(super) fn check_trigger(cfg: &SimConfig) -> Result<(), SimError> {
+    match (cfg.trigger, cfg.pilot.trigger) {
+        (TriggerMode::Visual, Trigger::Visual) | (TriggerMode::DaaAlert, Trigger::DaaAlert { .. }) => Ok(()),
+        _ => Err(SimError::Config("sim trigger mode and pilot trigger differ".into())),
+    }
+}
+
 /// The loop. `track`: reuse a nominal track while not diverged; `observers`: run the visual
 /// observers (off only to fly the observer-free nominal track).
 pub(super) fn run_with<S: StepSink + ?Sized>(
@@ -299,10 +307,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
     sink: &mut S,
 ) -> Result<RunSummary, SimError> {
     let visual = cfg.trigger == TriggerMode::Visual;
-    match (cfg.trigger, cfg.pilot.trigger) {
-        (TriggerMode::Visual, Trigger::Visual) | (TriggerMode::DaaAlert, Trigger::DaaAlert { .. }) => {}
-        _ => return Err(SimError::Config("sim trigger mode and pilot trigger differ".into())),
-    }
+    check_trigger(cfg)?;
     let n_steps = enc.steps();
     let n_ticks = n_steps / STEPS_PER_TICK + 1;
     let mut agents: Vec<Agent> = Vec::with_capacity(2);

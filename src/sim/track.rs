@@ -8,13 +8,13 @@
 use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::daa::Config as DaaConfig;
-use crate::dynamics::PointMass;
+use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor};
 use crate::look::batch::step_pair_looks;
 use crate::look::{AreaLookup, Look};
 
 use super::SimError;
 use super::alert_window::AlertWindow;
-use super::closed_loop::{RunMode, RunSummary, STEPS_PER_TICK, inside_stop_cylinder, pose, run_with};
+use super::closed_loop::{RunSummary, STEPS_PER_TICK, check_finite, check_trigger, inside_stop_cylinder, pose};
 use super::config::SimConfig;
 use super::daa_tick::{DaaCache, GuidanceMemo, Surveillance, raw_alert};
 use super::encounter::SimEncounter;
@@ -57,18 +57,62 @@ pub struct NominalTrack {
     summary: RunSummary,
 }
 
+/// Both aircraft flown on their scripts without observers: the states and rates of every
+/// recorded step, the StopConditions cylinder flag per step and the loop summary — exactly
+/// what `run_with(cfg, enc, RunMode::Nominal, None, false, …)` records (same commands, same
+/// step and stop order, same errors), without building step records, poses or ticks (in the
+/// nominal mode no aircraft responds, so ticks change nothing).
+fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimError> {
+    check_trigger(cfg)?;
+    let dyn_ = &cfg.dynamics;
+    let n_steps = enc.steps();
+    let mut states = [enc.aircraft[0].initial, enc.aircraft[1].initial];
+    for (i, s) in states.iter().enumerate() {
+        check_finite(enc.id, 0.0, i, s)?;
+    }
+    let mut rates = [dyn_.rates(&states[0], &Command::default()), dyn_.rates(&states[1], &Command::default())];
+    let mut cursors = [ScriptCursor::default(), ScriptCursor::default()];
+    let mut steps = Vec::with_capacity(n_steps + 1);
+    let mut inside = Vec::with_capacity(n_steps + 1);
+    let mut summary = RunSummary::default();
+    let mut latched = false;
+    for n in 0..=n_steps {
+        steps.push([
+            Surveillance { state: states[0], rates: rates[0] },
+            Surveillance { state: states[1], rates: rates[1] },
+        ]);
+        let now_inside = inside_stop_cylinder(&states[0], &states[1]);
+        inside.push(now_inside);
+        summary.steps = n + 1;
+        summary.t_end_s = n as f64 * DT_S;
+        if cfg.stop_conditions {
+            if latched && !now_inside {
+                summary.stopped_early = n < n_steps;
+                break;
+            }
+            latched |= now_inside;
+        }
+        if n == n_steps {
+            break;
+        }
+        let t_m = (n + 1) as f64 * DT_S;
+        for i in 0..2 {
+            let c = cursors[i].command_at(&enc.aircraft[i].script, t_m);
+            rates[i] = dyn_.step(&mut states[i], &c);
+            check_finite(enc.id, t_m, i, &states[i])?;
+        }
+    }
+    Ok((steps, inside, summary))
+}
+
+/// [`fly_states`]' result: per step both aircraft, per step the cylinder flag, the summary.
+type FlownStates = (Vec<[Surveillance; 2]>, Vec<bool>, RunSummary);
+
 impl NominalTrack {
     /// Flies the nominal run of `enc` without observers and precomputes the looks and the raw
     /// alerts (alerter 1, with `cfg.daa_prefilter`). Errors: non-finite states, as [`super::run`].
     pub fn fly(cfg: &SimConfig, enc: &SimEncounter) -> Result<Self, SimError> {
-        let mut steps = Vec::with_capacity(enc.steps() + 1);
-        let summary = run_with(cfg, enc, RunMode::Nominal, None, false, &mut |r: &super::StepRecord| {
-            let [a, b] = &r.aircraft;
-            steps.push([
-                Surveillance { state: a.state, rates: a.rates },
-                Surveillance { state: b.state, rates: b.rates },
-            ]);
-        })?;
+        let (steps, inside, summary) = fly_states(cfg, enc)?;
         let poses: Vec<_> = steps.iter().map(|[a, b]| [pose(&a.state, &a.rates), pose(&b.state, &b.rates)]).collect();
         // Both observers at every step midpoint, batched (bit-identical to `looks_between`).
         let mut looks = Vec::with_capacity(steps.len());
@@ -81,7 +125,6 @@ impl NominalTrack {
             .map(|s| [0, 1].map(|i| raw_alert(&cfg.daa, &s[i], &s[1 - i], window.as_ref())))
             .collect();
         let guidance = raw.iter().map(|_| Default::default()).collect();
-        let inside = steps.iter().map(|s| inside_stop_cylinder(&s[0].state, &s[1].state)).collect();
         Ok(NominalTrack {
             id: enc.id,
             dynamics: cfg.dynamics,
@@ -207,6 +250,62 @@ impl NominalTrack {
 mod tests {
     use super::*;
     use crate::tables::{AreaTable, AzElGrid};
+
+    /// The dedicated nominal loop records exactly what the general loop records (states,
+    /// rates, summary), with and without StopConditions.
+    #[test]
+    fn fly_states_equals_the_general_nominal_loop() {
+        use super::super::closed_loop::{RunMode, run_with};
+        let g = crate::encounter::EncounterConfig::builtin_synthetic()
+            .resolve(std::path::Path::new("builtin"), &[], None)
+            .expect("builtin set");
+        let (records, _) = g.generate(7, 1..=12, &|| {}).expect("generated");
+        let mut stopped = 0;
+        for stop_conditions in [true, false] {
+            let mut cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
+            cfg.stop_conditions = stop_conditions;
+            // As generated, and flown 3× longer (the aircraft leave the cylinder after CPA).
+            for (r, stretch) in records.iter().flat_map(|r| [(r, 1.0), (r, 3.0)]) {
+                let mut enc = SimEncounter::from_record(r).expect("encounter");
+                enc.run_time_s *= stretch;
+                let mut want = Vec::new();
+                let summary =
+                    run_with(&cfg, &enc, RunMode::Nominal, None, false, &mut |r: &super::super::StepRecord| {
+                        want.push(r.aircraft.map(|a| (a.state, a.rates)));
+                    })
+                    .expect("general loop");
+                let (steps, inside, got) = fly_states(&cfg, &enc).expect("nominal loop");
+                assert_eq!(got, summary);
+                assert_eq!(steps.len(), want.len());
+                assert_eq!(inside.len(), want.len());
+                stopped += usize::from(got.stopped_early);
+                for (n, (s, w)) in steps.iter().zip(&want).enumerate() {
+                    for i in 0..2 {
+                        assert_eq!((s[i].state, s[i].rates), w[i], "encounter {} step {n} aircraft {i}", enc.id);
+                    }
+                    assert_eq!(inside[n], inside_stop_cylinder(&s[0].state, &s[1].state));
+                }
+            }
+        }
+        assert!(stopped > 0, "no encounter ended early: the StopConditions branch is untested");
+    }
+
+    /// A non-finite state stops both loops with the same error.
+    #[test]
+    fn fly_states_reports_non_finite_states_as_the_general_loop() {
+        use super::super::closed_loop::{RunMode, run_with};
+        let g = crate::encounter::EncounterConfig::builtin_synthetic()
+            .resolve(std::path::Path::new("builtin"), &[], None)
+            .expect("builtin set");
+        let (records, _) = g.generate(7, 1..=1, &|| {}).expect("generated");
+        let cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
+        let mut enc = SimEncounter::from_record(&records[0]).expect("encounter");
+        enc.aircraft[1].initial.v_ftps = f64::NAN;
+        let want = run_with(&cfg, &enc, RunMode::Nominal, None, false, &mut |_: &super::super::StepRecord| {})
+            .expect_err("non-finite");
+        let got = fly_states(&cfg, &enc).expect_err("non-finite");
+        assert_eq!(got.to_string(), want.to_string());
+    }
 
     /// The per-track target areas and stop-cylinder flags equal the per-step computations,
     /// and the areas are computed once per (observer, table).
