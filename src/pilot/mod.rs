@@ -56,7 +56,7 @@ pub use command::{AircraftCommand, CommandFormatter, held_tick};
 pub use config::{DelayDist, DelayParams, GammaOffset, PilotConfig, PilotParams, PilotQuirks, Trigger};
 pub use draws::PilotKey;
 pub use guidance::{ALT_PAIRS, AltitudePair, CENTER_CELL, G_LEN, Guidance, GuidanceError, HEADING_CELLS};
-pub use model::{DrawnDelays, OwnState, PilotInput, PilotModel, PilotOutput};
+pub use model::{DrawnDelays, GivenGuidance, GuidanceSource, OwnState, PilotInput, PilotModel, PilotOutput};
 
 #[cfg(test)]
 mod tests;

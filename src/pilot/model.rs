@@ -58,6 +58,29 @@ pub struct DrawnDelays {
     pub coordination_s: f64,
 }
 
+/// Where a pilot tick reads the processed guidance G ([`PilotModel::tick_with`]); each
+/// method is called at most once per tick, only when the tick's outcome depends on it.
+pub trait GuidanceSource {
+    /// Whether G holds a heading-recovery cell ([`Guidance::has_heading_recovery`]).
+    fn has_heading_recovery(&mut self) -> bool;
+    /// G itself (for a decision).
+    fn guidance(&mut self) -> Guidance;
+}
+
+/// A [`GuidanceSource`] answering from one given G.
+#[derive(Debug, Clone, Copy)]
+pub struct GivenGuidance<'a>(pub &'a Guidance);
+
+impl GuidanceSource for GivenGuidance<'_> {
+    fn has_heading_recovery(&mut self) -> bool {
+        self.0.has_heading_recovery()
+    }
+
+    fn guidance(&mut self) -> Guidance {
+        self.0.clone()
+    }
+}
+
 /// The UAS Pilot Model R6.1 of one aircraft (avoidance.md §3). Call [`PilotModel::tick`] once per
 /// 1 Hz decision tick, in time order. Deterministic given (config, key).
 #[derive(Debug, Clone)]
@@ -72,7 +95,8 @@ pub struct PilotModel {
     s_turn: Stream,
     s_vert: Stream,
     s_choose: Stream,
-    // Update and execution gates (run every tick).
+    // Update and execution gates (run every tick). `c_upd` and `upd_edge` are read only by
+    // the deterministic update gate and are not maintained in the stochastic mode.
     c_upd: u32,
     upd_edge: bool,
     c_exec: u32,
@@ -171,8 +195,23 @@ impl PilotModel {
         self.decided.then_some(self.t_dec_s)
     }
 
-    /// One 1 Hz tick (§3.2 steps 1–6). Returns the held outputs after the tick.
+    /// One 1 Hz tick (§3.2 steps 1–6) with G = `inp.guidance`. Returns the held outputs after
+    /// the tick.
     pub fn tick(&mut self, inp: &PilotInput) -> PilotOutput {
+        self.tick_with(inp, &mut GivenGuidance(inp.guidance))
+    }
+
+    /// [`PilotModel::tick`] reading G from `src` instead of `inp.guidance` (not read), and
+    /// only where the tick's outcome depends on it: the heading-recovery test of the update
+    /// level only when the update gate's effect differs between the alert's level and level 5,
+    /// and the whole G only for a decision. Bit-identical to [`PilotModel::tick`] with that G.
+    pub fn tick_with(&mut self, inp: &PilotInput, src: &mut dyn GuidanceSource) -> PilotOutput {
+        self.tick_impl(inp, src, false)
+    }
+
+    /// The tick; `eager` asks for the heading-recovery test whenever the enabler is on (the
+    /// reference behaviour the lazy path is tested against).
+    pub(super) fn tick_impl(&mut self, inp: &PilotInput, src: &mut dyn GuidanceSource, eager: bool) -> PilotOutput {
         if !inp.valid {
             return self.out;
         }
@@ -183,25 +222,23 @@ impl PilotModel {
             Trigger::DaaAlert { trigger_level } => level >= trigger_level,
             Trigger::Visual => inp.visual_trigger_s.is_some_and(|ts| t >= ts),
         };
-        // 1. Update level.
-        // (The enablers are applied only where G is read: here and in the decision.)
-        let recovery = self.cfg.enable_horz_man && inp.guidance.has_heading_recovery();
-        let u_level = if recovery { 5 } else { level as usize };
-        // 2. Update gate (uses the decision time held at the previous tick).
+        // 1.–2. Update level and update gate (the gate uses the decision time held at the
+        // previous tick). The level is 5 when G has a heading-recovery cell (enabler on); G is
+        // only asked when that changes what the gate does: the counter and edge (read by the
+        // deterministic gate) or, once a maneuver is selected, whether it fires.
         let e = t - self.t_dec_s;
-        let min_u = self.cfg.params.min_update_s[u_level];
-        let mean_u = self.cfg.params.mean_update_s[u_level];
-        let blocked = if det { e <= min_u } else { e < min_u };
-        self.c_upd = if blocked { 0 } else { self.c_upd + 1 };
-        let fire = if det {
-            let cur = f64::from(self.c_upd) > mean_u;
-            let rising = cur && !self.upd_edge;
-            self.upd_edge = cur;
-            !blocked && rising
+        let u = if det { 0.0 } else { uniform(&mut self.s_update) };
+        let gate_l = self.update_gate(level as usize, e, u);
+        let gate = if !self.cfg.enable_horz_man || level == 5 {
+            gate_l
         } else {
-            let u = uniform(&mut self.s_update);
-            !blocked && u < per_tick_probability(mean_u)
+            let gate_5 = self.update_gate(5, e, u);
+            let effect = |g: (u32, bool, bool)| (g.0, g.1, g.2 && self.sel.maneuver_flag);
+            let ask = eager || effect(gate_l) != effect(gate_5);
+            if ask && src.has_heading_recovery() { gate_5 } else { gate_l }
         };
+        let fire;
+        (self.c_upd, self.upd_edge, fire) = gate;
         // 3. Enable.
         let enabled = if self.sel.maneuver_flag { fire } else { true };
         // 4. Maneuver sub-block.
@@ -214,7 +251,7 @@ impl PilotModel {
             self.c2 = if done1 { self.c2 + 1 } else { 0 };
             let done2 = f64::from(self.c2) > if self.man_mem { 0.0 } else { self.m_run };
             if done2 {
-                let g = inp.guidance.enabled(self.cfg.enable_horz_man, self.cfg.enable_vert_man);
+                let g = src.guidance().enabled(self.cfg.enable_horz_man, self.cfg.enable_vert_man);
                 self.decide(&g, &inp.own, t);
             }
             self.man_mem = self.sel.maneuver_flag;
@@ -241,6 +278,23 @@ impl PilotModel {
             self.out = self.sel;
         }
         self.out
+    }
+
+    /// The update gate at update level `u_level` (§3.2 step 2) for the time since the held
+    /// decision `e` and the stochastic draw `u`: (counter, edge, fire) after the tick.
+    fn update_gate(&self, u_level: usize, e: f64, u: f64) -> (u32, bool, bool) {
+        let min_u = self.cfg.params.min_update_s[u_level];
+        let mean_u = self.cfg.params.mean_update_s[u_level];
+        if self.cfg.params.deterministic {
+            let blocked = e <= min_u;
+            let c_upd = if blocked { 0 } else { self.c_upd + 1 };
+            let cur = f64::from(c_upd) > mean_u;
+            let rising = cur && !self.upd_edge;
+            (c_upd, cur, !blocked && rising)
+        } else {
+            let blocked = e < min_u;
+            (self.c_upd, self.upd_edge, !blocked && u < per_tick_probability(mean_u))
+        }
     }
 
     /// One decision (§3.3–3.6): both candidates, then the plane choice into the held selection.

@@ -392,3 +392,65 @@ fn descend_acceptance_quirk() {
     // (0 ft, level 3) is worse → the target becomes r = 1000 ft.
     assert_eq!(g2.altitude_targets(1000.0, true)[0], (1000.0, 0));
 }
+
+/// Counts what a tick asks of its G.
+struct Counting<'a> {
+    g: &'a Guidance,
+    recovery_asked: u32,
+    g_asked: u32,
+}
+
+impl GuidanceSource for Counting<'_> {
+    fn has_heading_recovery(&mut self) -> bool {
+        self.recovery_asked += 1;
+        self.g.has_heading_recovery()
+    }
+
+    fn guidance(&mut self) -> Guidance {
+        self.g_asked += 1;
+        self.g.clone()
+    }
+}
+
+/// The lazy tick (G asked only where it matters) equals the eager reference tick (recovery
+/// test whenever the enabler is on) tick by tick — outputs, decisions, decision times — for
+/// both parameter sets, both triggers, guidance with and without recovery cells, random
+/// levels and validity; and it asks for G less often.
+#[test]
+fn lazy_guidance_ticks_equal_eager_ticks() {
+    use rand::{Rng, SeedableRng};
+    let gs = [band(-20, 10, 3), band(-60, 40, guidance::CODE_RECOVERY), Guidance::default(), climb_guidance()];
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
+    let (mut asked_eager, mut asked_lazy, mut decisions) = (0, 0, 0);
+    for case in 0..64u64 {
+        let params = if case % 2 == 0 { PilotParams::stochastic() } else { PilotParams::deterministic(case % 4 == 1) };
+        let cfg = PilotConfig::new(params);
+        let cfg = if case % 3 == 0 { cfg.with_trigger(Trigger::Visual) } else { cfg };
+        let (mut eager, mut lazy) = (PilotModel::new(cfg.clone(), key(case)), PilotModel::new(cfg, key(case)));
+        let trig = Some(f64::from(rng.random_range(0..20u32)));
+        for k in 0..300u32 {
+            let g = &gs[rng.random_range(0..gs.len())];
+            let inp = PilotInput {
+                t_s: f64::from(k),
+                own: OWN,
+                daa_alert_level: rng.random_range(0..4u8),
+                guidance: &Guidance::default(),
+                valid: rng.random_bool(0.95),
+                visual_trigger_s: trig,
+            };
+            let mut se = Counting { g, recovery_asked: 0, g_asked: 0 };
+            let mut sl = Counting { g, recovery_asked: 0, g_asked: 0 };
+            let oe = eager.tick_impl(&inp, &mut se, true);
+            let ol = lazy.tick_with(&inp, &mut sl);
+            assert_eq!(ol, oe, "case {case} tick {k}");
+            assert_eq!(lazy.decisions(), eager.decisions(), "case {case} tick {k}");
+            assert_eq!(lazy.last_decision_s(), eager.last_decision_s(), "case {case} tick {k}");
+            assert!(sl.recovery_asked <= 1 && sl.g_asked <= 1 && se.g_asked == sl.g_asked);
+            asked_eager += se.recovery_asked;
+            asked_lazy += sl.recovery_asked;
+        }
+        decisions += eager.decisions();
+    }
+    assert!(decisions > 500, "{decisions} decisions");
+    assert!(asked_lazy * 2 < asked_eager, "recovery asked {asked_lazy} (lazy) vs {asked_eager} (eager)");
+}

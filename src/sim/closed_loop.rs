@@ -564,16 +564,13 @@ fn tick(
     let own_vs_ftps = own.state.vertical_speed_ftps();
     let shadow_vs_ftps = shadow.map_or(own_vs_ftps, AircraftState::vertical_speed_ftps);
     let own_state = OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own_vs_ftps };
-    fn with<'g>(base: &PilotInput<'_>, guidance: &'g Guidance) -> PilotInput<'g> {
-        PilotInput { guidance, ..*base }
-    }
     let none = Guidance::default();
     let base = PilotInput { t_s, own: own_state, daa_alert_level: f, guidance: &none, valid, visual_trigger_s };
     // Guidance is only read at decisions (and for the heading-recovery update level), and no
     // decision happens before the first trigger (the maneuver sub-block's counters stay at
-    // zero), so it is computed from then on. The altitude bands are computed only when the
-    // tick decides: a probe copy of the pilot ticks on the heading-only G first (exact, see
-    // `StagedGuidance::heading_only`); if it makes no decision, it is the pilot's new state.
+    // zero), so it is offered from then on. The pilot asks for it only where the tick's
+    // outcome depends on it (`PilotModel::tick_with`): the recovery test from the heading-only
+    // G (exact, see `StagedGuidance::heading_only`), the altitude bands only for a decision.
     let out = if a.triggered {
         if let (None, Some(c)) = (alert.memo, alert.cache) {
             keyed.get_or_insert_with(|| c.entry(own, other));
@@ -581,21 +578,8 @@ fn tick(
         let memo = alert.memo.or(keyed.as_deref().map(|m| &m.guidance));
         match TickGuidance::new(&cfg.daa, own, other, sdr, memo) {
             None => a.pilot.tick(&base),
-            Some(sg) => {
-                let probed = sg.heading_only().and_then(|g| {
-                    let mut probe = a.pilot.clone();
-                    let n0 = probe.decisions();
-                    let out = probe.tick(&with(&base, &g));
-                    (probe.decisions() == n0).then_some((probe, out))
-                });
-                match probed {
-                    Some((probe, out)) => {
-                        a.pilot = probe;
-                        out
-                    }
-                    None => a.pilot.tick(&with(&base, &sg.full().unwrap_or_default())),
-                }
-            }
+            // G is evaluated only where the tick reads it (`TickGuidance` as the source).
+            Some(mut sg) => a.pilot.tick_with(&base, &mut sg),
         }
     } else {
         a.pilot.tick(&base)

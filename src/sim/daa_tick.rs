@@ -5,7 +5,7 @@ use crate::daa::detector::Detector;
 use crate::daa::guidance::{degas_codes, process, to_units};
 use crate::daa::{Config, Evaluation, TrafficState, UserState, si};
 use crate::dynamics::{AircraftState, StateRates};
-use crate::pilot::Guidance;
+use crate::pilot::{Guidance, GuidanceSource};
 use crate::units::degas::{FT_PER_NMI, FTPS_PER_KT};
 
 use super::alert_window::AlertWindow;
@@ -311,6 +311,23 @@ impl<'a> TickGuidance<'a> {
             Some(m) => m.full.get_or_init(|| fresh().map(Box::new)).as_deref().cloned(),
             None => fresh(),
         }
+    }
+}
+
+/// The pilot's view of one tick's guidance: the heading-recovery test from the heading-only
+/// stage (its heading cells are the full G's when it answers; the full G otherwise), the
+/// full G (default when malformed) for a decision — what the eager loop read: it ticked a
+/// probe on the heading-only G and re-ticked on the full G when the probe decided.
+impl GuidanceSource for TickGuidance<'_> {
+    fn has_heading_recovery(&mut self) -> bool {
+        match self.heading_only() {
+            Some(g) => g.has_heading_recovery(),
+            None => self.full().unwrap_or_default().has_heading_recovery(),
+        }
+    }
+
+    fn guidance(&mut self) -> Guidance {
+        self.full().unwrap_or_default()
     }
 }
 
