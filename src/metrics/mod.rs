@@ -57,7 +57,7 @@ pub use events::{AlertOutcome, AlertTracker, alert_outcome};
 pub use normal::{normal_cdf, normal_quantile};
 pub use risk_ratio::{
     BOOTSTRAP, BootstrapConfig, ConfidenceInterval, PairedOutcome, RatioEstimate, RiskRatioError, RiskRatioReport,
-    RiskRatioWarning, bootstrap_ci, evaluate, risk_ratio,
+    RiskRatioWarning, SplitIntervals, bootstrap_ci, bootstrap_split_ci, evaluate, risk_ratio,
 };
 pub use run::{RunOutcome, RunTracker, SeparationTracker};
 pub use safety::{ASTM_F3442_MAX_RISK_RATIO, P_MAC_GIVEN_NMAC, SafetyCase};

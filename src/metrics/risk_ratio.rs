@@ -225,6 +225,55 @@ pub fn bootstrap_ci(pairs: &[PairedOutcome], cfg: &BootstrapConfig) -> Result<Co
     bc_interval(stats, est.ratio, cfg).ok_or(RiskRatioError::NoNominalEvents { encounters: n })
 }
 
+/// Bootstrap intervals of the ratio and of its two parts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SplitIntervals {
+    /// RR = Σw·M / Σw·N.
+    pub ratio: ConfidenceInterval,
+    /// Unresolved part Σw·(M∧N) / Σw·N.
+    pub unresolved: ConfidenceInterval,
+    /// Induced part Σw·(M∧¬N) / Σw·N.
+    pub induced: ConfidenceInterval,
+}
+
+/// [`bootstrap_ci`] of RR, unresolved and induced from ONE set of resamples: equal bit for bit
+/// to `bootstrap_ci` of `pairs`, of the pairs with M replaced by M∧N, and of those with M∧¬N,
+/// at a third of the random draws and one pass over the picks per replicate.
+pub fn bootstrap_split_ci(pairs: &[PairedOutcome], cfg: &BootstrapConfig) -> Result<SplitIntervals, RiskRatioError> {
+    let part = |m: fn(&PairedOutcome) -> bool| -> Vec<PairedOutcome> {
+        pairs.iter().map(|p| PairedOutcome { mitigated: m(p), ..*p }).collect()
+    };
+    let theta = [
+        risk_ratio(pairs)?.ratio,
+        risk_ratio(&part(|p| p.mitigated && p.nominal))?.ratio,
+        risk_ratio(&part(|p| p.mitigated && !p.nominal))?.ratio,
+    ];
+    let n = pairs.len();
+    let mut replicates: [Vec<f64>; 3] = std::array::from_fn(|_| Vec::with_capacity(cfg.resamples));
+    for b in 0..cfg.resamples {
+        let mut s = rng::substream(cfg.seed, 0, BOOTSTRAP, b as u64);
+        // Same draws and the same additions in the same order as `sums`; adding +0 instead of
+        // skipping changes nothing because every sum is ≥ +0 (weights are finite and ≥ 0).
+        let (mut m, mut both, mut induced, mut wn) = (0.0, 0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let p = &pairs[s.random_range(0..n)];
+            let w = p.weight;
+            m += if p.mitigated { w } else { 0.0 };
+            both += if p.mitigated && p.nominal { w } else { 0.0 };
+            induced += if p.mitigated && !p.nominal { w } else { 0.0 };
+            wn += if p.nominal { w } else { 0.0 };
+        }
+        if wn > 0.0 {
+            for (r, x) in replicates.iter_mut().zip([m, both, induced]) {
+                r.push(x / wn);
+            }
+        }
+    }
+    let [r, u, i] = replicates;
+    let ci = |stats, t| bc_interval(stats, t, cfg).ok_or(RiskRatioError::NoNominalEvents { encounters: n });
+    Ok(SplitIntervals { ratio: ci(r, theta[0])?, unresolved: ci(u, theta[1])?, induced: ci(i, theta[2])? })
+}
+
 /// The bias-corrected percentile interval of the replicates `stats` (those with a defined
 /// statistic; `cfg.resamples − stats.len()` were dropped) around the estimate `theta`
 /// (MATLAB `bootci(…, 'cper')`). `None` when no replicate is defined.
@@ -327,5 +376,24 @@ mod tests {
         assert_eq!(percentile(&x, 0.0), 1.0);
         assert_eq!(percentile(&x, 1.0), 4.0);
         assert_eq!(percentile(&x, 0.25), 1.5);
+    }
+
+    #[test]
+    fn split_intervals_equal_separate_bootstraps() {
+        // 300 encounters, weights 0.5..2.0, a mix of unresolved, induced and resolved events.
+        let p: Vec<PairedOutcome> =
+            (0..300).map(|i| pair(0.5 + (i % 7) as f64 * 0.25, i % 5 == 0 || i % 11 == 0, i % 3 == 0)).collect();
+        let part = |m: fn(&PairedOutcome) -> bool| -> Vec<PairedOutcome> {
+            p.iter().map(|q| pair(q.weight, m(q), q.nominal)).collect()
+        };
+        let (un, ind) = (part(|q| q.mitigated && q.nominal), part(|q| q.mitigated && !q.nominal));
+        let cfg = BootstrapConfig { resamples: 400, seed: 7, ..Default::default() };
+        let split = bootstrap_split_ci(&p, &cfg).unwrap();
+        assert_eq!(split.ratio, bootstrap_ci(&p, &cfg).unwrap());
+        assert_eq!(split.unresolved, bootstrap_ci(&un, &cfg).unwrap());
+        assert_eq!(split.induced, bootstrap_ci(&ind, &cfg).unwrap());
+        assert!(split.unresolved.hi < split.ratio.hi && split.induced.hi < split.ratio.hi, "{split:?}");
+        let none: Vec<PairedOutcome> = p.iter().map(|q| pair(q.weight, q.mitigated, false)).collect();
+        assert!(matches!(bootstrap_split_ci(&none, &cfg), Err(RiskRatioError::NoNominalEvents { .. })));
     }
 }

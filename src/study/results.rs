@@ -16,7 +16,7 @@ use super::rows::{
     to_line,
 };
 use crate::io::atomic_write;
-use crate::metrics::{BootstrapConfig, PairedOutcome, RunOutcome, bootstrap_ci, risk_ratio};
+use crate::metrics::{BootstrapConfig, PairedOutcome, RunOutcome, bootstrap_split_ci, risk_ratio};
 use crate::rng::{fnv1a64, splitmix64};
 use crate::sweep::RunResult;
 
@@ -113,22 +113,17 @@ fn configuration_row(
         facts.iter().map(|f| PairedOutcome { weight: f.weight, mitigated: m(f), nominal: n(f) }).collect()
     };
     let nmac = pairs(|f| f.mit_nmac, |f| f.nom_nmac);
-    let unresolved = pairs(|f| f.mit_nmac && f.nom_nmac, |f| f.nom_nmac);
-    let induced = pairs(|f| f.mit_nmac && !f.nom_nmac, |f| f.nom_nmac);
     let boot = BootstrapConfig {
         resamples: plan.bootstrap_resamples,
         seed: bootstrap_seed(plan.seed, &c.id),
         ..Default::default()
     };
-    let ci = |p: &[PairedOutcome]| bootstrap_ci(p, &boot).map_or((f64::NAN, f64::NAN), |ci| (ci.lo, ci.hi));
     let est = risk_ratio(&nmac).ok();
-    let (rr_lo, rr_hi, un_lo, un_hi, in_lo, in_hi) = if est.is_some() {
-        let (a, b) = ci(&nmac);
-        let (c2, d) = ci(&unresolved);
-        let (e, f) = ci(&induced);
-        (a, b, c2, d, e, f)
-    } else {
-        (f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN)
+    let nan = (f64::NAN, f64::NAN);
+    let [(rr_lo, rr_hi), (un_lo, un_hi), (in_lo, in_hi)] = match est {
+        Some(_) => bootstrap_split_ci(&nmac, &boot)
+            .map_or([nan; 3], |s| [s.ratio, s.unresolved, s.induced].map(|ci| (ci.lo, ci.hi))),
+        None => [nan; 3],
     };
     let lowc = risk_ratio(&pairs(|f| f.mit_lowc, |f| f.nom_lowc)).map_or(f64::NAN, |e| e.ratio);
     let sw: f64 = facts.iter().map(|f| f.weight).sum();

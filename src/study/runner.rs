@@ -5,6 +5,8 @@
 //! results directory, a sharded run stops after its chunks (`seebeseen merge` assembles).
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Mutex, PoisonError};
 use std::time::Instant;
 
 use rayon::prelude::*;
@@ -21,6 +23,19 @@ use crate::io::{Location, atomic_write, sha256_hex, with_path};
 use crate::metrics::WellClearThresholds;
 use crate::sim::{SimConfig, SimEncounter};
 use crate::sweep::{run_mitigated, run_nominal};
+
+/// One encounter's rows (or failure reasons), one per configuration of its set.
+type EncounterResults = Vec<Result<String, String>>;
+
+/// A chunk still to compute: encounters lo..=hi of set `set`, rows for configurations `configs`.
+#[derive(Debug)]
+struct PendingChunk {
+    set: usize,
+    configs: Vec<usize>,
+    lo: u64,
+    hi: u64,
+    path: PathBuf,
+}
 
 /// An experiment with every file loaded and every check passed: ready to run.
 #[derive(Debug)]
@@ -177,7 +192,7 @@ impl Prepared {
     }
 
     /// One encounter: rows (or failure reasons) for every configuration `ks` of set `s`.
-    fn encounter(&self, s: usize, ks: &[usize], id: u64, ws: &mut Workspace) -> Vec<Result<String, String>> {
+    fn encounter(&self, s: usize, ks: &[usize], id: u64, ws: &mut Workspace) -> EncounterResults {
         let fail_all = |m: String| vec![Err(m); ks.len()];
         let rec = match self.sets[s].generator.one(self.plan.seed, id, ws) {
             Ok((r, _)) => r,
@@ -204,20 +219,13 @@ impl Prepared {
             .collect()
     }
 
-    fn compute_chunk(&self, s: usize, ks: &[usize], lo: u64, hi: u64, progress: &(dyn Fn(u64) + Sync)) -> Chunk {
-        let per: Vec<Vec<Result<String, String>>> = (lo..=hi)
-            .into_par_iter()
-            .map_init(Workspace::default, |ws, id| {
-                let r = self.encounter(s, ks, id, ws);
-                progress(1);
-                r
-            })
-            .collect();
+    /// The chunk file content from the per-encounter results `per` (ids lo..=hi in order).
+    fn chunk_of(&self, ks: &[usize], lo: u64, per: Vec<EncounterResults>) -> Chunk {
         let mut chunk = Chunk {
             rows: ks.iter().map(|&k| (self.plan.configurations[k].id.clone(), Vec::new())).collect(),
             failures: Vec::new(),
         };
-        for (id, results) in (lo..=hi).zip(per) {
+        for (id, results) in (lo..).zip(per) {
             for (j, r) in results.into_iter().enumerate() {
                 match r {
                     Ok(row) => chunk.rows[j].1.push(row),
@@ -226,6 +234,58 @@ impl Prepared {
             }
         }
         chunk
+    }
+
+    /// Computes the `pending` chunks and writes each file as soon as its last encounter is done.
+    /// One worker per pool thread takes the next encounter id in (chunk, id) order from a shared
+    /// counter, so no thread idles at a chunk boundary while another finishes the chunk's last
+    /// encounters, and chunks still complete roughly in order (a killed run loses little).
+    /// Results depend only on the encounter id, never on which worker ran it.
+    fn compute_chunks(&self, pending: &[PendingChunk], progress: &(dyn Fn(u64) + Sync)) -> Result<(), StudyError> {
+        let work: Vec<(usize, u64)> =
+            pending.iter().enumerate().flat_map(|(c, p)| (p.lo..=p.hi).map(move |id| (c, id))).collect();
+        let slots: Vec<Mutex<Vec<Option<EncounterResults>>>> =
+            pending.iter().map(|p| Mutex::new(vec![None; (p.hi - p.lo + 1) as usize])).collect();
+        let remaining: Vec<AtomicUsize> =
+            pending.iter().map(|p| AtomicUsize::new((p.hi - p.lo + 1) as usize)).collect();
+        let next = AtomicUsize::new(0);
+        let error: Mutex<Option<StudyError>> = Mutex::new(None);
+        let worker = || {
+            let mut ws = Workspace::default();
+            loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                let Some(&(c, id)) = work.get(k) else { break };
+                let p = &pending[c];
+                let r = self.encounter(p.set, &p.configs, id, &mut ws);
+                progress(1);
+                let mut slot = slots[c].lock().unwrap_or_else(PoisonError::into_inner);
+                slot[(id - p.lo) as usize] = Some(r);
+                if remaining[c].fetch_sub(1, Ordering::AcqRel) != 1 {
+                    continue;
+                }
+                let per: Vec<_> = std::mem::take(&mut *slot).into_iter().flatten().collect();
+                drop(slot);
+                let text = self.chunk_of(&p.configs, p.lo, per).to_text(
+                    &self.plan.experiment_sha256,
+                    &self.plan.sets[p.set].short,
+                    p.lo,
+                    p.hi,
+                );
+                if let Err(e) = atomic_write(&p.path, text.as_bytes()) {
+                    error.lock().unwrap_or_else(PoisonError::into_inner).get_or_insert(e.into());
+                    next.store(work.len(), Ordering::Relaxed);
+                }
+            }
+        };
+        rayon::scope(|scope| {
+            for _ in 0..rayon::current_num_threads() {
+                scope.spawn(|_| worker());
+            }
+        });
+        match error.into_inner().unwrap_or_else(PoisonError::into_inner) {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
     }
 
     /// Runs (or resumes) this shard's chunks into [`work_dir`]; an unsharded run then writes the
@@ -251,22 +311,23 @@ impl Prepared {
             }
         }
         claim_dir(&dir, &self.toml, &self.plan)?;
-        let (mut computed, mut reused) = (0, 0);
+        let mut reused = 0;
+        let mut pending = Vec::new();
         for (s, set) in self.plan.sets.iter().enumerate() {
-            let ks = self.configs_of(s);
-            let ids: Vec<&str> = ks.iter().map(|&k| self.plan.configurations[k].id.as_str()).collect();
+            let configs = self.configs_of(s);
+            let ids: Vec<&str> = configs.iter().map(|&k| self.plan.configurations[k].id.as_str()).collect();
             for (lo, hi) in chunk_ranges(Shard::ids_of(shard, set.count), self.plan.chunk_encounters) {
                 let path = chunk_path(&dir, &set.short, lo, hi);
                 if Chunk::read(&path, &self.plan.experiment_sha256, &set.short, lo, hi, &ids)?.is_some() {
                     reused += 1;
                     progress(hi - lo + 1);
-                    continue;
+                } else {
+                    pending.push(PendingChunk { set: s, configs: configs.clone(), lo, hi, path });
                 }
-                let chunk = self.compute_chunk(s, &ks, lo, hi, progress);
-                atomic_write(&path, chunk.to_text(&self.plan.experiment_sha256, &set.short, lo, hi).as_bytes())?;
-                computed += 1;
             }
         }
+        self.compute_chunks(&pending, progress)?;
+        let computed = pending.len();
         if shard.is_none() {
             let (rows, failures) = assemble(&self.plan, &[(dir.clone(), None)])?;
             write_results(&dir, &self.plan, &rows, &failures, self.encounters(None))?;
@@ -290,27 +351,38 @@ pub fn assemble(
     plan: &Plan,
     shards: &[(PathBuf, Option<Shard>)],
 ) -> Result<(Vec<Vec<String>>, Vec<Failure>), StudyError> {
-    let mut rows: Vec<Vec<String>> = vec![Vec::new(); plan.configurations.len()];
-    let mut failures = Vec::new();
+    let configs_of = |s: usize| -> Vec<usize> {
+        (0..plan.configurations.len()).filter(|&k| plan.configurations[k].set == s).collect()
+    };
+    let mut files = Vec::new();
     for (s, set) in plan.sets.iter().enumerate() {
-        let ks: Vec<usize> = (0..plan.configurations.len()).filter(|&k| plan.configurations[k].set == s).collect();
-        let ids: Vec<&str> = ks.iter().map(|&k| plan.configurations[k].id.as_str()).collect();
         for (dir, shard) in shards {
             for (lo, hi) in chunk_ranges(Shard::ids_of(*shard, set.count), plan.chunk_encounters) {
-                let path = chunk_path(dir, &set.short, lo, hi);
-                let chunk =
-                    Chunk::read(&path, &plan.experiment_sha256, &set.short, lo, hi, &ids)?.ok_or_else(|| {
-                        StudyError::Invalid {
-                            location: Location::file(&path),
-                            message: "checkpoint missing or incomplete: rerun the same command (it resumes)".into(),
-                        }
-                    })?;
-                for (j, (_, r)) in chunk.rows.into_iter().enumerate() {
-                    rows[ks[j]].extend(r);
-                }
-                failures.extend(chunk.failures);
+                files.push((s, chunk_path(dir, &set.short, lo, hi), lo, hi));
             }
         }
+    }
+    // Parsing is independent per file; the rows are then concatenated in file order.
+    let chunks: Vec<Chunk> = files
+        .par_iter()
+        .map(|(s, path, lo, hi)| {
+            let ks = configs_of(*s);
+            let ids: Vec<&str> = ks.iter().map(|&k| plan.configurations[k].id.as_str()).collect();
+            Chunk::read(path, &plan.experiment_sha256, &plan.sets[*s].short, *lo, *hi, &ids)?.ok_or_else(|| {
+                StudyError::Invalid {
+                    location: Location::file(path),
+                    message: "checkpoint missing or incomplete: rerun the same command (it resumes)".into(),
+                }
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut rows: Vec<Vec<String>> = vec![Vec::new(); plan.configurations.len()];
+    let mut failures = Vec::new();
+    for ((s, ..), chunk) in files.iter().zip(chunks) {
+        for (k, (_, r)) in configs_of(*s).into_iter().zip(chunk.rows) {
+            rows[k].extend(r);
+        }
+        failures.extend(chunk.failures);
     }
     let order = |id: &str| plan.configurations.iter().position(|c| c.id == id).unwrap_or(usize::MAX);
     failures.sort_by_key(|(c, e, _)| (order(c), *e));
