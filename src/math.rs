@@ -8,8 +8,10 @@
 //! * DEGAS states are ENU-like `(n_ft, e_ft, h_ft)` with h up: NED = (n, e, −h).
 //!
 //! [`fast_trig`] holds the branch-free `sin_cos`/`atan2` of the per-step geometry, [`lanes`] their
-//! bit-identical lane (batched) versions.
+//! bit-identical lane (batched) versions, [`dispatch`] the run-time choice of their instruction set
+//! (portable, AVX2, AVX-512; the only module with `unsafe`).
 
+pub mod dispatch;
 pub mod fast_trig;
 pub mod lanes;
 

@@ -20,7 +20,7 @@ pub fn az_el_deg(b: &Vec3) -> (Real, Real) {
 
 /// A bearing in degrees, [−180, 180], as an azimuth in [0, 360): negative bearings + 360, and
 /// a tiny negative bearing that rounds to 360 maps to 0 (branch-free selects).
-#[inline]
+#[inline(always)]
 pub fn az_of_bearing(bearing_deg: Real) -> Real {
     let az = bearing_deg + 360.0 * Real::from(u8::from(bearing_deg < 0.0));
     az * Real::from(u8::from(az < 360.0))

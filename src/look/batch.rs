@@ -17,6 +17,7 @@
 
 use super::angles::az_of_bearing;
 use super::{AreaLookup, Kinematics, Look, Pose};
+use crate::math::dispatch::{self, Kernel, Simd};
 use crate::math::{Attitude, Real, Vec3, fast_trig, lanes};
 use crate::units::DEG_PER_RAD;
 
@@ -68,6 +69,7 @@ impl Scratch {
 
     /// Stores the attitudes' angles as [ψ…, θ…, φ…] at `ang[3·o·n ..]` (o = 0, 1: first or
     /// second aircraft of the chunk's `n` looks).
+    #[inline(always)]
     fn put_angles(&mut self, o: usize, att: impl Iterator<Item = Attitude>, n: usize) {
         let base = 3 * o * n;
         for (k, a) in att.enumerate() {
@@ -78,21 +80,24 @@ impl Scratch {
     }
 
     /// The `m` sin/cos of `ang[..m]`.
+    #[inline(always)]
     fn sin_cos(&mut self, m: usize) {
-        lanes::sin_cos(&self.ang[..m], &mut self.sin[..m], &mut self.cos[..m]);
+        lanes::sin_cos_inline(&self.ang[..m], &mut self.sin[..m], &mut self.cos[..m]);
     }
 
     /// body[o·n .. o·n + n] = rotation of aircraft o (angles at `3·o·n`) applied to `ned[..n]`.
+    #[inline(always)]
     fn rotate(&mut self, o: usize, n: usize) {
         let t = 3 * o * n..3 * (o + 1) * n;
         let [bx, by, bz] = &mut self.body;
         let out = [&mut bx[o * n..(o + 1) * n], &mut by[o * n..(o + 1) * n], &mut bz[o * n..(o + 1) * n]];
         let v = [&self.ned[0][..n], &self.ned[1][..n], &self.ned[2][..n]];
-        lanes::ned_to_body(&self.sin[t.clone()], &self.cos[t], v, out);
+        lanes::ned_to_body_inline(&self.sin[t.clone()], &self.cos[t], v, out);
     }
 
     /// (bearing, elevation) in deg of `body[..m]` into `at[..m]` (bearing) and `at[m..2m]`
     /// (elevation), each bit-identical to [`super::angles::bearing_el_deg`].
+    #[inline(always)]
     fn bearing_el(&mut self, m: usize) {
         let [bx, by, bz] = &self.body;
         let (bx, by, bz) = (&bx[..m], &by[..m], &bz[..m]);
@@ -132,6 +137,45 @@ pub fn view_areas_chunked(
     out: &mut [ViewArea],
     chunk: usize,
 ) {
+    view_areas_with(dispatch::selected(), lookup, att, los_ned_ft, out, chunk);
+}
+
+/// [`view_areas_chunked`] at instruction-set level `simd` (portably when the CPU lacks it),
+/// for benchmarks and comparisons; every level gives the same bits.
+///
+/// # Panics
+/// As [`view_areas_chunked`].
+pub fn view_areas_with(
+    simd: Simd,
+    lookup: &AreaLookup,
+    att: &[Attitude],
+    los_ned_ft: &[Vec3],
+    out: &mut [ViewArea],
+    chunk: usize,
+) {
+    dispatch::run_with(simd, ViewAreas { lookup, att, los_ned_ft, out, chunk });
+}
+
+/// [`view_areas_with`] as a dispatchable kernel.
+struct ViewAreas<'a> {
+    lookup: &'a AreaLookup,
+    att: &'a [Attitude],
+    los_ned_ft: &'a [Vec3],
+    out: &'a mut [ViewArea],
+    chunk: usize,
+}
+
+impl Kernel for ViewAreas<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        let ViewAreas { lookup, att, los_ned_ft, out, chunk } = self;
+        view_areas_inline(lookup, att, los_ned_ft, out, chunk);
+    }
+}
+
+#[inline(always)]
+fn view_areas_inline(lookup: &AreaLookup, att: &[Attitude], los_ned_ft: &[Vec3], out: &mut [ViewArea], chunk: usize) {
     assert!(att.len() == los_ned_ft.len() && att.len() == out.len(), "view_areas: slice lengths differ");
     assert!((1..=MAX_CHUNK).contains(&chunk), "view_areas: chunk {chunk} not in 1..={MAX_CHUNK}");
     let mut s = Scratch::new();
@@ -148,7 +192,7 @@ pub fn view_areas_chunked(
         for (az, b) in az[..n].iter_mut().zip(&s.at[..n]) {
             *az = az_of_bearing(*b);
         }
-        lookup.areas_ft2(&az[..n], &s.at[n..2 * n], &mut a[..n]);
+        lookup.areas_ft2_inline(&az[..n], &s.at[n..2 * n], &mut a[..n]);
         for (k, o) in o.iter_mut().enumerate() {
             *o = ViewArea { view_az_deg: az[k], view_el_deg: s.at[n + k], a_ft2: a[k] };
         }
@@ -157,6 +201,7 @@ pub fn view_areas_chunked(
 
 /// [`Look::pair`] of each pose pair given as rotation-free states (`a[k]` watching `b[k]` and
 /// back) into `out[k]`, bit-identical to `Look::pair(&a[k].pose(), &b[k].pose())`.
+#[inline(always)]
 fn pair_chunk(s: &mut Scratch, a: &[Kinematics], b: &[Kinematics], out: &mut Vec<[Option<Look>; 2]>) {
     let n = a.len();
     s.put_angles(0, a.iter().map(|k| k.attitude()), n);
@@ -221,8 +266,33 @@ fn step_pair_scalar(before: &[Option<Kinematics>; 2], after: &[Option<Kinematics
 /// `[ownship at intruder, intruder at ownship]` over (m − 1, m] at the midpoint poses
 /// ([`Kinematics::midpoint`]), `[None, None]` where a state is missing. Bit-identical to
 /// `Look::pair(&Pose::midpoint_of(..), &Pose::midpoint_of(..))` per step; [`CHUNK`] steps
-/// at a time.
+/// at a time, at the instruction-set level of [`crate::math::dispatch`].
 pub fn step_pair_looks(steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<Look>; 2]>) {
+    step_pair_looks_with(dispatch::selected(), steps, out);
+}
+
+/// [`step_pair_looks`] at instruction-set level `simd` (portably when the CPU lacks it), for
+/// benchmarks and comparisons; every level gives the same bits.
+pub fn step_pair_looks_with(simd: Simd, steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<Look>; 2]>) {
+    dispatch::run_with(simd, PairLooks { steps, out });
+}
+
+/// [`step_pair_looks_with`] as a dispatchable kernel.
+struct PairLooks<'a> {
+    steps: &'a [[Option<Kinematics>; 2]],
+    out: &'a mut Vec<[Option<Look>; 2]>,
+}
+
+impl Kernel for PairLooks<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        step_pair_looks_inline(self.steps, self.out);
+    }
+}
+
+#[inline(always)]
+fn step_pair_looks_inline(steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<Look>; 2]>) {
     out.reserve(steps.len().saturating_sub(1));
     let mut s = Scratch::new();
     let (mut own, mut intr) = ([Kinematics::default(); CHUNK], [Kinematics::default(); CHUNK]);
@@ -306,6 +376,16 @@ mod tests {
             Vec3::new(6076.0, -1e-13, -1000.0),
             Vec3::zeros(),
         ];
+        for simd in Simd::available() {
+            let mut out = vec![ViewArea::default(); 5];
+            view_areas_with(simd, &l, &att, &los, &mut out, CHUNK);
+            for k in 0..5 {
+                let b = att[k].trig().ned_to_body(&los[k]);
+                let (az, el) = angles::az_el_deg(&b);
+                assert!(same(out[k].view_az_deg, az) && same(out[k].view_el_deg, el), "{simd:?} {k}");
+                assert!(same(out[k].a_ft2, l.area_ft2_body(&b)), "{simd:?} {k}");
+            }
+        }
         let mut out = vec![ViewArea::default(); 5];
         view_areas(&l, &att, &los, &mut out);
         assert!((out[0].view_az_deg - 7.187).abs() < 5e-4 && (out[0].view_el_deg - 18.970).abs() < 5e-4);
@@ -331,16 +411,22 @@ mod tests {
         let gap = steps.len();
         steps.extend([[None, Some(far)], [Some(s), Some(far)]]);
         steps.extend(vec![[Some(s), Some(wrap)]; 7]);
-        let mut out = vec![];
-        step_pair_looks(&steps, &mut out);
-        assert_eq!(out.len(), steps.len() - 1);
-        for m in 1..steps.len() {
-            let want = step_pair_scalar(&steps[m - 1], &steps[m]);
-            match (out[m - 1], want) {
-                ([Some(a), Some(b)], [Some(c), Some(d)]) => assert!(same_look(&a, &c) && same_look(&b, &d), "{m}"),
-                (got, want) => assert_eq!(got, want, "{m}"),
+        for simd in Simd::available() {
+            let mut out = vec![];
+            step_pair_looks_with(simd, &steps, &mut out);
+            assert_eq!(out.len(), steps.len() - 1);
+            for m in 1..steps.len() {
+                let want = step_pair_scalar(&steps[m - 1], &steps[m]);
+                match (out[m - 1], want) {
+                    ([Some(a), Some(b)], [Some(c), Some(d)]) => {
+                        assert!(same_look(&a, &c) && same_look(&b, &d), "{simd:?} {m}")
+                    }
+                    (got, want) => assert_eq!(got, want, "{simd:?} {m}"),
+                }
             }
         }
+        let mut out = vec![];
+        step_pair_looks(&steps, &mut out);
         // Zero range in a batched chunk: all angles and the closure 0.
         assert_eq!(out[0][0], Some(Look::default()));
         assert_eq!(out[gap - 1], [None, None]);
@@ -363,13 +449,19 @@ mod tests {
             let l = lookup();
             let att: Vec<Attitude> = t.iter().map(|(_, k)| k.attitude()).collect();
             let los: Vec<Vec3> = t.iter().map(|(o, k)| o.pos_ned_ft() - k.pos_ned_ft()).collect();
-            for chunk in [CHUNK, 1, 3, MAX_CHUNK] {
-                let mut out = vec![ViewArea::default(); t.len()];
-                view_areas_chunked(&l, &att, &los, &mut out, chunk);
-                for k in 0..t.len() {
-                    let b = att[k].trig().ned_to_body(&los[k]);
-                    let (az, el) = angles::az_el_deg(&b);
-                    prop_assert!(same(out[k].view_az_deg, az) && same(out[k].view_el_deg, el) && same(out[k].a_ft2, l.area_ft2(az, el)));
+            // Every instantiation this CPU runs (portable, AVX2, AVX-512), then the dispatched call.
+            for simd in Simd::available().map(Some).chain([None]) {
+                for chunk in [CHUNK, 1, 3, MAX_CHUNK] {
+                    let mut out = vec![ViewArea::default(); t.len()];
+                    match simd {
+                        Some(simd) => view_areas_with(simd, &l, &att, &los, &mut out, chunk),
+                        None => view_areas_chunked(&l, &att, &los, &mut out, chunk),
+                    }
+                    for k in 0..t.len() {
+                        let b = att[k].trig().ned_to_body(&los[k]);
+                        let (az, el) = angles::az_el_deg(&b);
+                        prop_assert!(same(out[k].view_az_deg, az) && same(out[k].view_el_deg, el) && same(out[k].a_ft2, l.area_ft2(az, el)), "{:?}", simd);
+                    }
                 }
             }
         }
@@ -388,14 +480,19 @@ mod tests {
                     _ => [Some(a), Some(b)],
                 })
                 .collect();
-            let mut out = vec![];
-            step_pair_looks(&steps, &mut out);
-            prop_assert_eq!(out.len(), steps.len().saturating_sub(1));
-            for m in 1..steps.len() {
-                let want = step_pair_scalar(&steps[m - 1], &steps[m]);
-                match (out[m - 1], want) {
-                    ([Some(a), Some(b)], [Some(c), Some(d)]) => prop_assert!(same_look(&a, &c) && same_look(&b, &d)),
-                    (got, want) => prop_assert_eq!(got, want),
+            for simd in Simd::available().map(Some).chain([None]) {
+                let mut out = vec![];
+                match simd {
+                    Some(simd) => step_pair_looks_with(simd, &steps, &mut out),
+                    None => step_pair_looks(&steps, &mut out),
+                }
+                prop_assert_eq!(out.len(), steps.len().saturating_sub(1));
+                for m in 1..steps.len() {
+                    let want = step_pair_scalar(&steps[m - 1], &steps[m]);
+                    match (out[m - 1], want) {
+                        ([Some(a), Some(b)], [Some(c), Some(d)]) => prop_assert!(same_look(&a, &c) && same_look(&b, &d), "{:?}", simd),
+                        (got, want) => prop_assert_eq!(got, want),
+                    }
                 }
             }
         }

@@ -10,8 +10,13 @@
 //! [`super::fast_trig::sin_cos`], the plane rotations of
 //! [`AttitudeTrig::ned_to_body`](super::AttitudeTrig::ned_to_body)); Rust never contracts to
 //! FMA and vectorised IEEE operations round as scalar ones. The tests below check it.
+//!
+//! The public functions run at the instruction-set level chosen by [`super::dispatch`] (AVX2
+//! or AVX-512 when the CPU has them, `SEEBESEEN_SIMD=off` forces the baseline); the
+//! `*_inline` bodies are for kernels that are themselves dispatched (`look::batch`).
 
 use super::Real;
+use super::dispatch::{self, Kernel};
 use super::fast_trig::{self, fast_range, sin_cos_poly};
 
 /// (sin x, cos x) of every element of `x` into `sin`, `cos` (same lengths), bit-identical to
@@ -20,8 +25,28 @@ use super::fast_trig::{self, fast_range, sin_cos_poly};
 ///
 /// # Panics
 /// When the slices differ in length.
-#[inline]
 pub fn sin_cos(x: &[Real], sin: &mut [Real], cos: &mut [Real]) {
+    dispatch::run(SinCos { x, sin, cos });
+}
+
+/// [`sin_cos`] as a dispatchable kernel.
+struct SinCos<'a> {
+    x: &'a [Real],
+    sin: &'a mut [Real],
+    cos: &'a mut [Real],
+}
+
+impl Kernel for SinCos<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        sin_cos_inline(self.x, self.sin, self.cos);
+    }
+}
+
+/// The body of [`sin_cos`], inlined into the caller (whose dispatch sets the instruction set).
+#[inline(always)]
+pub(crate) fn sin_cos_inline(x: &[Real], sin: &mut [Real], cos: &mut [Real]) {
     let n = x.len();
     assert!(sin.len() == n && cos.len() == n, "lanes::sin_cos: slice lengths differ");
     let (sin, cos) = (&mut sin[..n], &mut cos[..n]);
@@ -49,8 +74,28 @@ fn libm_lanes(x: &[Real], sin: &mut [Real], cos: &mut [Real]) {
 ///
 /// # Panics
 /// When the slices differ in length.
-#[inline]
 pub fn atan2(y: &[Real], x: &[Real], out: &mut [Real]) {
+    dispatch::run(Atan2 { y, x, out });
+}
+
+/// [`atan2`] as a dispatchable kernel.
+struct Atan2<'a> {
+    y: &'a [Real],
+    x: &'a [Real],
+    out: &'a mut [Real],
+}
+
+impl Kernel for Atan2<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        atan2_inline(self.y, self.x, self.out);
+    }
+}
+
+/// The body of [`atan2`], inlined into the caller (whose dispatch sets the instruction set).
+#[inline(always)]
+pub(crate) fn atan2_inline(y: &[Real], x: &[Real], out: &mut [Real]) {
     let n = out.len();
     assert!(y.len() == n && x.len() == n, "lanes::atan2: slice lengths differ");
     let (y, x) = (&y[..n], &x[..n]);
@@ -66,8 +111,29 @@ pub fn atan2(y: &[Real], x: &[Real], out: &mut [Real]) {
 ///
 /// # Panics
 /// When the slices do not have these lengths.
-#[inline]
 pub fn ned_to_body(sin: &[Real], cos: &[Real], v: [&[Real]; 3], out: [&mut [Real]; 3]) {
+    dispatch::run(NedToBody { sin, cos, v, out });
+}
+
+/// [`ned_to_body`] as a dispatchable kernel.
+struct NedToBody<'a> {
+    sin: &'a [Real],
+    cos: &'a [Real],
+    v: [&'a [Real]; 3],
+    out: [&'a mut [Real]; 3],
+}
+
+impl Kernel for NedToBody<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        ned_to_body_inline(self.sin, self.cos, self.v, self.out);
+    }
+}
+
+/// The body of [`ned_to_body`], inlined into the caller (whose dispatch sets the instruction set).
+#[inline(always)]
+pub(crate) fn ned_to_body_inline(sin: &[Real], cos: &[Real], v: [&[Real]; 3], out: [&mut [Real]; 3]) {
     let [ox, oy, oz] = out;
     let n = ox.len();
     assert!(
@@ -91,6 +157,7 @@ pub fn ned_to_body(sin: &[Real], cos: &[Real], v: [&[Real]; 3], out: [&mut [Real
 
 #[cfg(test)]
 mod tests {
+    use super::super::dispatch::Simd;
     use super::super::{Attitude, Vec3};
     use super::*;
     use proptest::prelude::*;
@@ -100,22 +167,45 @@ mod tests {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
     }
 
+    /// Every instantiation this CPU runs (portable first), and the dispatched public function.
+    fn levels() -> impl Iterator<Item = Option<Simd>> {
+        Simd::available().map(Some).chain([None])
+    }
+
     fn check_sin_cos(x: &[f64]) -> Result<(), TestCaseError> {
-        let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
-        sin_cos(x, &mut s, &mut c);
-        for i in 0..x.len() {
-            let (s0, c0) = fast_trig::sin_cos(x[i]);
-            prop_assert!(same(s[i], s0) && same(c[i], c0), "x = {:e}: ({}, {}) vs ({}, {})", x[i], s[i], c[i], s0, c0);
+        for simd in levels() {
+            let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            match simd {
+                Some(simd) => dispatch::run_with(simd, SinCos { x, sin: &mut s, cos: &mut c }),
+                None => sin_cos(x, &mut s, &mut c),
+            }
+            for i in 0..x.len() {
+                let (s0, c0) = fast_trig::sin_cos(x[i]);
+                prop_assert!(
+                    same(s[i], s0) && same(c[i], c0),
+                    "{simd:?} x = {:e}: ({}, {}) vs ({}, {})",
+                    x[i],
+                    s[i],
+                    c[i],
+                    s0,
+                    c0
+                );
+            }
         }
         Ok(())
     }
 
     fn check_atan2(y: &[f64], x: &[f64]) -> Result<(), TestCaseError> {
-        let mut a = vec![0.0; x.len()];
-        atan2(y, x, &mut a);
-        for i in 0..x.len() {
-            let a0 = fast_trig::atan2(y[i], x[i]);
-            prop_assert!(same(a[i], a0), "atan2({:e}, {:e}) = {:e} vs {:e}", y[i], x[i], a[i], a0);
+        for simd in levels() {
+            let mut a = vec![0.0; x.len()];
+            match simd {
+                Some(simd) => dispatch::run_with(simd, Atan2 { y, x, out: &mut a }),
+                None => atan2(y, x, &mut a),
+            }
+            for i in 0..x.len() {
+                let a0 = fast_trig::atan2(y[i], x[i]);
+                prop_assert!(same(a[i], a0), "{simd:?} atan2({:e}, {:e}) = {:e} vs {:e}", y[i], x[i], a[i], a0);
+            }
         }
         Ok(())
     }
@@ -174,11 +264,17 @@ mod tests {
             let (mut sn, mut cs) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
             sin_cos(&ang, &mut sn, &mut cs);
             let v: Vec<Vec<f64>> = (0..3).map(|c| av.iter().map(|(_, v)| [v.0, v.1, v.2][c]).collect()).collect();
-            let (mut bx, mut by, mut bz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-            ned_to_body(&sn, &cs, [&v[0], &v[1], &v[2]], [&mut bx, &mut by, &mut bz]);
-            for (i, (a, v)) in av.iter().enumerate() {
-                let want = Attitude::new(a.0, a.1, a.2).trig().ned_to_body(&Vec3::new(v.0, v.1, v.2));
-                prop_assert!(same(bx[i], want.x) && same(by[i], want.y) && same(bz[i], want.z));
+            for simd in levels() {
+                let (mut bx, mut by, mut bz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+                let (v, out) = ([&v[0][..], &v[1], &v[2]], [&mut bx[..], &mut by, &mut bz]);
+                match simd {
+                    Some(simd) => dispatch::run_with(simd, NedToBody { sin: &sn, cos: &cs, v, out }),
+                    None => ned_to_body(&sn, &cs, v, out),
+                }
+                for (i, (a, v)) in av.iter().enumerate() {
+                    let want = Attitude::new(a.0, a.1, a.2).trig().ned_to_body(&Vec3::new(v.0, v.1, v.2));
+                    prop_assert!(same(bx[i], want.x) && same(by[i], want.y) && same(bz[i], want.z), "{simd:?}");
+                }
             }
         }
     }
