@@ -6,8 +6,9 @@ use divan::counter::ItemsCount;
 use seebeseen::acquisition::{
     AcquisitionProcess, HazardParams, ObserverConfig, ObserverStreams, Scan, ScanMode, ScanPattern,
 };
-use seebeseen::look::batch::step_pair_looks;
+use seebeseen::look::batch::{step_pair_looks, step_pair_looks_with};
 use seebeseen::look::{AreaLookup, Kinematics, Look, PoleRows, Pose};
+use seebeseen::math::dispatch::Simd;
 use seebeseen::math::{Attitude, Vec3};
 use seebeseen::tables::{AreaTable, AzElGrid};
 use seebeseen::units::visual::FTPS_PER_KT;
@@ -170,4 +171,33 @@ fn track_looks_batched(b: divan::Bencher) {
         step_pair_looks(&steps, &mut out);
         out.len()
     });
+}
+
+/// `track_looks_batched` at one instruction-set level (`step_pair_looks_with`).
+fn track_looks_level(b: divan::Bencher, simd: Simd) {
+    let steps = track_states();
+    let mut out = Vec::with_capacity(N);
+    b.counter(ItemsCount::new(2 * N)).bench_local(|| {
+        out.clear();
+        step_pair_looks_with(simd, &steps, &mut out);
+        out.len()
+    });
+}
+
+/// `track_looks_batched` forced to the baseline code (SSE2 on x86-64).
+#[divan::bench]
+fn track_looks_level_portable(b: divan::Bencher) {
+    track_looks_level(b, Simd::Portable);
+}
+
+/// `track_looks_batched` compiled for AVX2.
+#[divan::bench]
+fn track_looks_level_avx2(b: divan::Bencher) {
+    track_looks_level(b, Simd::Avx2);
+}
+
+/// `track_looks_batched` compiled for AVX-512F.
+#[divan::bench]
+fn track_looks_level_avx512(b: divan::Bencher) {
+    track_looks_level(b, Simd::Avx512);
 }

@@ -1,11 +1,17 @@
 //! Area lookups per second, including the attitude transform (issue 3 target: ≥ 20 M/s/core).
 //!
 //! `cargo bench -p seebeseen --bench lookup`
+//!
+//! The batched benches run at the instruction-set level `math::dispatch::selected()` picks
+//! (AVX-512 or AVX2 when detected; `SEEBESEEN_SIMD=off` forces the baseline);
+//! `batched_level_*` run one level each on the same inputs (a level the CPU lacks runs the
+//! portable code).
 
 use divan::counter::ItemsCount;
 use rand::{Rng, SeedableRng};
-use seebeseen::look::batch::{ViewArea, view_areas, view_areas_chunked};
+use seebeseen::look::batch::{CHUNK, ViewArea, view_areas, view_areas_chunked, view_areas_with};
 use seebeseen::look::{AreaLookup, Look, PoleRows, Pose};
+use seebeseen::math::dispatch::Simd;
 use seebeseen::math::{Attitude, Vec3};
 use seebeseen::tables::{AreaTable, AzElGrid};
 
@@ -96,6 +102,37 @@ fn batched_attitude_transform_and_lookup(b: divan::Bencher) {
         view_areas(&lookup, &att, &los, &mut out);
         divan::black_box(&out);
     });
+}
+
+/// `batched_attitude_transform_and_lookup` at one instruction-set level (`view_areas_with`).
+fn batched_level(b: divan::Bencher, simd: Simd) {
+    let lookup = table();
+    let s = states();
+    let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
+    let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
+    let mut out = vec![ViewArea::default(); N];
+    b.counter(ItemsCount::new(N)).bench_local(|| {
+        view_areas_with(simd, &lookup, &att, &los, &mut out, CHUNK);
+        divan::black_box(&out);
+    });
+}
+
+/// `batched_attitude_transform_and_lookup` forced to the baseline code (SSE2 on x86-64).
+#[divan::bench]
+fn batched_level_portable(b: divan::Bencher) {
+    batched_level(b, Simd::Portable);
+}
+
+/// `batched_attitude_transform_and_lookup` compiled for AVX2 (four f64 lanes).
+#[divan::bench]
+fn batched_level_avx2(b: divan::Bencher) {
+    batched_level(b, Simd::Avx2);
+}
+
+/// `batched_attitude_transform_and_lookup` compiled for AVX-512F (eight f64 lanes).
+#[divan::bench]
+fn batched_level_avx512(b: divan::Bencher) {
+    batched_level(b, Simd::Avx512);
 }
 
 /// `batched_attitude_transform_and_lookup` with chunks of `C` looks (`view_areas_chunked`).
