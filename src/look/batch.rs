@@ -6,8 +6,10 @@
 //! atan2 polynomial → bilinear) whose iterations are too long for the out-of-order core to
 //! overlap. Here the looks go in chunks of up to [`CHUNK`]; each stage runs over the whole
 //! chunk before the next ([`crate::math::lanes`]: all sines/cosines of the chunk in one loop,
-//! then all rotations, then all atan2), so the compiler packs pairs of lanes into SSE2
-//! registers and the core overlaps the independent chains.
+//! then all rotations, then all atan2), so the compiler packs the lanes into vector registers
+//! and the core overlaps the independent chains. Each public function runs its whole loop nest
+//! at the level [`crate::math::dispatch`] selects: two lanes (SSE2, portable), four (AVX2) or
+//! eight (AVX-512), with the same bits (`SEEBESEEN_SIMD=off` forces the portable code).
 //!
 //! * [`view_areas`] — target attitudes and lines of sight ℓ = p_obs − p_tgt (NED ft) → view
 //!   (az, el) in the target's body frame and the table area (the issue-3 "lookup including
@@ -21,8 +23,9 @@ use crate::math::dispatch::{self, Kernel, Simd};
 use crate::math::{Attitude, Real, Vec3, fast_trig, lanes};
 use crate::units::DEG_PER_RAD;
 
-/// Looks per chunk (measured: 16–64 about equal, 4 and 8 slower; docs/acquisition.md).
-pub const CHUNK: usize = 32;
+/// Looks per chunk (measured on SSE2: 16–64 about equal, 4 and 8 slower; on AVX-512 64 is
+/// 10 % faster than 32; docs/acquisition.md).
+pub const CHUNK: usize = 64;
 /// Largest chunk [`view_areas_chunked`] accepts.
 pub const MAX_CHUNK: usize = 64;
 

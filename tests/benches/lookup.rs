@@ -90,7 +90,7 @@ fn attitude_rotation_and_lookup(b: divan::Bencher) {
 }
 
 /// The same work as `attitude_rotation_and_lookup` on the same inputs, batched
-/// (`look::batch::view_areas`, chunks of 32; bit-identical results): the issue-3 figure.
+/// (`look::batch::view_areas`, chunks of `CHUNK` = 64; bit-identical results): the issue-3 figure.
 #[divan::bench]
 fn batched_attitude_transform_and_lookup(b: divan::Bencher) {
     let lookup = table();
