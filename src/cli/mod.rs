@@ -58,6 +58,12 @@ enum Command {
 /// Runs the command line and maps errors to exit code 2.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Ok(v) = std::env::var(seebeseen::math::dispatch::ENV_VAR) {
+        if let Err(e) = seebeseen::math::dispatch::Simd::check_env_value(&v) {
+            eprintln!("seebeseen: {e}");
+            return ExitCode::from(2);
+        }
+    }
     let result = match cli.command {
         Command::Acquire(args) => acquire::run(args),
         Command::Tables(args) => tables::run(args),

@@ -70,6 +70,15 @@ impl Simd {
         Self::available().last().unwrap_or(Simd::Portable)
     }
 
+    /// Checks a value of [`ENV_VAR`]: `Err` names the value and the accepted ones (the CLI
+    /// refuses a misspelt override instead of silently running the portable code).
+    pub fn check_env_value(value: &str) -> Result<(), String> {
+        match value.trim().to_ascii_lowercase().as_str() {
+            "" | "auto" | "on" | "off" | "portable" | "avx2" | "avx512" => Ok(()),
+            _ => Err(format!("{ENV_VAR}={value:?}: expected off, portable, avx2, avx512, auto or empty")),
+        }
+    }
+
     /// The level for a value of [`ENV_VAR`] (`None`: unset) on this CPU; never wider than
     /// [`Simd::best`].
     pub fn from_env_value(value: Option<&str>) -> Simd {
@@ -162,6 +171,9 @@ mod tests {
         assert_eq!(Simd::from_env_value(Some("off")), Simd::Portable);
         assert_eq!(Simd::from_env_value(Some("Portable")), Simd::Portable);
         assert_eq!(Simd::from_env_value(Some("bogus")), Simd::Portable);
+        assert!(Simd::check_env_value(" AVX2").is_ok() && Simd::check_env_value("").is_ok());
+        let e = Simd::check_env_value("avx").unwrap_err();
+        assert_eq!(e, "SEEBESEEN_SIMD=\"avx\": expected off, portable, avx2, avx512, auto or empty");
         assert_eq!(Simd::from_env_value(Some("avx2")), best.min(Simd::Avx2));
         assert!(Simd::from_env_value(Some("avx512")).is_available());
         assert_eq!(Simd::available().next(), Some(Simd::Portable));
