@@ -89,32 +89,30 @@ fn attitude_rotation_and_lookup(b: divan::Bencher) {
     });
 }
 
-/// The same work as `attitude_rotation_and_lookup` on the same inputs, batched
-/// (`look::batch::view_areas`, chunks of `CHUNK` = 64; bit-identical results): the issue-3 figure.
-#[divan::bench]
-fn batched_attitude_transform_and_lookup(b: divan::Bencher) {
+/// Times `f(lookup, attitudes, lines of sight, out)` on the inputs of
+/// `attitude_rotation_and_lookup` (N looks per iteration).
+fn bench_batched(b: divan::Bencher, f: impl Fn(&AreaLookup, &[Attitude], &[Vec3], &mut [ViewArea])) {
     let lookup = table();
     let s = states();
     let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
     let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
     let mut out = vec![ViewArea::default(); N];
     b.counter(ItemsCount::new(N)).bench_local(|| {
-        view_areas(&lookup, &att, &los, &mut out);
+        f(&lookup, &att, &los, &mut out);
         divan::black_box(&out);
     });
 }
 
+/// The same work as `attitude_rotation_and_lookup` on the same inputs, batched
+/// (`look::batch::view_areas`, chunks of `CHUNK` = 64; bit-identical results): the issue-3 figure.
+#[divan::bench]
+fn batched_attitude_transform_and_lookup(b: divan::Bencher) {
+    bench_batched(b, view_areas);
+}
+
 /// `batched_attitude_transform_and_lookup` at one instruction-set level (`view_areas_with`).
 fn batched_level(b: divan::Bencher, simd: Simd) {
-    let lookup = table();
-    let s = states();
-    let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
-    let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
-    let mut out = vec![ViewArea::default(); N];
-    b.counter(ItemsCount::new(N)).bench_local(|| {
-        view_areas_with(simd, &lookup, &att, &los, &mut out, CHUNK);
-        divan::black_box(&out);
-    });
+    bench_batched(b, |l, a, v, o| view_areas_with(simd, l, a, v, o, CHUNK));
 }
 
 /// `batched_attitude_transform_and_lookup` forced to the baseline code (SSE2 on x86-64).
@@ -138,15 +136,7 @@ fn batched_level_avx512(b: divan::Bencher) {
 /// `batched_attitude_transform_and_lookup` with chunks of `C` looks (`view_areas_chunked`).
 #[divan::bench(consts = [4, 8, 16, 32, 64])]
 fn batched_chunk<const C: usize>(b: divan::Bencher) {
-    let lookup = table();
-    let s = states();
-    let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
-    let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
-    let mut out = vec![ViewArea::default(); N];
-    b.counter(ItemsCount::new(N)).bench_local(|| {
-        view_areas_chunked(&lookup, &att, &los, &mut out, C);
-        divan::black_box(&out);
-    });
+    bench_batched(b, |l, a, v, o| view_areas_chunked(l, a, v, o, C));
 }
 
 /// Bilinear lookup alone on precomputed angles.
