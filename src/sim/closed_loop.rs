@@ -210,6 +210,22 @@ pub(super) fn inside_stop_cylinder(s0: &AircraftState, s1: &AircraftState) -> bo
     dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT && (s1.h_ft - s0.h_ft).abs() < STOP_DH_FT
 }
 
+/// The latched StopConditions rule: a run ends at the first step outside the cylinder after
+/// it has been inside once (shared by the general loop and the dedicated nominal loop).
+#[derive(Debug, Default)]
+pub(super) struct StopLatch {
+    latched: bool,
+}
+
+impl StopLatch {
+    /// Whether the run stops at a step whose cylinder flag is `inside`.
+    pub(super) fn stops_at(&mut self, inside: bool) -> bool {
+        let stop = self.latched && !inside;
+        self.latched |= inside;
+        stop
+    }
+}
+
 /// Aircraft `s` with rates `r` as a rotation-free look state (`None` when non-finite).
 pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
     let att = Attitude { psi_rad: s.psi_rad, theta_rad: s.theta_rad, phi_rad: s.phi_rad };
@@ -350,7 +366,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
     let mut rates = [dyn_.rates(&states[0], &Command::default()), dyn_.rates(&states[1], &Command::default())];
     let mut summary = RunSummary::default();
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
-    let mut latched = false;
+    let mut latch = StopLatch::default();
     let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
     let mut last_poses: Option<[Option<Kinematics>; 2]> = None;
     // States equal the track's until the first step flown with a pilot command; while they do,
@@ -401,11 +417,10 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 Some(t) => t.inside_stop_cylinder(n),
                 None => inside_stop_cylinder(&states[0], &states[1]),
             };
-            if latched && !inside {
+            if latch.stops_at(inside) {
                 summary.stopped_early = n < n_steps;
                 break;
             }
-            latched |= inside;
         }
         if n == n_steps {
             break;

@@ -14,7 +14,9 @@ use crate::look::{AreaLookup, Look};
 
 use super::SimError;
 use super::alert_window::AlertWindow;
-use super::closed_loop::{RunSummary, STEPS_PER_TICK, check_finite, check_trigger, inside_stop_cylinder, pose};
+use super::closed_loop::{
+    RunSummary, STEPS_PER_TICK, StopLatch, check_finite, check_trigger, inside_stop_cylinder, pose,
+};
 use super::config::SimConfig;
 use super::daa_tick::{DaaCache, GuidanceMemo, Surveillance, raw_alert};
 use super::encounter::SimEncounter;
@@ -75,7 +77,7 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
     let mut steps = Vec::with_capacity(n_steps + 1);
     let mut inside = Vec::with_capacity(n_steps + 1);
     let mut summary = RunSummary::default();
-    let mut latched = false;
+    let mut latch = StopLatch::default();
     for n in 0..=n_steps {
         steps.push([
             Surveillance { state: states[0], rates: rates[0] },
@@ -85,12 +87,9 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
         inside.push(now_inside);
         summary.steps = n + 1;
         summary.t_end_s = n as f64 * DT_S;
-        if cfg.stop_conditions {
-            if latched && !now_inside {
-                summary.stopped_early = n < n_steps;
-                break;
-            }
-            latched |= now_inside;
+        if cfg.stop_conditions && latch.stops_at(now_inside) {
+            summary.stopped_early = n < n_steps;
+            break;
         }
         if n == n_steps {
             break;
@@ -251,15 +250,20 @@ mod tests {
     use super::*;
     use crate::tables::{AreaTable, AzElGrid};
 
+    /// Encounters `ids` of the built-in synthetic set, generated with `seed`.
+    fn synthetic_records(seed: u64, ids: std::ops::RangeInclusive<u64>) -> Vec<crate::encounter::EncounterRecord> {
+        let g = crate::encounter::EncounterConfig::builtin_synthetic()
+            .resolve(std::path::Path::new("builtin"), &[], None)
+            .expect("builtin set");
+        g.generate(seed, ids, &|| {}).expect("generated").0
+    }
+
     /// The dedicated nominal loop records exactly what the general loop records (states,
     /// rates, summary), with and without StopConditions.
     #[test]
     fn fly_states_equals_the_general_nominal_loop() {
         use super::super::closed_loop::{RunMode, run_with};
-        let g = crate::encounter::EncounterConfig::builtin_synthetic()
-            .resolve(std::path::Path::new("builtin"), &[], None)
-            .expect("builtin set");
-        let (records, _) = g.generate(7, 1..=12, &|| {}).expect("generated");
+        let records = synthetic_records(7, 1..=12);
         let mut stopped = 0;
         for stop_conditions in [true, false] {
             let mut cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
@@ -294,10 +298,7 @@ mod tests {
     #[test]
     fn fly_states_reports_non_finite_states_as_the_general_loop() {
         use super::super::closed_loop::{RunMode, run_with};
-        let g = crate::encounter::EncounterConfig::builtin_synthetic()
-            .resolve(std::path::Path::new("builtin"), &[], None)
-            .expect("builtin set");
-        let (records, _) = g.generate(7, 1..=1, &|| {}).expect("generated");
+        let records = synthetic_records(7, 1..=1);
         let cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
         let mut enc = SimEncounter::from_record(&records[0]).expect("encounter");
         enc.aircraft[1].initial.v_ftps = f64::NAN;
@@ -311,10 +312,7 @@ mod tests {
     /// and the areas are computed once per (observer, table).
     #[test]
     fn track_areas_and_stop_flags_equal_per_step_values() {
-        let g = crate::encounter::EncounterConfig::builtin_synthetic()
-            .resolve(std::path::Path::new("builtin"), &[], None)
-            .expect("builtin set");
-        let (records, _) = g.generate(5, 1..=3, &|| {}).expect("generated");
+        let records = synthetic_records(5, 1..=3);
         let cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
         let grid = AzElGrid::default();
         let cells: Vec<f64> =

@@ -59,6 +59,13 @@ pub struct Plan {
     pub configurations: Vec<Configuration>,
 }
 
+impl Plan {
+    /// Indices (into `configurations`) of the configurations of set `s`, in plan order.
+    pub fn configs_of(&self, s: usize) -> Vec<usize> {
+        (0..self.configurations.len()).filter(|&k| self.configurations[k].set == s).collect()
+    }
+}
+
 fn opt(x: Option<f64>) -> f64 {
     x.unwrap_or(f64::NAN)
 }

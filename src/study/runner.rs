@@ -176,11 +176,6 @@ pub fn claim_dir(dir: &Path, toml: &str, plan: &Plan) -> Result<(), StudyError> 
 }
 
 impl Prepared {
-    /// Configuration indices of set `s`.
-    fn configs_of(&self, s: usize) -> Vec<usize> {
-        (0..self.plan.configurations.len()).filter(|&k| self.plan.configurations[k].set == s).collect()
-    }
-
     /// Encounters this shard runs (all sets).
     pub fn encounters(&self, shard: Option<Shard>) -> u64 {
         self.plan.sets.iter().map(|s| Shard::ids_of(shard, s.count).count() as u64).sum()
@@ -244,10 +239,14 @@ impl Prepared {
     fn compute_chunks(&self, pending: &[PendingChunk], progress: &(dyn Fn(u64) + Sync)) -> Result<(), StudyError> {
         let work: Vec<(usize, u64)> =
             pending.iter().enumerate().flat_map(|(c, p)| (p.lo..=p.hi).map(move |id| (c, id))).collect();
-        let slots: Vec<Mutex<Vec<Option<EncounterResults>>>> =
-            pending.iter().map(|p| Mutex::new(vec![None; (p.hi - p.lo + 1) as usize])).collect();
-        let remaining: Vec<AtomicUsize> =
-            pending.iter().map(|p| AtomicUsize::new((p.hi - p.lo + 1) as usize)).collect();
+        // Per chunk: the results so far (by id − lo) and how many are still missing.
+        let slots: Vec<Mutex<(Vec<Option<EncounterResults>>, usize)>> = pending
+            .iter()
+            .map(|p| {
+                let n = (p.hi - p.lo + 1) as usize;
+                Mutex::new((vec![None; n], n))
+            })
+            .collect();
         let next = AtomicUsize::new(0);
         let error: Mutex<Option<StudyError>> = Mutex::new(None);
         let worker = || {
@@ -259,11 +258,13 @@ impl Prepared {
                 let r = self.encounter(p.set, &p.configs, id, &mut ws);
                 progress(1);
                 let mut slot = slots[c].lock().unwrap_or_else(PoisonError::into_inner);
-                slot[(id - p.lo) as usize] = Some(r);
-                if remaining[c].fetch_sub(1, Ordering::AcqRel) != 1 {
+                let (results, missing) = &mut *slot;
+                results[(id - p.lo) as usize] = Some(r);
+                *missing -= 1;
+                if *missing > 0 {
                     continue;
                 }
-                let per: Vec<_> = std::mem::take(&mut *slot).into_iter().flatten().collect();
+                let per: Vec<_> = std::mem::take(results).into_iter().flatten().collect();
                 drop(slot);
                 let text = self.chunk_of(&p.configs, p.lo, per).to_text(
                     &self.plan.experiment_sha256,
@@ -314,7 +315,7 @@ impl Prepared {
         let mut reused = 0;
         let mut pending = Vec::new();
         for (s, set) in self.plan.sets.iter().enumerate() {
-            let configs = self.configs_of(s);
+            let configs = self.plan.configs_of(s);
             let ids: Vec<&str> = configs.iter().map(|&k| self.plan.configurations[k].id.as_str()).collect();
             for (lo, hi) in chunk_ranges(Shard::ids_of(shard, set.count), self.plan.chunk_encounters) {
                 let path = chunk_path(&dir, &set.short, lo, hi);
@@ -351,9 +352,6 @@ pub fn assemble(
     plan: &Plan,
     shards: &[(PathBuf, Option<Shard>)],
 ) -> Result<(Vec<Vec<String>>, Vec<Failure>), StudyError> {
-    let configs_of = |s: usize| -> Vec<usize> {
-        (0..plan.configurations.len()).filter(|&k| plan.configurations[k].set == s).collect()
-    };
     let mut files = Vec::new();
     for (s, set) in plan.sets.iter().enumerate() {
         for (dir, shard) in shards {
@@ -366,7 +364,7 @@ pub fn assemble(
     let chunks: Vec<Chunk> = files
         .par_iter()
         .map(|(s, path, lo, hi)| {
-            let ks = configs_of(*s);
+            let ks = plan.configs_of(*s);
             let ids: Vec<&str> = ks.iter().map(|&k| plan.configurations[k].id.as_str()).collect();
             Chunk::read(path, &plan.experiment_sha256, &plan.sets[*s].short, *lo, *hi, &ids)?.ok_or_else(|| {
                 StudyError::Invalid {
@@ -379,7 +377,7 @@ pub fn assemble(
     let mut rows: Vec<Vec<String>> = vec![Vec::new(); plan.configurations.len()];
     let mut failures = Vec::new();
     for ((s, ..), chunk) in files.iter().zip(chunks) {
-        for (k, (_, r)) in configs_of(*s).into_iter().zip(chunk.rows) {
+        for (k, (_, r)) in plan.configs_of(*s).into_iter().zip(chunk.rows) {
             rows[k].extend(r);
         }
         failures.extend(chunk.failures);

@@ -164,20 +164,22 @@ fn mitigated_scratch(b: divan::Bencher) {
     b.counter(ItemsCount::new(N)).bench(|| fly_all(&cfg, &encs, RunMode::Mitigated));
 }
 
+/// Flies every encounter mitigated on its track; the total of steps flown.
+fn mitigated_steps(cfg: &SimConfig, encs: &[WeightedEncounter], tracks: &[NominalTrack]) -> usize {
+    encs.iter()
+        .zip(tracks)
+        .map(|(e, t)| {
+            run_on_track(cfg, &e.encounter, RunMode::Mitigated, t, |r| _ = divan::black_box(r)).map_or(0, |s| s.steps)
+        })
+        .sum()
+}
+
 #[divan::bench(sample_count = 5)]
 fn mitigated_on_track(b: divan::Bencher) {
     let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
     let tracks: Vec<NominalTrack> =
         encs.iter().map(|e| NominalTrack::fly(&cfg, &e.encounter).expect("track")).collect();
-    b.counter(ItemsCount::new(N)).bench(|| {
-        encs.iter()
-            .zip(&tracks)
-            .map(|(e, t)| {
-                run_on_track(&cfg, &e.encounter, RunMode::Mitigated, t, |r| _ = divan::black_box(r))
-                    .map_or(0, |s| s.steps)
-            })
-            .sum::<usize>()
-    });
+    b.counter(ItemsCount::new(N)).bench(|| mitigated_steps(&cfg, &encs, &tracks));
 }
 
 /// `mitigated_on_track` on fresh clones of the tracks (cloned outside the timing): a clone
@@ -188,13 +190,7 @@ fn mitigated_on_fresh_track(b: divan::Bencher) {
     let (cfg, encs) = (study_config(3.0, 8500.0, "weighted", true), encounters());
     let tracks: Vec<NominalTrack> =
         encs.iter().map(|e| NominalTrack::fly(&cfg, &e.encounter).expect("track")).collect();
-    b.counter(ItemsCount::new(N)).with_inputs(|| tracks.clone()).bench_local_values(|tracks| {
-        encs.iter()
-            .zip(&tracks)
-            .map(|(e, t)| {
-                run_on_track(&cfg, &e.encounter, RunMode::Mitigated, t, |r| _ = divan::black_box(r))
-                    .map_or(0, |s| s.steps)
-            })
-            .sum::<usize>()
-    });
+    b.counter(ItemsCount::new(N))
+        .with_inputs(|| tracks.clone())
+        .bench_local_values(|tracks| mitigated_steps(&cfg, &encs, &tracks));
 }
