@@ -53,6 +53,14 @@ impl<'a> Evaluation<'a> {
         bands::compute(&HorizontalDirection::new(self.cfg, &self.own), self.cfg, self.alerter, &self.own, &self.intr)
     }
 
+    /// Whether [`Evaluation::hdir_bands`] computes recovery bands
+    /// ([`bands::computes_recovery`]): when not, they hold no recovery region. Much cheaper
+    /// than the bands (early exits).
+    pub fn hdir_computes_recovery(&self) -> bool {
+        let f = HorizontalDirection::new(self.cfg, &self.own);
+        bands::computes_recovery(&f, self.cfg, self.alerter, &self.own, &self.intr)
+    }
+
     /// Horizontal speed bands (m/s).
     pub fn hs_bands(&self) -> FamilyBands {
         bands::compute(&HorizontalSpeed::new(self.cfg, &self.own), self.cfg, self.alerter, &self.own, &self.intr)

@@ -295,6 +295,14 @@ impl<'a> TickGuidance<'a> {
         self.staged.get_or_init(|| staged_guidance(self.cfg, self.own, self.intr, self.single_dir_recovery)).as_ref()
     }
 
+    /// Whether the direction bands of this tick hold recovery bands
+    /// ([`Evaluation::hdir_computes_recovery`]; false without alerter 1).
+    fn computes_recovery(&self) -> bool {
+        let (o, i) = user_states(self.own, self.intr);
+        Evaluation::new(self.cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i))
+            .is_ok_and(|e| e.hdir_computes_recovery())
+    }
+
     /// [`StagedGuidance::heading_only`].
     pub fn heading_only(&self) -> Option<Guidance> {
         let fresh = || self.staged().and_then(StagedGuidance::heading_only);
@@ -320,6 +328,13 @@ impl<'a> TickGuidance<'a> {
 /// probe on the heading-only G and re-ticked on the full G when the probe decided.
 impl GuidanceSource for TickGuidance<'_> {
     fn has_heading_recovery(&mut self) -> bool {
+        // Without recovery bands no heading cell is a recovery cell (raw or processed:
+        // `processGuidance` changes only recovery cells), and the test that the bands compute
+        // none is much cheaper than the bands.
+        let known = self.memo.is_some_and(|m| m.heading_only.get().is_some()) || self.staged.get().is_some();
+        if !known && !self.computes_recovery() {
+            return false;
+        }
         match self.heading_only() {
             Some(g) => g.has_heading_recovery(),
             None => self.full().unwrap_or_default().has_heading_recovery(),
@@ -378,6 +393,55 @@ mod tests {
             }
         }
         assert!(staged > 100 && full_needed > 5, "staged {staged}, full {full_needed}");
+    }
+
+    /// The recovery pre-test: where it says the direction bands compute no recovery bands,
+    /// they hold no recovery region and G no recovery cell; it is sharp (true wherever the
+    /// bands hold a recovery region), and the pilot's answer through it equals G's.
+    #[test]
+    fn recovery_pretest_is_exact() {
+        let cfg = Config::builtin_noncoop();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let (mut without, mut with, mut recovery_cells) = (0, 0, 0);
+        for case in 0..1500 {
+            let (gs_o, gs_i): (f64, f64) = (rng.random_range(60.0..300.0), rng.random_range(60.0..300.0));
+            let (to, ti): (f64, f64) = (rng.random_range(0.0..6.3), rng.random_range(0.0..6.3));
+            let (on, oe, in_, ie) = (gs_o * to.cos(), gs_o * to.sin(), gs_i * ti.cos(), gs_i * ti.sin());
+            // A third of the cases close in (recovery needs every direction in conflict).
+            let close = case % 3 == 0;
+            let t: f64 = if close { rng.random_range(0.0..15.0) } else { rng.random_range(0.0..70.0) };
+            let miss: f64 = if close { rng.random_range(0.0..1500.0) } else { rng.random_range(0.0..4000.0) };
+            let (rn, re) = (in_ - on, ie - oe);
+            let rv = (rn * rn + re * re).sqrt().max(1.0);
+            let h0: f64 = rng.random_range(300.0..4000.0);
+            let vh: f64 = if rng.random::<bool>() { 0.0 } else { rng.random_range(-15.0..15.0) };
+            let own = surv(0.0, 0.0, h0, on, oe, vh);
+            let (sn, se) = (-rn * t + miss * re / rv, -re * t - miss * rn / rv);
+            let dh = if close { rng.random_range(-300.0..300.0) } else { rng.random_range(-600.0..600.0) };
+            let intr = surv(sn, se, h0 + dh, in_, ie, 0.0);
+            let (o, i) = user_states(&own, &intr);
+            let e =
+                Evaluation::new(&cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).expect("alerter 1");
+            let pre = e.hdir_computes_recovery();
+            let hd = e.hdir_bands();
+            let has_region = hd.bands.iter().any(|b| b.region == crate::daa::Region::Recovery);
+            let g = guidance(&cfg, &own, &intr, false).unwrap_or_default();
+            if pre {
+                with += 1;
+            } else {
+                without += 1;
+                assert!(!has_region && !g.has_heading_recovery(), "case {case}: recovery without the pre-test");
+                assert!(hd.recovery.time_s.is_nan(), "case {case}: recovery info without the pre-test");
+            }
+            assert!(!has_region || pre, "case {case}");
+            recovery_cells += usize::from(g.has_heading_recovery());
+            let mut tick = TickGuidance::new(&cfg, &own, &intr, false, None).expect("alerter 1");
+            assert_eq!(tick.has_heading_recovery(), g.has_heading_recovery(), "case {case}");
+        }
+        assert!(
+            without > 500 && with > 20 && recovery_cells > 10,
+            "without {without}, with {with}, cells {recovery_cells}"
+        );
     }
 
     /// Through a memo, both stages equal the fresh ones, for the run that fills the memo and

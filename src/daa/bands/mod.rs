@@ -97,6 +97,43 @@ fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> NoneSet {
     v
 }
 
+/// Whether [`compute`] would compute recovery bands for `f` (so whether the bands can hold a
+/// recovery region at all), without computing the bands: the first region (most severe
+/// first) without a conflict-free interval must be at least as severe as the corrective one.
+/// Exact: each region's test is `compute`'s (same query), with early exits — the search
+/// stops at the first free pair of indices ([`Family::any_free_interval`]) and at the first
+/// region less severe than the corrective one.
+pub fn computes_recovery<F: Family>(
+    f: &F,
+    cfg: &Config,
+    alerter: &Alerter,
+    own: &TrafficState,
+    intr: &TrafficState,
+) -> bool {
+    if !f.recovery_enabled(cfg) || !alerter.levels.iter().any(|l| l.region == cfg.corrective_region) {
+        return false;
+    }
+    let (s, v) = own.relative_to(intr);
+    for region in [Region::Near, Region::Mid, Region::Far] {
+        if region < cfg.corrective_region {
+            return false;
+        }
+        let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
+        let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
+        let det = &level.detector;
+        let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
+        let t_q = if is_conflict { cfg.lookahead_time } else { t_alert };
+        let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
+        // `compute`: the none set is empty iff no conflict-free interval (a certainly free
+        // family, or an all-free one, has one).
+        let saturated = (is_conflict || !f.certainly_free(&q)) && !f.any_free_interval(&q);
+        if saturated {
+            return true;
+        }
+    }
+    false
+}
+
 /// Computes the bands of one family for one intruder (§6.3) with `alerter`.
 pub fn compute<F: Family>(
     f: &F,
