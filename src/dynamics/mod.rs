@@ -35,6 +35,6 @@ mod point_mass;
 mod script;
 mod state;
 
-pub use point_mass::{DT_S, Limits, PointMass, SpeedLimitMode};
+pub use point_mass::{DT_S, Limits, PointMass, SpeedLimitMode, TrigMemo};
 pub use script::{ControlScript, ScriptCursor, ScriptError, ScriptRow, fly, fly_until};
 pub use state::{AircraftState, Command, StateRates, Vertical};

@@ -83,6 +83,14 @@ impl PointMass {
 
     /// State derivative `F(y, u)` (`avoidance.md` §4 items 1–7), with `V = max(1, v)`.
     pub fn rates(&self, s: &AircraftState, c: &Command) -> StateRates {
+        self.rates_memo(s, c, &mut TrigMemo::default())
+    }
+
+    /// [`PointMass::rates`], taking the sines and cosines of angles equal (bit for bit) to
+    /// those of the previous call on `memo` from it: most steps leave the pitch, and many the
+    /// bank or heading, unchanged, and the trig is most of the cost. Bit-identical.
+    #[inline]
+    pub fn rates_memo(&self, s: &AircraftState, c: &Command, memo: &mut TrigMemo) -> StateRates {
         let l = &self.limits;
         let g = G_FTPS2;
         let v = s.v_ftps;
@@ -96,9 +104,7 @@ impl PointMass {
         };
         // Wings level or zero pitch are common: skip the trig there (sin 0 = 0, cos 0 = 1, as
         // `sin_cos(0)` gives exactly).
-        let sc = |x: Real| if x == 0.0 { (0.0, 1.0) } else { sin_cos(x) };
-        let ((sth, cth), (sph, cph)) = (sc(s.theta_rad), sc(s.phi_rad));
-        let (sps, cps) = sin_cos(s.psi_rad);
+        let ((sth, cth), (sph, cph), (sps, cps)) = memo.trig(s);
         // Reciprocals computed once (divisions dominate the step's cost).
         let inv_cth = 1.0 / cth;
         let tth = sth * inv_cth;
@@ -158,7 +164,14 @@ impl PointMass {
     /// One explicit-Euler step of `DT_S`: `y ← y + dt·F(y, u)`; returns `F(y_old, u)`.
     /// Allocates nothing.
     pub fn step(&self, s: &mut AircraftState, c: &Command) -> StateRates {
-        let f = self.rates(s, c);
+        self.step_memo(s, c, &mut TrigMemo::default())
+    }
+
+    /// [`PointMass::step`] through a [`TrigMemo`] ([`PointMass::rates_memo`]); keep one memo
+    /// per aircraft along its track. Bit-identical.
+    #[inline]
+    pub fn step_memo(&self, s: &mut AircraftState, c: &Command, memo: &mut TrigMemo) -> StateRates {
+        let f = self.rates_memo(s, c, memo);
         s.v_ftps += DT_S * f.v_dot_ftps2;
         s.n_ft += DT_S * f.n_dot_ftps;
         s.e_ft += DT_S * f.e_dot_ftps;
@@ -173,6 +186,47 @@ impl PointMass {
     }
 }
 
+/// The sines and cosines of the last pitch, bank and heading one aircraft's rates used,
+/// keyed by the angles' bits (a pure function's memo: reusing them is exact).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrigMemo {
+    /// Per angle (θ, φ, ψ): its bits, sin, cos.
+    last: [(u64, Real, Real); 3],
+}
+
+impl Default for TrigMemo {
+    fn default() -> Self {
+        let zero = (0.0f64.to_bits(), 0.0, 1.0);
+        Self { last: [zero, zero, sin_cos_entry(0.0)] }
+    }
+}
+
+/// `(bits, sin, cos)` of `x`.
+#[inline(always)]
+fn sin_cos_entry(x: Real) -> (u64, Real, Real) {
+    let (s, c) = sin_cos(x);
+    (x.to_bits(), s, c)
+}
+
+impl TrigMemo {
+    /// (sin, cos) of θ, φ, ψ of `s`. Wings level or zero pitch are common and skip the
+    /// trig: (0, 1), as `sin_cos(0)` gives exactly (also for −0).
+    #[inline(always)]
+    fn trig(&mut self, s: &AircraftState) -> ((Real, Real), (Real, Real), (Real, Real)) {
+        let get = |e: &mut (u64, Real, Real), x: Real, zero_shortcut: bool| {
+            if zero_shortcut && x == 0.0 {
+                return (0.0, 1.0);
+            }
+            if e.0 != x.to_bits() {
+                *e = sin_cos_entry(x);
+            }
+            (e.1, e.2)
+        };
+        let [th, ph, ps] = &mut self.last;
+        (get(th, s.theta_rad, true), get(ph, s.phi_rad, true), get(ps, s.psi_rad, false))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -183,6 +237,46 @@ mod tests {
             let c = -1.0 + i as f64 / 1000.0;
             assert!(c.acos() >= (2.0 * (1.0 - c)).sqrt() - 1e-15, "{c}");
         }
+    }
+
+    /// Rates through a memo equal fresh rates bit for bit, along a sequence in which each
+    /// angle often repeats (the memo answers), changes, is zero or −0, or is large.
+    #[test]
+    fn memoised_trig_gives_the_same_rates() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let m = PointMass::degas_basic();
+        let mut memo = TrigMemo::default();
+        let mut s = AircraftState { v_ftps: 150.0, h_ft: 1000.0, ..Default::default() };
+        let mut hits = 0;
+        for k in 0..20_000 {
+            let mut pick = |x: f64, scale: f64| match rng.random_range(0..10) {
+                0..=5 => x,
+                6 => 0.0,
+                7 => -0.0,
+                8 => rng.random_range(-2e5..2e5),
+                _ => rng.random_range(-scale..scale),
+            };
+            let (th, ph, ps) = (pick(s.theta_rad, 0.5), pick(s.phi_rad, 1.3), pick(s.psi_rad, 40.0));
+            hits += usize::from(th == s.theta_rad && ph == s.phi_rad && ps == s.psi_rad);
+            s = AircraftState { theta_rad: th, phi_rad: ph, psi_rad: ps, v_ftps: rng.random_range(2.0..400.0), ..s };
+            let c = Command::scripted(rng.random_range(-20.0..20.0), rng.random_range(-0.1..0.1), 0.0);
+            let (want, got) = (m.rates(&s, &c), m.rates_memo(&s, &c, &mut memo));
+            let bits = |f: &StateRates| {
+                [
+                    f.v_dot_ftps2,
+                    f.n_dot_ftps,
+                    f.e_dot_ftps,
+                    f.h_dot_ftps,
+                    f.psi_dot_radps,
+                    f.theta_dot_radps,
+                    f.phi_dot_radps,
+                ]
+                .map(f64::to_bits)
+            };
+            assert_eq!(bits(&got), bits(&want), "step {k}: {s:?}");
+        }
+        assert!(hits > 1000, "{hits}");
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! Nominal control scripts (DEGAS `NominalTrajectory`, pairing-tool controls) and flying them.
 
-use super::point_mass::{DT_S, PointMass};
+use super::point_mass::{DT_S, PointMass, TrigMemo};
 use super::state::{AircraftState, Command};
 use crate::math::Real;
 
@@ -136,12 +136,13 @@ pub fn fly_until(
 ) -> bool {
     let mut s = *ic;
     let mut cursor = ScriptCursor::default();
+    let mut trig = TrigMemo::default();
     if !visit(0, &s) {
         return false;
     }
     for n in 1..=n_steps {
         let c = cursor.command_at(script, n as Real * DT_S);
-        model.step(&mut s, &c);
+        model.step_memo(&mut s, &c, &mut trig);
         if !visit(n, &s) {
             return false;
         }

@@ -9,7 +9,7 @@ use super::aircraft::{AircraftModel, AircraftSample, SampleError, u01_open};
 use super::format::{AircraftRecord, EncounterRecord, Outcome};
 use super::screen::{VmdScreen, screen_script, vmd_surely_outside};
 use super::weight::{Bins, EllipticArgument, hmd_weight, vrelnorm_ftps};
-use crate::dynamics::{AircraftState, DT_S, PointMass, ScriptCursor};
+use crate::dynamics::{AircraftState, DT_S, PointMass, ScriptCursor, TrigMemo};
 use crate::math::Real;
 use crate::rng::{Purpose, Stream, substream};
 
@@ -271,11 +271,12 @@ fn fly_pair(
         }
     }
     let mut s = [ws.tracks[0][ws.tracks[0].len() - 1], ws.tracks[1][ws.tracks[1].len() - 1]];
+    let mut trig = [TrigMemo::default(); 2];
     for n in ws.tracks[0].len()..=to {
         let t_s = n as Real * DT_S;
         for k in 0..2 {
             let c = cursors[k].command_at(&ac[k].script, t_s);
-            model.step(&mut s[k], &c);
+            model.step_memo(&mut s[k], &c, &mut trig[k]);
             ws.tracks[k].push(s[k]);
             check(k, &s[k])?;
         }

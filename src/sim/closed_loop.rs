@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use crate::acquisition::{AcquisitionEvent, AcquisitionProcess, ObserverStreams};
 use crate::daa::alert_filter::AlertFilter;
-use crate::dynamics::{AircraftState, Command, DT_S, ScriptCursor, StateRates, Vertical};
+use crate::dynamics::{AircraftState, Command, DT_S, ScriptCursor, StateRates, TrigMemo, Vertical};
 use crate::look::{AreaLookup, Kinematics, Look, Pose};
 use crate::math::Attitude;
 use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
@@ -143,6 +143,12 @@ pub trait StepSink {
     fn track_step(&mut self, track: &NominalTrack, s: &TrackStep<'_>) {
         self.step(&s.record(track));
     }
+
+    /// The run leaves the track after step `n` (called once, before the next step; a sink
+    /// that forks a nominal reduction takes its snapshot here).
+    fn leave_track(&mut self, n: usize) {
+        let _ = n;
+    }
 }
 
 impl<F: FnMut(&StepRecord)> StepSink for F {
@@ -168,6 +174,8 @@ struct Agent {
     cursor: ScriptCursor,
     shadow: AircraftState,
     shadow_cursor: ScriptCursor,
+    /// The shadow's trig memo ([`TrigMemo`]).
+    shadow_trig: TrigMemo,
     observer: Option<(AcquisitionProcess, Arc<AreaLookup>)>,
     /// The target areas along the nominal track ([`NominalTrack::target_areas`]), on a track.
     track_areas: Option<Arc<[f64]>>,
@@ -212,7 +220,7 @@ pub(super) fn inside_stop_cylinder(s0: &AircraftState, s1: &AircraftState) -> bo
 
 /// The latched StopConditions rule: a run ends at the first step outside the cylinder after
 /// it has been inside once (shared by the general loop and the dedicated nominal loop).
-#[derive(Debug, Default)]
+#[derive(Debug, Clone, Default)]
 pub(super) struct StopLatch {
     latched: bool,
 }
@@ -271,7 +279,7 @@ pub fn run(
     mode: RunMode,
     mut sink: impl FnMut(&StepRecord),
 ) -> Result<RunSummary, SimError> {
-    run_with(cfg, enc, mode, None, true, &mut sink)
+    run_with(cfg, enc, mode, None, true, &mut sink, Fork::None)
 }
 
 /// [`run`] reusing the nominal track of `enc` (from [`NominalTrack::fly`]): bit-identical
@@ -301,7 +309,77 @@ pub fn run_on_track_with<S: StepSink + ?Sized>(
     sink: &mut S,
 ) -> Result<RunSummary, SimError> {
     track.check(cfg, enc)?;
-    run_with(cfg, enc, mode, Some(track), true, sink)
+    run_with(cfg, enc, mode, Some(track), true, sink, Fork::None)
+}
+
+/// The observer side of a run on a nominal track at the last step it spent on the track: the
+/// visual observers (with their random streams and events), their last step facts and the
+/// StopConditions latch. Until a run leaves the track its observers see exactly what the
+/// nominal run's observers see (same geometry, areas and streams; alerts change nothing
+/// without alerted search), so the nominal run can resume from here
+/// ([`resume_nominal_on_track`]) instead of replaying the shared part.
+#[derive(Debug, Clone)]
+pub struct TrackFork {
+    /// The last step on the track (its observers have seen the steps 1 … n).
+    n: usize,
+    observers: [Option<AcquisitionProcess>; 2],
+    first_acq_s: [Option<f64>; 2],
+    obs_steps: [Option<ObserverStep>; 2],
+    latch: StopLatch,
+}
+
+impl TrackFork {
+    /// The last step the run spent on the track.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+}
+
+/// How [`run_with`] relates to a [`TrackFork`].
+pub(super) enum Fork<'a> {
+    /// Neither.
+    None,
+    /// Record the fork when the run leaves the track (not with alerted search).
+    Capture(&'a mut Option<TrackFork>),
+    /// A nominal run on the track starting from this fork.
+    Resume(Box<TrackFork>),
+}
+
+/// [`run_on_track_with`] in the mitigated mode that also returns the [`TrackFork`] where the run
+/// left the track (`None`: it never left, or alerted search is on); the sink learns the step
+/// through [`StepSink::leave_track`].
+pub fn run_mitigated_on_track_forking<S: StepSink + ?Sized>(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    track: &NominalTrack,
+    sink: &mut S,
+) -> Result<(RunSummary, Option<TrackFork>), SimError> {
+    track.check(cfg, enc)?;
+    let mut fork = None;
+    let summary = run_with(cfg, enc, RunMode::Mitigated, Some(track), true, sink, Fork::Capture(&mut fork))?;
+    Ok((summary, fork))
+}
+
+/// The nominal run on `track` from `fork` on: equals [`run_on_track_with`] in the nominal mode
+/// for the steps after `fork.n()` (the sink gets only those; it must already hold the steps
+/// 0 … n of the nominal run) and the same summary. `fork` must come from a run of `enc` with
+/// `cfg` on this track.
+pub fn resume_nominal_on_track<S: StepSink + ?Sized>(
+    cfg: &SimConfig,
+    enc: &SimEncounter,
+    track: &NominalTrack,
+    fork: TrackFork,
+    sink: &mut S,
+) -> Result<RunSummary, SimError> {
+    track.check(cfg, enc)?;
+    if fork.n + 1 >= track.len() {
+        return Err(SimError::Config(format!(
+            "track fork at step {} beyond the track ({} steps)",
+            fork.n,
+            track.len()
+        )));
+    }
+    run_with(cfg, enc, RunMode::Nominal, Some(track), true, sink, Fork::Resume(Box::new(fork)))
 }
 
 /// Errors unless the sim trigger mode and the pilot trigger agree.
@@ -313,7 +391,9 @@ pub(super) fn check_trigger(cfg: &SimConfig) -> Result<(), SimError> {
 }
 
 /// The loop. `track`: reuse a nominal track while not diverged; `observers`: run the visual
-/// observers (off only to fly the observer-free nominal track).
+/// observers (off only to fly the observer-free nominal track); `fork`: record where the run
+/// leaves the track, or resume a nominal run from such a record.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn run_with<S: StepSink + ?Sized>(
     cfg: &SimConfig,
     enc: &SimEncounter,
@@ -321,6 +401,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
     track: Option<&NominalTrack>,
     observers: bool,
     sink: &mut S,
+    fork: Fork<'_>,
 ) -> Result<RunSummary, SimError> {
     let visual = cfg.trigger == TriggerMode::Visual;
     check_trigger(cfg)?;
@@ -353,6 +434,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             cursor: ScriptCursor::default(),
             shadow: enc.aircraft[i].initial,
             shadow_cursor: ScriptCursor::default(),
+            shadow_trig: TrigMemo::default(),
             observer,
             track_areas,
             first_acq_s: None,
@@ -364,6 +446,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
         check_finite(enc.id, 0.0, i, s)?;
     }
     let mut rates = [dyn_.rates(&states[0], &Command::default()), dyn_.rates(&states[1], &Command::default())];
+    let mut trig = [TrigMemo::default(); 2];
     let mut summary = RunSummary::default();
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
     let mut latch = StopLatch::default();
@@ -372,10 +455,30 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
     // States equal the track's until the first step flown with a pilot command; while they do,
     // they are read from the track (`states`/`rates` are loaded when the run leaves it).
     let mut diverged = track.is_none();
-    for n in 0..=n_steps {
+    let (mut capture, mut start, mut resuming) = (None, 0, false);
+    match fork {
+        Fork::None => {}
+        Fork::Capture(out) => capture = Some(out).filter(|_| !cfg.alerted_search && mode == RunMode::Mitigated),
+        Fork::Resume(f) => {
+            // Steps 0 … n are done: resume after the head of step n (tick, sink, stop test).
+            let f = *f;
+            for (a, (p, t)) in agents.iter_mut().zip(f.observers.into_iter().zip(f.first_acq_s)) {
+                if let (Some((mine, _)), Some(p)) = (a.observer.as_mut(), p) {
+                    *mine = p;
+                }
+                a.first_acq_s = t;
+            }
+            (obs_steps, latch, start, resuming) = (f.obs_steps, f.latch, f.n, true);
+            summary.steps = f.n + 1;
+            summary.t_end_s = f.n as f64 * DT_S;
+        }
+    }
+    let resumed_at = resuming.then_some(start);
+    for n in start..=n_steps {
         let t_s = n as f64 * DT_S;
         let on_track = track.filter(|_| !diverged);
-        if n % STEPS_PER_TICK == 0 {
+        let head = resumed_at != Some(n);
+        if head && n % STEPS_PER_TICK == 0 {
             let k = n / STEPS_PER_TICK;
             let both = match on_track {
                 Some(t) => *t.step_states(n),
@@ -391,35 +494,37 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 tick(cfg, enc, &mut agents[i], i, k, &both[i], &both[1 - i], shadow.as_ref(), raw, &mut summary)?;
             }
         }
-        let held = (n / STEPS_PER_TICK).checked_sub(1);
-        let flags = |a: &Agent| held.and_then(|k| a.ticks.get(k)).map_or((false, false), |o| (o.avoid, o.maneuver));
-        let (f0, f1) = (flags(&agents[0]), flags(&agents[1]));
-        match on_track {
-            Some(t) => sink.track_step(
-                t,
-                &TrackStep { n, t_s, avoid_flag: [f0.0, f1.0], maneuver_flag: [f0.1, f1.1], observer: &obs_steps },
-            ),
-            None => {
-                let a = |i: usize, f: (bool, bool)| AircraftStep {
-                    state: states[i],
-                    rates: rates[i],
-                    avoid_flag: f.0,
-                    maneuver_flag: f.1,
-                    observer: obs_steps[i],
-                };
-                sink.step(&StepRecord { n, t_s, aircraft: [a(0, f0), a(1, f1)] });
+        if head {
+            let held = (n / STEPS_PER_TICK).checked_sub(1);
+            let flags = |a: &Agent| held.and_then(|k| a.ticks.get(k)).map_or((false, false), |o| (o.avoid, o.maneuver));
+            let (f0, f1) = (flags(&agents[0]), flags(&agents[1]));
+            match on_track {
+                Some(t) => sink.track_step(
+                    t,
+                    &TrackStep { n, t_s, avoid_flag: [f0.0, f1.0], maneuver_flag: [f0.1, f1.1], observer: &obs_steps },
+                ),
+                None => {
+                    let a = |i: usize, f: (bool, bool)| AircraftStep {
+                        state: states[i],
+                        rates: rates[i],
+                        avoid_flag: f.0,
+                        maneuver_flag: f.1,
+                        observer: obs_steps[i],
+                    };
+                    sink.step(&StepRecord { n, t_s, aircraft: [a(0, f0), a(1, f1)] });
+                }
             }
-        }
-        summary.steps = n + 1;
-        summary.t_end_s = t_s;
-        if cfg.stop_conditions {
-            let inside = match on_track {
-                Some(t) => t.inside_stop_cylinder(n),
-                None => inside_stop_cylinder(&states[0], &states[1]),
-            };
-            if latch.stops_at(inside) {
-                summary.stopped_early = n < n_steps;
-                break;
+            summary.steps = n + 1;
+            summary.t_end_s = t_s;
+            if cfg.stop_conditions {
+                let inside = match on_track {
+                    Some(t) => t.inside_stop_cylinder(n),
+                    None => inside_stop_cylinder(&states[0], &states[1]),
+                };
+                if latch.stops_at(inside) {
+                    summary.stopped_early = n < n_steps;
+                    break;
+                }
             }
         }
         if n == n_steps {
@@ -438,6 +543,17 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             Some(t) => t.looks_at(m),
             None => {
                 if let Some(t) = on_track {
+                    // Leaving the track: the observers so far are the nominal run's too.
+                    sink.leave_track(n);
+                    if let Some(out) = capture.take() {
+                        *out = Some(TrackFork {
+                            n,
+                            observers: [0, 1].map(|i| agents[i].observer.as_ref().map(|(p, _)| p.clone())),
+                            first_acq_s: [agents[0].first_acq_s, agents[1].first_acq_s],
+                            obs_steps,
+                            latch: latch.clone(),
+                        });
+                    }
                     // Leaving the track: the states at n are the track's.
                     let s = t.step_states(n);
                     for (i, a) in agents.iter_mut().enumerate() {
@@ -453,7 +569,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                     let nominal = a.cursor.command_at(script, t_m);
                     let held = held_m.and_then(|k| a.ticks.get(k)).filter(|o| o.maneuver);
                     let c = held.map_or(nominal, |o| o.cmd);
-                    rates[i] = dyn_.step(&mut states[i], &c);
+                    rates[i] = dyn_.step_memo(&mut states[i], &c, &mut trig[i]);
                     check_finite(enc.id, t_m, i, &states[i])?;
                     if a.responds {
                         // The shadow flies the script from the initial state: it is the nominal
@@ -462,7 +578,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                             Some(t) => a.shadow = t.step_states(m)[i].state,
                             None => {
                                 let c = a.shadow_cursor.command_at(script, t_m);
-                                dyn_.step(&mut a.shadow, &c);
+                                dyn_.step_memo(&mut a.shadow, &c, &mut a.shadow_trig);
                             }
                         }
                     }

@@ -46,7 +46,8 @@ mod track;
 pub use alert_window::AlertWindow;
 pub use closed_loop::{
     AircraftStep, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT, StepRecord, StepSink,
-    TrackStep, run, run_on_track, run_on_track_with, to_dynamics,
+    TrackFork, TrackStep, resume_nominal_on_track, run, run_mitigated_on_track_forking, run_on_track,
+    run_on_track_with, to_dynamics,
 };
 pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
 pub use daa_tick::{

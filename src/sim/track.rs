@@ -8,7 +8,7 @@
 use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::daa::Config as DaaConfig;
-use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor};
+use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor, TrigMemo};
 use crate::look::batch::step_pair_looks;
 use crate::look::{AreaLookup, Look};
 
@@ -74,6 +74,7 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
     }
     let mut rates = [dyn_.rates(&states[0], &Command::default()), dyn_.rates(&states[1], &Command::default())];
     let mut cursors = [ScriptCursor::default(), ScriptCursor::default()];
+    let mut trig = [TrigMemo::default(); 2];
     let mut steps = Vec::with_capacity(n_steps + 1);
     let mut inside = Vec::with_capacity(n_steps + 1);
     let mut summary = RunSummary::default();
@@ -97,7 +98,7 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
         let t_m = (n + 1) as f64 * DT_S;
         for i in 0..2 {
             let c = cursors[i].command_at(&enc.aircraft[i].script, t_m);
-            rates[i] = dyn_.step(&mut states[i], &c);
+            rates[i] = dyn_.step_memo(&mut states[i], &c, &mut trig[i]);
             check_finite(enc.id, t_m, i, &states[i])?;
         }
     }
@@ -262,7 +263,7 @@ mod tests {
     /// rates, summary), with and without StopConditions.
     #[test]
     fn fly_states_equals_the_general_nominal_loop() {
-        use super::super::closed_loop::{RunMode, run_with};
+        use super::super::closed_loop::{Fork, RunMode, run_with};
         let records = synthetic_records(7, 1..=12);
         let mut stopped = 0;
         for stop_conditions in [true, false] {
@@ -273,11 +274,18 @@ mod tests {
                 let mut enc = SimEncounter::from_record(r).expect("encounter");
                 enc.run_time_s *= stretch;
                 let mut want = Vec::new();
-                let summary =
-                    run_with(&cfg, &enc, RunMode::Nominal, None, false, &mut |r: &super::super::StepRecord| {
+                let summary = run_with(
+                    &cfg,
+                    &enc,
+                    RunMode::Nominal,
+                    None,
+                    false,
+                    &mut |r: &super::super::StepRecord| {
                         want.push(r.aircraft.map(|a| (a.state, a.rates)));
-                    })
-                    .expect("general loop");
+                    },
+                    Fork::None,
+                )
+                .expect("general loop");
                 let (steps, inside, got) = fly_states(&cfg, &enc).expect("nominal loop");
                 assert_eq!(got, summary);
                 assert_eq!(steps.len(), want.len());
@@ -297,13 +305,14 @@ mod tests {
     /// A non-finite state stops both loops with the same error.
     #[test]
     fn fly_states_reports_non_finite_states_as_the_general_loop() {
-        use super::super::closed_loop::{RunMode, run_with};
+        use super::super::closed_loop::{Fork, RunMode, run_with};
         let records = synthetic_records(7, 1..=1);
         let cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
         let mut enc = SimEncounter::from_record(&records[0]).expect("encounter");
         enc.aircraft[1].initial.v_ftps = f64::NAN;
-        let want = run_with(&cfg, &enc, RunMode::Nominal, None, false, &mut |_: &super::super::StepRecord| {})
-            .expect_err("non-finite");
+        let want =
+            run_with(&cfg, &enc, RunMode::Nominal, None, false, &mut |_: &super::super::StepRecord| {}, Fork::None)
+                .expect_err("non-finite");
         let got = fly_states(&cfg, &enc).expect_err("non-finite");
         assert_eq!(got.to_string(), want.to_string());
     }

@@ -17,7 +17,7 @@ use crate::metrics::{
 };
 use crate::sim::{
     NominalTrack, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, SimConfig, SimEncounter, SimError, StepRecord,
-    StepSink, Surveillance, TrackStep, run, run_on_track_with,
+    StepSink, Surveillance, TrackStep, resume_nominal_on_track, run, run_mitigated_on_track_forking, run_on_track_with,
 };
 
 /// One encounter with its importance weight.
@@ -138,6 +138,9 @@ struct Reducer<'a> {
     nominal: Option<&'a NominalRun>,
     /// Records 0 … pending − 1 came from the track and their separation is not stepped yet.
     pending: usize,
+    /// With `Some`, the run's first [`StepSink::leave_track`] stores the nominal reducer of
+    /// that step here ([`Reducer::nominal_fork`]; `Some(None)` when it does not apply).
+    fork: Option<Option<Box<Reducer<'a>>>>,
 }
 
 impl<'a> Reducer<'a> {
@@ -148,6 +151,7 @@ impl<'a> Reducer<'a> {
             maneuvered: false,
             nominal: nominal.filter(|n| n.thresholds == thresholds),
             pending: 0,
+            fork: None,
         }
     }
 
@@ -182,6 +186,24 @@ impl<'a> Reducer<'a> {
         }
     }
 
+    /// The reducer of the nominal run (same thresholds and nominal run) after the steps
+    /// 0 … n of this run, when this run reduced them all on the track: the observer trackers
+    /// are this run's (the observers and their maneuver flags, all false on the track, are
+    /// the same), the flags part is fresh (the nominal run has no alerts and no maneuvers; on
+    /// the track the separation part is restored from the nominal snapshots). `None` when
+    /// some step was not reduced on the track (then the nominal run must be replayed).
+    fn nominal_fork(&self, n: usize) -> Option<Reducer<'a>> {
+        let nominal = self.nominal.filter(|_| self.pending == n + 1 && !self.maneuvered)?;
+        Some(Reducer {
+            tracker: RunTracker::new(nominal.thresholds),
+            acq: self.acq.clone(),
+            maneuvered: false,
+            nominal: Some(nominal),
+            pending: n + 1,
+            fork: None,
+        })
+    }
+
     fn finish(mut self, summary: RunSummary) -> (RunResult, bool) {
         self.catch_up();
         let acquisition = [self.acq[0].finish(), self.acq[1].finish()];
@@ -197,6 +219,12 @@ impl StepSink for Reducer<'_> {
         self.maneuvered |= a.maneuver_flag || b.maneuver_flag;
         self.tracker.step(&own, &int, a.avoid_flag, a.maneuver_flag);
         self.observers(r.t_s, [&a.observer, &b.observer], [a.maneuver_flag, b.maneuver_flag]);
+    }
+
+    fn leave_track(&mut self, n: usize) {
+        if matches!(self.fork, Some(None)) {
+            self.fork = Some(self.nominal_fork(n).map(Box::new));
+        }
     }
 
     fn track_step(&mut self, track: &NominalTrack, s: &TrackStep<'_>) {
@@ -321,19 +349,46 @@ pub fn run_encounter(
     enc: &WeightedEncounter,
     thresholds: WellClearThresholds,
 ) -> Result<EncounterOutcome, SimError> {
+    run_encounter_via(cfg, enc, thresholds).map(|(o, _)| o)
+}
+
+/// How [`run_encounter`] obtained the nominal run with observers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum NominalVia {
+    /// Nobody maneuvered: the mitigated run's observers are the nominal run's.
+    Reused,
+    /// Resumed where the mitigated run left the track.
+    Resumed,
+    /// Replayed on the whole track.
+    Replayed,
+}
+
+/// [`run_encounter`] and the way it took.
+fn run_encounter_via(
+    cfg: &SimConfig,
+    enc: &WeightedEncounter,
+    thresholds: WellClearThresholds,
+) -> Result<(EncounterOutcome, NominalVia), SimError> {
     let e = &enc.encounter;
     if !(enc.weight.is_finite() && enc.weight >= 0.0) {
         return Err(SimError::Encounter { id: e.id, reason: format!("weight {} (expected finite ≥ 0)", enc.weight) });
     }
     let nom = run_nominal(cfg, e, thresholds)?;
-    let (mitigated, maneuvered) = run_on(cfg, e, RunMode::Mitigated, &nom, thresholds)?;
+    let mut red = Reducer::new(thresholds, Some(&nom));
+    red.fork = Some(None);
+    let (summary, fork) = run_mitigated_on_track_forking(cfg, e, &nom.track, &mut red)?;
+    // The nominal run with observers equals the mitigated one until the latter leaves the
+    // track: it resumes from there (`resume_nominal_on_track`) with the reducer the nominal
+    // run had by then.
+    let resume = fork.zip(red.fork.take().flatten());
+    let (mitigated, maneuvered) = red.finish(summary);
     // Nobody maneuvered: the mitigated run replayed the nominal track with the same observers
     // (same geometry, same streams), so the nominal run's observer outcome is the same; only
     // the DAIDALUS / pilot facts of the loop summary differ (not part of the nominal run).
     // (Not with alerted search: DAIDALUS alerts may have changed the mitigated observers.)
-    let nominal = if !maneuvered && !cfg.alerted_search && mitigated.summary.steps == nom.track.len() {
+    let (nominal, via) = if !maneuvered && !cfg.alerted_search && mitigated.summary.steps == nom.track.len() {
         let t = nom.track.summary();
-        RunResult {
+        let r = RunResult {
             outcome: nom.outcome,
             acquisition: mitigated.acquisition.clone(),
             summary: RunSummary {
@@ -344,11 +399,15 @@ pub fn run_encounter(
                 decisions: [0, 0],
                 t_first_raw_alert_s: [None, None],
             },
-        }
+        };
+        (r, NominalVia::Reused)
+    } else if let Some((f, mut red)) = resume {
+        let summary = resume_nominal_on_track(cfg, e, &nom.track, f, red.as_mut())?;
+        (red.finish(summary).0, NominalVia::Resumed)
     } else {
-        nominal_result(cfg, e, &nom, thresholds)?
+        (nominal_result(cfg, e, &nom, thresholds)?, NominalVia::Replayed)
     };
-    Ok(EncounterOutcome { id: e.id, weight: enc.weight, nominal, mitigated })
+    Ok((EncounterOutcome { id: e.id, weight: enc.weight, nominal, mitigated }, via))
 }
 
 /// [`run_encounter`] without the shared nominal track: both runs flown from scratch with
@@ -395,4 +454,49 @@ pub fn run_all(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::acquisition::{HazardParams, ObserverConfig, Scan};
+    use crate::pilot::{PilotConfig, PilotParams, Trigger};
+    use crate::sim::{See, TriggerMode, VisualSetup};
+    use std::sync::Arc;
+
+    /// Every encounter with a maneuver resumes its nominal run from the fork (none replays
+    /// the whole track), and the result equals the replayed one.
+    #[test]
+    fn maneuvering_encounters_resume_the_nominal_run() {
+        let g = crate::encounter::EncounterConfig::builtin_synthetic()
+            .resolve(std::path::Path::new("builtin"), &[], None)
+            .expect("builtin set");
+        let (records, _) = g.generate(1, 1..=40, &|| {}).expect("generated");
+        let grid = crate::tables::AzElGrid::default();
+        let table = crate::tables::AreaTable::new(grid, grid.cells().map(|_| 150.0).collect()).expect("table");
+        let area = Arc::new(crate::look::AreaLookup::new(&table, crate::look::PoleRows::RowMean));
+        let mut cfg = SimConfig::degas_integration_test(Arc::new(crate::daa::Config::builtin_noncoop()));
+        cfg.pilot = PilotConfig::new(PilotParams::stochastic()).with_trigger(Trigger::Visual);
+        cfg.trigger = TriggerMode::Visual;
+        cfg.see = See::Both;
+        let observer = ObserverConfig {
+            hazard: HazardParams { beta_per_sr_s: 8500.0, visual_range_nmi: 3.0, ..Default::default() },
+            scan: Scan::from_names("weighted", "expected", 2.0).expect("scan"),
+            ..ObserverConfig::default()
+        };
+        cfg.visual = [0, 1].map(|_| Some(VisualSetup { observer: observer.clone(), target_area: area.clone() }));
+        let th = WellClearThresholds::DEFAULT;
+        let mut resumed = 0;
+        for r in &records {
+            let w = WeightedEncounter { encounter: SimEncounter::from_record(r).expect("encounter"), weight: 1.0 };
+            let (got, via) = run_encounter_via(&cfg, &w, th).expect("run");
+            assert_ne!(via, NominalVia::Replayed, "encounter {}", r.id);
+            if via == NominalVia::Resumed {
+                resumed += 1;
+                let nom = run_nominal(&cfg, &w.encounter, th).expect("nominal");
+                assert_eq!(got.nominal, nominal_result(&cfg, &w.encounter, &nom, th).expect("replay"), "{}", r.id);
+            }
+        }
+        assert!(resumed >= 10, "{resumed} of {} resumed", records.len());
+    }
 }
