@@ -97,9 +97,11 @@ impl PointMass {
         let vc = v.max(1.0);
         let dv_cmd = c.dv_ftps2;
         let v_dot = match self.speed_mode {
-            SpeedLimitMode::RateClamp => dv_cmd
-                .clamp(-l.dv_max_ftps2, l.dv_max_ftps2)
-                .clamp(10.0 * (l.v_min_ftps - v), 10.0 * (l.v_max_ftps - v)),
+            SpeedLimitMode::RateClamp => clamp(
+                clamp(dv_cmd, -l.dv_max_ftps2, l.dv_max_ftps2),
+                10.0 * (l.v_min_ftps - v),
+                10.0 * (l.v_max_ftps - v),
+            ),
             SpeedLimitMode::StateClamp => dv_cmd,
         };
         // Wings level or zero pitch are common: skip the trig there (sin 0 = 0, cos 0 = 1, as
@@ -112,8 +114,8 @@ impl PointMass {
         let hd_now = v * sth;
         let hdd_cmd = match c.vertical {
             Vertical::AccelFtps2(a) => a,
-            Vertical::RateFtps(dh) => (dh.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
-            Vertical::Hold => (hd_now.clamp(-l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
+            Vertical::RateFtps(dh) => (clamp(dh, -l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
+            Vertical::Hold => (clamp(hd_now, -l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
         };
         // Bank limit from the vertical demand (item 3).
         let hdd_lim = hdd_cmd.min(vc * l.q_max_radps * cph * cth);
@@ -134,13 +136,16 @@ impl PointMass {
             }
         };
         // Pitch and yaw rates (items 4–5).
-        let q = ((hdd_cmd * inv_cth + g * cth * sph * sph - dv_cmd * tth) * inv_vc / cph)
-            .clamp(-l.q_max_radps, l.q_max_radps);
-        let r = (g * sph * cth * inv_vc).clamp(-l.r_max_radps, l.r_max_radps);
+        let q = clamp(
+            (hdd_cmd * inv_cth + g * cth * sph * sph - dv_cmd * tth) * inv_vc / cph,
+            -l.q_max_radps,
+            l.q_max_radps,
+        );
+        let r = clamp(g * sph * cth * inv_vc, -l.r_max_radps, l.r_max_radps);
         let yaw = q * sph + r * cph;
         let psi_dot = yaw * inv_cth;
         // Roll rate (item 6).
-        let mut p = (ROLL_GAIN * (c.dpsi_radps - psi_dot)).clamp(-l.p_max_radps, l.p_max_radps);
+        let mut p = clamp(ROLL_GAIN * (c.dpsi_radps - psi_dot), -l.p_max_radps, l.p_max_radps);
         let phi_new = (s.phi_rad + DT_S * p).abs();
         let surely_inside = d < 0.0 && phi_new <= l.phi_max_rad
             || cc.abs() < 1.0 && phi_new <= l.phi_max_rad.min(0.98 * (1.0 - 1e-12) * (2.0 * (1.0 - cc)).sqrt());
@@ -180,7 +185,7 @@ impl PointMass {
         s.theta_rad += DT_S * f.theta_dot_radps;
         s.phi_rad += DT_S * f.phi_dot_radps;
         if self.speed_mode == SpeedLimitMode::StateClamp {
-            s.v_ftps = s.v_ftps.clamp(self.limits.v_min_ftps, self.limits.v_max_ftps - 1e-6);
+            s.v_ftps = clamp(s.v_ftps, self.limits.v_min_ftps, self.limits.v_max_ftps - 1e-6);
         }
         f
     }
@@ -213,18 +218,29 @@ impl TrigMemo {
     /// trig: (0, 1), as `sin_cos(0)` gives exactly (also for −0).
     #[inline(always)]
     fn trig(&mut self, s: &AircraftState) -> ((Real, Real), (Real, Real), (Real, Real)) {
-        let get = |e: &mut (u64, Real, Real), x: Real, zero_shortcut: bool| {
-            if zero_shortcut && x == 0.0 {
-                return (0.0, 1.0);
-            }
-            if e.0 != x.to_bits() {
-                *e = sin_cos_entry(x);
-            }
-            (e.1, e.2)
-        };
         let [th, ph, ps] = &mut self.last;
-        (get(th, s.theta_rad, true), get(ph, s.phi_rad, true), get(ps, s.psi_rad, false))
+        (memo_sin_cos(th, s.theta_rad, true), memo_sin_cos(ph, s.phi_rad, true), memo_sin_cos(ps, s.psi_rad, false))
     }
+}
+
+/// (sin x, cos x) from the memo entry `e` when it holds `x`, else computed into it.
+#[inline(always)]
+fn memo_sin_cos(e: &mut (u64, Real, Real), x: Real, zero_shortcut: bool) -> (Real, Real) {
+    if zero_shortcut && x == 0.0 {
+        return (0.0, 1.0);
+    }
+    if e.0 != x.to_bits() {
+        *e = sin_cos_entry(x);
+    }
+    (e.1, e.2)
+}
+
+/// `f64::clamp` without its `lo ≤ hi` assertion: the same two selects (NaN stays NaN), so the
+/// same result wherever `clamp` does not panic.
+#[inline(always)]
+fn clamp(x: Real, lo: Real, hi: Real) -> Real {
+    let x = if x < lo { lo } else { x };
+    if x > hi { hi } else { x }
 }
 
 #[cfg(test)]
