@@ -277,36 +277,57 @@ pub fn step_pair_looks(steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<
 /// [`step_pair_looks`] at instruction-set level `simd` (portably when the CPU lacks it), for
 /// benchmarks and comparisons; every level gives the same bits.
 pub fn step_pair_looks_with(simd: Simd, steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<Look>; 2]>) {
-    dispatch::run_with(simd, PairLooks { steps, out });
+    dispatch::run_with(simd, PairLooks { len: steps.len(), state_at: |n: usize| steps[n], out });
 }
 
-/// [`step_pair_looks_with`] as a dispatchable kernel.
-struct PairLooks<'a> {
-    steps: &'a [[Option<Kinematics>; 2]],
+/// [`step_pair_looks`] of the `len` states `state_at(0) … state_at(len − 1)`, each built once
+/// when the loop reaches it (no slice of states in memory).
+pub fn step_pair_looks_by(
+    len: usize,
+    state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
+    out: &mut Vec<[Option<Look>; 2]>,
+) {
+    dispatch::run_with(dispatch::selected(), PairLooks { len, state_at, out });
+}
+
+/// [`step_pair_looks_by`] as a dispatchable kernel.
+struct PairLooks<'a, F> {
+    len: usize,
+    state_at: F,
     out: &'a mut Vec<[Option<Look>; 2]>,
 }
 
-impl Kernel for PairLooks<'_> {
+impl<F: Fn(usize) -> [Option<Kinematics>; 2]> Kernel for PairLooks<'_, F> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        step_pair_looks_inline(self.steps, self.out);
+        step_pair_looks_inline(self.len, self.state_at, self.out);
     }
 }
 
 #[inline(always)]
-fn step_pair_looks_inline(steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<Look>; 2]>) {
-    out.reserve(steps.len().saturating_sub(1));
+fn step_pair_looks_inline(
+    len: usize,
+    state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
+    out: &mut Vec<[Option<Look>; 2]>,
+) {
+    if len < 2 {
+        return;
+    }
+    out.reserve(len - 1);
     let mut s = Scratch::new();
     let (mut own, mut intr) = ([Kinematics::default(); CHUNK], [Kinematics::default(); CHUNK]);
+    // The states of the chunk's steps m − 1 … end − 1 (the first one carried over).
+    let mut at: [[Option<Kinematics>; 2]; CHUNK + 1] = [[None; 2]; CHUNK + 1];
+    at[0] = state_at(0);
     let mut m = 1;
-    while m < steps.len() {
-        let end = (m + CHUNK).min(steps.len());
+    while m < len {
+        let end = (m + CHUNK).min(len);
         let n = end - m;
         let mut complete = true;
         for k in 0..n {
-            let (before, after) = (&steps[m + k - 1], &steps[m + k]);
-            match (before, after) {
+            at[k + 1] = state_at(m + k);
+            match (&at[k], &at[k + 1]) {
                 ([Some(a0), Some(b0)], [Some(a1), Some(b1)]) => {
                     (own[k], intr[k]) = (Kinematics::midpoint(a0, a1), Kinematics::midpoint(b0, b1));
                 }
@@ -316,8 +337,9 @@ fn step_pair_looks_inline(steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Opti
         if complete {
             pair_chunk(&mut s, &own[..n], &intr[..n], out);
         } else {
-            out.extend((m..end).map(|k| step_pair_scalar(&steps[k - 1], &steps[k])));
+            out.extend((0..n).map(|k| step_pair_scalar(&at[k], &at[k + 1])));
         }
+        at[0] = at[n];
         m = end;
     }
 }

@@ -9,7 +9,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::daa::Config as DaaConfig;
 use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor, TrigMemo};
-use crate::look::batch::step_pair_looks;
+use crate::look::batch::step_pair_looks_by;
 use crate::look::{AreaLookup, Look};
 
 use super::SimError;
@@ -113,11 +113,10 @@ impl NominalTrack {
     /// alerts (alerter 1, with `cfg.daa_prefilter`). Errors: non-finite states, as [`super::run`].
     pub fn fly(cfg: &SimConfig, enc: &SimEncounter) -> Result<Self, SimError> {
         let (steps, inside, summary) = fly_states(cfg, enc)?;
-        let poses: Vec<_> = steps.iter().map(|[a, b]| [pose(&a.state, &a.rates), pose(&b.state, &b.rates)]).collect();
         // Both observers at every step midpoint, batched (bit-identical to `looks_between`).
         let mut looks = Vec::with_capacity(steps.len());
         looks.push([None, None]);
-        step_pair_looks(&poses, &mut looks);
+        step_pair_looks_by(steps.len(), |n| steps[n].each_ref().map(|a| pose(&a.state, &a.rates)), &mut looks);
         let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
         let raw: Vec<[Option<u8>; 2]> = steps
             .iter()
