@@ -191,6 +191,8 @@ impl StagedGuidance<'_> {
 pub struct GuidanceMemo {
     heading_only: OnceLock<Option<Box<Guidance>>>,
     full: OnceLock<Option<Box<Guidance>>>,
+    /// [`Evaluation::hdir_computes_recovery`] of the tick.
+    computes_recovery: OnceLock<bool>,
 }
 
 /// The exact inputs of one loop DAIDALUS call: the bit patterns of both aircraft's positions
@@ -298,9 +300,15 @@ impl<'a> TickGuidance<'a> {
     /// Whether the direction bands of this tick hold recovery bands
     /// ([`Evaluation::hdir_computes_recovery`]; false without alerter 1).
     fn computes_recovery(&self) -> bool {
-        let (o, i) = user_states(self.own, self.intr);
-        Evaluation::new(self.cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i))
-            .is_ok_and(|e| e.hdir_computes_recovery())
+        let fresh = || {
+            let (o, i) = user_states(self.own, self.intr);
+            Evaluation::new(self.cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i))
+                .is_ok_and(|e| e.hdir_computes_recovery())
+        };
+        match self.memo {
+            Some(m) => *m.computes_recovery.get_or_init(fresh),
+            None => fresh(),
+        }
     }
 
     /// [`StagedGuidance::heading_only`].
@@ -444,8 +452,8 @@ mod tests {
         );
     }
 
-    /// Through a memo, both stages equal the fresh ones, for the run that fills the memo and
-    /// for every later reader; the memo holds them after the first call.
+    /// Through a memo, both stages (and the recovery test) equal the fresh ones, for the run
+    /// that fills the memo and for every later reader; the memo holds them after the first call.
     #[test]
     fn memoised_guidance_equals_fresh() {
         let cfg = Config::builtin_noncoop();
@@ -464,6 +472,14 @@ mod tests {
                 assert_eq!((t.heading_only(), t.full()), (want_h.clone(), want_f.clone()));
             }
             assert!(memo.heading_only.get().is_some() && memo.full.get().is_some());
+            // The recovery test through a fresh memo: the pre-test is memoised too.
+            let want_rec = TickGuidance::new(&cfg, own, intr, false, None).expect("alerter 1").has_heading_recovery();
+            let memo = GuidanceMemo::default();
+            for _ in 0..2 {
+                let mut t = TickGuidance::new(&cfg, own, intr, false, Some(&memo)).expect("alerter 1");
+                assert_eq!(t.has_heading_recovery(), want_rec);
+            }
+            assert!(memo.computes_recovery.get().is_some());
         }
         let none = Config { alerters: Vec::new(), ..Config::builtin_noncoop() };
         assert!(TickGuidance::new(&none, &cases[0].0, &cases[0].1, false, None).is_none());
