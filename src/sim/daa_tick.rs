@@ -367,6 +367,32 @@ mod tests {
         }
     }
 
+    /// A random converging pair: ground speeds in [`gs_min`, 300) ft/s on random tracks, the
+    /// closest approach after t ∈ [0, `t_max`) s at a miss distance in [0, `miss_max`) ft,
+    /// altitude 300–4000 ft, the intruder within ±`dh_max` ft; half the ownships climb or
+    /// descend.
+    fn random_pair(
+        rng: &mut impl Rng,
+        gs_min: f64,
+        t_max: f64,
+        miss_max: f64,
+        dh_max: f64,
+    ) -> (Surveillance, Surveillance) {
+        let (gs_o, gs_i): (f64, f64) = (rng.random_range(gs_min..300.0), rng.random_range(gs_min..300.0));
+        let (to, ti): (f64, f64) = (rng.random_range(0.0..6.3), rng.random_range(0.0..6.3));
+        let (on, oe, in_, ie) = (gs_o * to.cos(), gs_o * to.sin(), gs_i * ti.cos(), gs_i * ti.sin());
+        let t: f64 = rng.random_range(0.0..t_max);
+        let miss: f64 = rng.random_range(0.0..miss_max);
+        let (rn, re) = (in_ - on, ie - oe);
+        let rv = (rn * rn + re * re).sqrt().max(1.0);
+        let h0: f64 = rng.random_range(300.0..4000.0);
+        let vh: f64 = if rng.random::<bool>() { 0.0 } else { rng.random_range(-15.0..15.0) };
+        let own = surv(0.0, 0.0, h0, on, oe, vh);
+        let (sn, se) = (-rn * t + miss * re / rv, -re * t - miss * rn / rv);
+        let intr = surv(sn, se, h0 + rng.random_range(-dh_max..dh_max), in_, ie, 0.0);
+        (own, intr)
+    }
+
     /// The staged guidance: `full` equals `guidance`; when `heading_only` answers, its heading
     /// cells (all a non-deciding pilot tick reads) equal the full G's.
     #[test]
@@ -375,18 +401,7 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
         let (mut staged, mut full_needed) = (0, 0);
         for _ in 0..600 {
-            let (gs_o, gs_i): (f64, f64) = (rng.random_range(80.0..300.0), rng.random_range(80.0..300.0));
-            let (to, ti): (f64, f64) = (rng.random_range(0.0..6.3), rng.random_range(0.0..6.3));
-            let (on, oe, in_, ie) = (gs_o * to.cos(), gs_o * to.sin(), gs_i * ti.cos(), gs_i * ti.sin());
-            let t: f64 = rng.random_range(0.0..70.0);
-            let miss: f64 = rng.random_range(0.0..4000.0);
-            let (rn, re) = (in_ - on, ie - oe);
-            let rv = (rn * rn + re * re).sqrt().max(1.0);
-            let h0: f64 = rng.random_range(300.0..4000.0);
-            let vh: f64 = if rng.random::<bool>() { 0.0 } else { rng.random_range(-15.0..15.0) };
-            let own = surv(0.0, 0.0, h0, on, oe, vh);
-            let (sn, se) = (-rn * t + miss * re / rv, -re * t - miss * rn / rv);
-            let intr = surv(sn, se, h0 + rng.random_range(-600.0..600.0), in_, ie, 0.0);
+            let (own, intr) = random_pair(&mut rng, 80.0, 70.0, 4000.0, 600.0);
             let want = guidance(&cfg, &own, &intr, false);
             let sg = staged_guidance(&cfg, &own, &intr, false).expect("alerter 1");
             assert_eq!(sg.full(), want);
@@ -412,21 +427,12 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let (mut without, mut with, mut recovery_cells) = (0, 0, 0);
         for case in 0..1500 {
-            let (gs_o, gs_i): (f64, f64) = (rng.random_range(60.0..300.0), rng.random_range(60.0..300.0));
-            let (to, ti): (f64, f64) = (rng.random_range(0.0..6.3), rng.random_range(0.0..6.3));
-            let (on, oe, in_, ie) = (gs_o * to.cos(), gs_o * to.sin(), gs_i * ti.cos(), gs_i * ti.sin());
             // A third of the cases close in (recovery needs every direction in conflict).
-            let close = case % 3 == 0;
-            let t: f64 = if close { rng.random_range(0.0..15.0) } else { rng.random_range(0.0..70.0) };
-            let miss: f64 = if close { rng.random_range(0.0..1500.0) } else { rng.random_range(0.0..4000.0) };
-            let (rn, re) = (in_ - on, ie - oe);
-            let rv = (rn * rn + re * re).sqrt().max(1.0);
-            let h0: f64 = rng.random_range(300.0..4000.0);
-            let vh: f64 = if rng.random::<bool>() { 0.0 } else { rng.random_range(-15.0..15.0) };
-            let own = surv(0.0, 0.0, h0, on, oe, vh);
-            let (sn, se) = (-rn * t + miss * re / rv, -re * t - miss * rn / rv);
-            let dh = if close { rng.random_range(-300.0..300.0) } else { rng.random_range(-600.0..600.0) };
-            let intr = surv(sn, se, h0 + dh, in_, ie, 0.0);
+            let (own, intr) = if case % 3 == 0 {
+                random_pair(&mut rng, 60.0, 15.0, 1500.0, 300.0)
+            } else {
+                random_pair(&mut rng, 60.0, 70.0, 4000.0, 600.0)
+            };
             let (o, i) = user_states(&own, &intr);
             let e =
                 Evaluation::new(&cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).expect("alerter 1");
