@@ -104,8 +104,6 @@ impl PointMass {
             ),
             SpeedLimitMode::StateClamp => dv_cmd,
         };
-        // Wings level or zero pitch are common: skip the trig there (sin 0 = 0, cos 0 = 1, as
-        // `sin_cos(0)` gives exactly).
         let ((sth, cth), (sph, cph), (sps, cps)) = memo.trig(s);
         // Reciprocals computed once (divisions dominate the step's cost).
         let inv_cth = 1.0 / cth;
@@ -200,17 +198,10 @@ pub struct TrigMemo {
 }
 
 impl Default for TrigMemo {
+    /// Every angle +0, whose (sin, cos) `sin_cos` gives exactly as (0, 1).
     fn default() -> Self {
-        let zero = (0.0f64.to_bits(), 0.0, 1.0);
-        Self { last: [zero, zero, sin_cos_entry(0.0)] }
+        Self { last: [(0.0f64.to_bits(), 0.0, 1.0); 3] }
     }
-}
-
-/// `(bits, sin, cos)` of `x`.
-#[inline(always)]
-fn sin_cos_entry(x: Real) -> (u64, Real, Real) {
-    let (s, c) = sin_cos(x);
-    (x.to_bits(), s, c)
 }
 
 impl TrigMemo {
@@ -230,7 +221,8 @@ fn memo_sin_cos(e: &mut (u64, Real, Real), x: Real, zero_shortcut: bool) -> (Rea
         return (0.0, 1.0);
     }
     if e.0 != x.to_bits() {
-        *e = sin_cos_entry(x);
+        let (s, c) = sin_cos(x);
+        *e = (x.to_bits(), s, c);
     }
     (e.1, e.2)
 }

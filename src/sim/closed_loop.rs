@@ -455,12 +455,13 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
     // States equal the track's until the first step flown with a pilot command; while they do,
     // they are read from the track (`states`/`rates` are loaded when the run leaves it).
     let mut diverged = track.is_none();
-    let (mut capture, mut start, mut resuming) = (None, 0, false);
+    // A resumed run has done steps 0 … n: it starts after the head of step n (tick, sink,
+    // stop test).
+    let (mut capture, mut resumed_at) = (None, None);
     match fork {
         Fork::None => {}
         Fork::Capture(out) => capture = Some(out).filter(|_| !cfg.alerted_search && mode == RunMode::Mitigated),
         Fork::Resume(f) => {
-            // Steps 0 … n are done: resume after the head of step n (tick, sink, stop test).
             let f = *f;
             for (a, (p, t)) in agents.iter_mut().zip(f.observers.into_iter().zip(f.first_acq_s)) {
                 if let (Some((mine, _)), Some(p)) = (a.observer.as_mut(), p) {
@@ -468,13 +469,12 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 }
                 a.first_acq_s = t;
             }
-            (obs_steps, latch, start, resuming) = (f.obs_steps, f.latch, f.n, true);
+            (obs_steps, latch, resumed_at) = (f.obs_steps, f.latch, Some(f.n));
             summary.steps = f.n + 1;
             summary.t_end_s = f.n as f64 * DT_S;
         }
     }
-    let resumed_at = resuming.then_some(start);
-    for n in start..=n_steps {
+    for n in resumed_at.unwrap_or(0)..=n_steps {
         let t_s = n as f64 * DT_S;
         let on_track = track.filter(|_| !diverged);
         let head = resumed_at != Some(n);
@@ -543,7 +543,8 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             Some(t) => t.looks_at(m),
             None => {
                 if let Some(t) = on_track {
-                    // Leaving the track: the observers so far are the nominal run's too.
+                    // Leaving the track: the observers so far are the nominal run's too, and
+                    // the states at n are the track's.
                     sink.leave_track(n);
                     if let Some(out) = capture.take() {
                         *out = Some(TrackFork {
@@ -554,7 +555,6 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                             latch: latch.clone(),
                         });
                     }
-                    // Leaving the track: the states at n are the track's.
                     let s = t.step_states(n);
                     for (i, a) in agents.iter_mut().enumerate() {
                         (states[i], rates[i]) = (s[i].state, s[i].rates);

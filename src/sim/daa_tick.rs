@@ -44,6 +44,23 @@ pub fn user_states(own: &Surveillance, intr: &Surveillance) -> (UserState, UserS
     (o, i)
 }
 
+/// The alerter-1 evaluation of `own` against `intr` (a fresh state, ownship at the origin)
+/// and the ownship's user state; `None` when the configuration has no alerter 1.
+fn pair_evaluation<'a>(
+    cfg: &'a Config,
+    own: &Surveillance,
+    intr: &Surveillance,
+) -> Option<(Evaluation<'a>, UserState)> {
+    let (o, i) = user_states(own, intr);
+    let e = Evaluation::new(cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).ok()?;
+    Some((e, o))
+}
+
+/// The ownship's track from its user state, deg in [0, 360).
+fn track_deg(o: &UserState) -> f64 {
+    o.vx_kt.atan2(o.vy_kt).to_degrees().rem_euclid(360.0)
+}
+
 /// Largest horizontal threshold (DTHR or cylinder radius) of alerter 1's levels, ft, when every
 /// level is a detection-based WCV / cylinder detector without bands spreads; `None` otherwise.
 pub fn max_horizontal_threshold_ft(cfg: &Config) -> Option<f64> {
@@ -90,15 +107,14 @@ pub fn evaluate(
     with_guidance: bool,
     single_dir_recovery: bool,
 ) -> Option<(u8, Option<Guidance>)> {
-    let (o, i) = user_states(own, intr);
-    let e = Evaluation::new(cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).ok()?;
+    let (e, o) = pair_evaluation(cfg, own, intr)?;
     let alert = u8::try_from(e.alert_level()).unwrap_or(u8::MAX);
     if !with_guidance {
         return Some((alert, None));
     }
     let hd = e.hdir_bands();
     let al = e.alt_bands();
-    let trk_deg = o.vx_kt.atan2(o.vy_kt).to_degrees().rem_euclid(360.0);
+    let trk_deg = track_deg(&o);
     let codes = degas_codes(&to_units(&hd.bands, si::DEG), &to_units(&al.bands, si::FT), trk_deg, o.sz_ft);
     let g = process(&codes, single_dir_recovery, hd.preferred_up);
     Some((alert, Guidance::from_flat(&g).ok()))
@@ -117,11 +133,10 @@ pub fn raw_alert(cfg: &Config, own: &Surveillance, intr: &Surveillance, window: 
 /// The processed guidance G_k alone (what `evaluate(.., true, ..)` returns, without the alert
 /// level). `None` when the configuration has no alerter 1 or G is malformed.
 pub fn guidance(cfg: &Config, own: &Surveillance, intr: &Surveillance, single_dir_recovery: bool) -> Option<Guidance> {
-    let (o, i) = user_states(own, intr);
-    let e = Evaluation::new(cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).ok()?;
+    let (e, o) = pair_evaluation(cfg, own, intr)?;
     let hd = e.hdir_bands();
     let al = e.alt_bands();
-    let trk_deg = o.vx_kt.atan2(o.vy_kt).to_degrees().rem_euclid(360.0);
+    let trk_deg = track_deg(&o);
     let codes = degas_codes(&to_units(&hd.bands, si::DEG), &to_units(&al.bands, si::FT), trk_deg, o.sz_ft);
     let g = process(&codes, single_dir_recovery, hd.preferred_up);
     Guidance::from_flat(&g).ok()
@@ -146,10 +161,9 @@ pub fn staged_guidance<'a>(
     intr: &Surveillance,
     single_dir_recovery: bool,
 ) -> Option<StagedGuidance<'a>> {
-    let (o, i) = user_states(own, intr);
-    let e = Evaluation::new(cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).ok()?;
+    let (e, o) = pair_evaluation(cfg, own, intr)?;
     let hd = e.hdir_bands();
-    let trk_deg = o.vx_kt.atan2(o.vy_kt).to_degrees().rem_euclid(360.0);
+    let trk_deg = track_deg(&o);
     Some(StagedGuidance { e, hd, trk_deg, own_alt_ft: o.sz_ft, single_dir_recovery })
 }
 
@@ -300,11 +314,7 @@ impl<'a> TickGuidance<'a> {
     /// Whether the direction bands of this tick hold recovery bands
     /// ([`Evaluation::hdir_computes_recovery`]; false without alerter 1).
     fn computes_recovery(&self) -> bool {
-        let fresh = || {
-            let (o, i) = user_states(self.own, self.intr);
-            Evaluation::new(self.cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i))
-                .is_ok_and(|e| e.hdir_computes_recovery())
-        };
+        let fresh = || pair_evaluation(self.cfg, self.own, self.intr).is_some_and(|(e, _)| e.hdir_computes_recovery());
         match self.memo {
             Some(m) => *m.computes_recovery.get_or_init(fresh),
             None => fresh(),
@@ -433,9 +443,7 @@ mod tests {
             } else {
                 random_pair(&mut rng, 60.0, 70.0, 4000.0, 600.0)
             };
-            let (o, i) = user_states(&own, &intr);
-            let e =
-                Evaluation::new(&cfg, 1, TrafficState::from_user(&o), TrafficState::from_user(&i)).expect("alerter 1");
+            let (e, _) = pair_evaluation(&cfg, &own, &intr).expect("alerter 1");
             let pre = e.hdir_computes_recovery();
             let hd = e.hdir_bands();
             let has_region = hd.bands.iter().any(|b| b.region == crate::daa::Region::Recovery);

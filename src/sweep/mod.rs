@@ -138,9 +138,6 @@ struct Reducer<'a> {
     nominal: Option<&'a NominalRun>,
     /// Records 0 … pending − 1 came from the track and their separation is not stepped yet.
     pending: usize,
-    /// With `Some`, the run's first [`StepSink::leave_track`] stores the nominal reducer of
-    /// that step here ([`Reducer::nominal_fork`]; `Some(None)` when it does not apply).
-    fork: Option<Option<Box<Reducer<'a>>>>,
 }
 
 impl<'a> Reducer<'a> {
@@ -151,7 +148,6 @@ impl<'a> Reducer<'a> {
             maneuvered: false,
             nominal: nominal.filter(|n| n.thresholds == thresholds),
             pending: 0,
-            fork: None,
         }
     }
 
@@ -200,7 +196,6 @@ impl<'a> Reducer<'a> {
             maneuvered: false,
             nominal: Some(nominal),
             pending: n + 1,
-            fork: None,
         })
     }
 
@@ -221,12 +216,6 @@ impl StepSink for Reducer<'_> {
         self.observers(r.t_s, [&a.observer, &b.observer], [a.maneuver_flag, b.maneuver_flag]);
     }
 
-    fn leave_track(&mut self, n: usize) {
-        if matches!(self.fork, Some(None)) {
-            self.fork = Some(self.nominal_fork(n).map(Box::new));
-        }
-    }
-
     fn track_step(&mut self, track: &NominalTrack, s: &TrackStep<'_>) {
         if self.nominal.is_none() || self.pending != s.n {
             self.catch_up();
@@ -237,6 +226,27 @@ impl StepSink for Reducer<'_> {
         self.maneuvered |= s.maneuver_flag[0] || s.maneuver_flag[1];
         self.tracker.step_flags(s.t_s, s.avoid_flag[0], s.maneuver_flag[0]);
         self.observers(s.t_s, [&s.observer[0], &s.observer[1]], s.maneuver_flag);
+    }
+}
+
+/// A [`Reducer`] that also keeps, when its run leaves the track, the nominal run's reducer of
+/// that step ([`Reducer::nominal_fork`]).
+struct ForkingReducer<'a> {
+    red: Reducer<'a>,
+    nominal: Option<Reducer<'a>>,
+}
+
+impl StepSink for ForkingReducer<'_> {
+    fn step(&mut self, r: &StepRecord) {
+        self.red.step(r);
+    }
+
+    fn track_step(&mut self, track: &NominalTrack, s: &TrackStep<'_>) {
+        self.red.track_step(track, s);
+    }
+
+    fn leave_track(&mut self, n: usize) {
+        self.nominal = self.red.nominal_fork(n);
     }
 }
 
@@ -374,14 +384,13 @@ fn run_encounter_via(
         return Err(SimError::Encounter { id: e.id, reason: format!("weight {} (expected finite ≥ 0)", enc.weight) });
     }
     let nom = run_nominal(cfg, e, thresholds)?;
-    let mut red = Reducer::new(thresholds, Some(&nom));
-    red.fork = Some(None);
+    let mut red = ForkingReducer { red: Reducer::new(thresholds, Some(&nom)), nominal: None };
     let (summary, fork) = run_mitigated_on_track_forking(cfg, e, &nom.track, &mut red)?;
     // The nominal run with observers equals the mitigated one until the latter leaves the
     // track: it resumes from there (`resume_nominal_on_track`) with the reducer the nominal
     // run had by then.
-    let resume = fork.zip(red.fork.take().flatten());
-    let (mitigated, maneuvered) = red.finish(summary);
+    let resume = fork.zip(red.nominal);
+    let (mitigated, maneuvered) = red.red.finish(summary);
     // Nobody maneuvered: the mitigated run replayed the nominal track with the same observers
     // (same geometry, same streams), so the nominal run's observer outcome is the same; only
     // the DAIDALUS / pilot facts of the loop summary differ (not part of the nominal run).
@@ -402,7 +411,7 @@ fn run_encounter_via(
         };
         (r, NominalVia::Reused)
     } else if let Some((f, mut red)) = resume {
-        let summary = resume_nominal_on_track(cfg, e, &nom.track, f, red.as_mut())?;
+        let summary = resume_nominal_on_track(cfg, e, &nom.track, f, &mut red)?;
         (red.finish(summary).0, NominalVia::Resumed)
     } else {
         (nominal_result(cfg, e, &nom, thresholds)?, NominalVia::Replayed)

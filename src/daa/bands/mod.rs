@@ -14,10 +14,11 @@ pub mod horizontal_speed;
 pub mod recovery;
 pub mod vertical_speed;
 
-use super::config::{Alerter, Config};
+use super::config::{AlertLevel, Alerter, Config};
 use super::detector::Detector;
 use super::region::Region;
 use super::state::TrafficState;
+use super::vect::Vect3;
 
 pub use self::core::Query;
 
@@ -97,6 +98,23 @@ fn none_set<F: Family>(f: &F, runs: &[(i64, i64)]) -> NoneSet {
     v
 }
 
+/// The band query of one alert level (`s`, `v`: the relative position and velocity), and
+/// whether its detector is in conflict before the level's alerting time: then the query
+/// covers the whole look-ahead, else only the alerting time.
+fn level_query<'q>(
+    cfg: &Config,
+    level: &'q AlertLevel,
+    s: Vect3,
+    v: Vect3,
+    intr: &'q TrafficState,
+) -> (Query<'q>, bool) {
+    let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
+    let det = &level.detector;
+    let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
+    let t = if is_conflict { cfg.lookahead_time } else { t_alert };
+    (Query { det, rec: None, b: 0.0, t, intr }, is_conflict)
+}
+
 /// Whether [`compute`] would compute recovery bands for `f` (so whether the bands can hold a
 /// recovery region at all), without computing the bands: the first region (most severe
 /// first) without a conflict-free interval must be at least as severe as the corrective one.
@@ -119,11 +137,7 @@ pub fn computes_recovery<F: Family>(
             return false;
         }
         let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
-        let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
-        let det = &level.detector;
-        let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
-        let t_q = if is_conflict { cfg.lookahead_time } else { t_alert };
-        let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
+        let (q, is_conflict) = level_query(cfg, level, s, v, intr);
         // `compute`: the none set is empty iff no conflict-free interval (a certainly free
         // family, or an all-free one, has one).
         let saturated = (is_conflict || !f.certainly_free(&q)) && !f.any_free_interval(&q);
@@ -150,15 +164,12 @@ pub fn compute<F: Family>(
     let mut memo: Option<(Detector, f64, Option<Runs>)> = None;
     for region in [Region::Near, Region::Mid, Region::Far] {
         let Some(level) = alerter.levels.iter().find(|l| l.region == region) else { continue };
-        let t_alert = level.alerting_time_s.min(cfg.lookahead_time);
-        let det = &level.detector;
-        let is_conflict = det.conflict_detection(s, v, 0.0, cfg.lookahead_time).conflict_before(t_alert);
-        let t_q = if is_conflict { cfg.lookahead_time } else { t_alert };
+        let (q, is_conflict) = level_query(cfg, level, s, v, intr);
+        let (det, t_q) = (q.det, q.t);
         // Levels often share a detector (DEGAS: MID and NEAR): reuse an identical query.
         let runs = match &memo {
             Some((d, t, r)) if d == det && *t == t_q => r.clone(),
             _ => {
-                let q = Query { det, rec: None, b: 0.0, t: t_q, intr };
                 let r = if is_conflict {
                     Some(f.none_runs(&q))
                 } else if f.certainly_free(&q) {
