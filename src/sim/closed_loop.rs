@@ -235,6 +235,7 @@ impl StopLatch {
 }
 
 /// Aircraft `s` with rates `r` as a rotation-free look state (`None` when non-finite).
+#[inline]
 pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
     let att = Attitude { psi_rad: s.psi_rad, theta_rad: s.theta_rad, phi_rad: s.phi_rad };
     Kinematics::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
