@@ -214,10 +214,9 @@ impl Altitude {
         if (hi_far - z0) > reach && self.free_with(hi_far, q, &mut pre) == want {
             return true;
         }
-        (0..=self.maxk).any(|k| {
-            let target = self.min + k as f64 * self.step;
-            (target - z0).abs() <= reach && self.free_with(target, q, &mut pre) == want
-        })
+        // The targets within reach ([`Altitude::far_blocks`]).
+        let (below, above) = self.far_blocks(z0, reach);
+        (below..above).any(|k| self.free_with(self.min + k as f64 * self.step, q, &mut pre) == want)
     }
 }
 
@@ -268,34 +267,99 @@ impl Altitude {
     /// (partial) run as soon as it spans a non-degenerate altitude interval ([`Family::to_real`]
     /// non-empty), the only fact [`Family::any_free_interval`] needs; the interval only grows as
     /// the run extends, so the answer equals that of the full runs.
+    ///
+    /// Targets beyond [`Altitude::reach`] below (above) the ownship all take the answer of the
+    /// lowest (lowest such) target, so those two blocks are handled whole: only the targets
+    /// within reach are visited one by one.
     fn free_runs(&self, q: &Query, first_interval: bool) -> Vec<(i64, i64)> {
         let z0 = self.own.s.z;
         let reach = self.reach(q.t);
-        let mut far: [Option<bool>; 2] = [None, None];
+        let target = |k: i64| self.min + k as f64 * self.step;
+        let (below, above) = self.far_blocks(z0, reach);
         let mut pre: [Option<f64>; 2] = [None, None];
-        let mut runs = Vec::new();
-        let mut start: Option<i64> = None;
-        for k in 0..=self.maxk {
-            let target = self.min + k as f64 * self.step;
-            let ok = if (target - z0).abs() > reach {
-                let side = usize::from(target > z0);
-                *far[side].get_or_insert_with(|| self.free_with(target, q, &mut pre))
-            } else {
-                self.free_with(target, q, &mut pre)
-            };
-            if ok {
-                let d = *start.get_or_insert(k);
-                if first_interval && d < k && !self.to_real(d, k).is_empty() {
-                    return vec![(d, k)];
+        let mut runs = RunBuilder { first_interval, start: None, runs: Vec::new() };
+        for (lo, hi, far) in [(0, below - 1, true), (below, above - 1, false), (above, self.maxk, true)] {
+            if lo > hi {
+                continue;
+            }
+            if far {
+                let ok = self.free_with(target(lo), q, &mut pre);
+                if runs.block(self, lo, hi, ok) {
+                    return runs.runs;
                 }
-            } else if let Some(d) = start.take() {
-                runs.push((d, k - 1));
+                continue;
+            }
+            for k in lo..=hi {
+                let ok = self.free_with(target(k), q, &mut pre);
+                if runs.block(self, k, k, ok) {
+                    return runs.runs;
+                }
             }
         }
-        if let Some(d) = start {
-            runs.push((d, self.maxk));
+        runs.finish(self.maxk)
+    }
+
+    /// The two blocks of targets farther than `reach` from `z0`: targets `0..below` lie below
+    /// it, targets `above..=maxk` above it (the test of every target, |target − z0| > reach, is
+    /// monotone along the ascending targets on each side, so the boundaries are found from an
+    /// estimate by local search).
+    fn far_blocks(&self, z0: f64, reach: f64) -> (i64, i64) {
+        let target = |k: i64| self.min + k as f64 * self.step;
+        let far = |k: i64| (target(k) - z0).abs() > reach;
+        let is_below = |k: i64| far(k) && target(k) <= z0;
+        let is_above = |k: i64| far(k) && target(k) > z0;
+        let n = self.maxk + 1;
+        let guess = |z: f64| (((z - self.min) / self.step).floor() as i64).clamp(0, n);
+        let mut below = guess(z0 - reach);
+        while below > 0 && !is_below(below - 1) {
+            below -= 1;
         }
-        runs
+        while below < n && is_below(below) {
+            below += 1;
+        }
+        let mut above = guess(z0 + reach).max(below);
+        while above > below && is_above(above - 1) {
+            above -= 1;
+        }
+        while above < n && !is_above(above) {
+            above += 1;
+        }
+        (below, above)
+    }
+}
+
+/// Accumulates conflict-free runs from blocks of consecutive targets with one answer.
+struct RunBuilder {
+    first_interval: bool,
+    start: Option<i64>,
+    runs: Vec<(i64, i64)>,
+}
+
+impl RunBuilder {
+    /// Targets `lo..=hi` all have answer `ok`. Returns true when `first_interval` is met (the
+    /// runs then hold that first partial run, ending at the first target that makes it).
+    fn block(&mut self, f: &Altitude, lo: i64, hi: i64, ok: bool) -> bool {
+        if !ok {
+            if let Some(d) = self.start.take() {
+                self.runs.push((d, lo - 1));
+            }
+            return false;
+        }
+        let d = *self.start.get_or_insert(lo);
+        // The run's interval only grows with its end, so test the block's last target first.
+        if self.first_interval && d < hi && !f.to_real(d, hi).is_empty() {
+            let k = (lo.max(d + 1)..=hi).find(|&k| !f.to_real(d, k).is_empty()).unwrap_or(hi);
+            self.runs = vec![(d, k)];
+            return true;
+        }
+        false
+    }
+
+    fn finish(mut self, maxk: i64) -> Vec<(i64, i64)> {
+        if let Some(d) = self.start {
+            self.runs.push((d, maxk));
+        }
+        self.runs
     }
 }
 

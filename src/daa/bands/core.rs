@@ -49,29 +49,47 @@ fn violates(det: &Detector, own: &TrafficState, intr: &TrafficState, t: f64) -> 
     det.violation(own.s - it.s, own.v - it.v)
 }
 
-/// First violating index (or `max + 1`) along the maneuver (step 1 above).
-fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
-    let Query { det, rec, b, t, intr } = *q;
-    let ts = k.tstep();
-    let mut first = max + 1;
-    if let Some(rec) = rec {
-        let lo = 0i64;
-        let hi = ((b / ts).floor() as i64).min(max);
-        for j in lo..=hi {
-            if violates(rec, &k.step_state(j, right), intr, j as f64 * ts) {
-                first = j;
-                break;
+/// Step 1 as a per-index test: the first-loss index is the first `j` that violates at its own
+/// time j·τ — the recovery detector for j·τ ≤ B (j ≤ ⌊B/τ⌋), the conflict detector for
+/// B ≤ j·τ ≤ T (⌈B/τ⌉ ≤ j ≤ ⌊T/τ⌋). The two index ranges meet at most at one index, where a
+/// recovery violation comes first, so scanning both in one ascending pass finds the same index
+/// as scanning the recovery range and then the conflict range below its first loss.
+struct LossScan<'q> {
+    q: &'q Query<'q>,
+    ts: f64,
+    /// Last index of the recovery range (−1 without a recovery detector).
+    rec_hi: i64,
+    /// Conflict range.
+    det_lo: i64,
+    det_hi: i64,
+}
+
+impl<'q> LossScan<'q> {
+    fn new<K: Kinematic>(k: &K, max: i64, q: &'q Query<'q>) -> Self {
+        let ts = k.tstep();
+        let rec_hi = if q.rec.is_some() { ((q.b / ts).floor() as i64).min(max) } else { -1 };
+        let det_lo = ((q.b / ts).ceil() as i64).max(0);
+        let det_hi = ((q.t / ts).floor() as i64).min(max);
+        Self { q, ts, rec_hi, det_lo, det_hi }
+    }
+
+    /// Whether index `j` (ascending scan) is the first-loss index.
+    fn loses_at<K: Kinematic>(&self, k: &K, right: bool, j: i64) -> bool {
+        let Query { det, rec, intr, .. } = *self.q;
+        let t = j as f64 * self.ts;
+        if let Some(rec) = rec {
+            if j <= self.rec_hi && violates(rec, &k.step_state(j, right), intr, t) {
+                return true;
             }
         }
+        self.det_lo <= j && j <= self.det_hi && violates(det, &k.step_state(j, right), intr, t)
     }
-    let lo = ((b / ts).ceil() as i64).max(0);
-    let hi = ((t / ts).floor() as i64).min(max).min(first - 1);
-    for j in lo..=hi {
-        if violates(det, &k.step_state(j, right), intr, j as f64 * ts) {
-            return j;
-        }
-    }
-    first
+}
+
+/// First violating index (or `max + 1`) along the maneuver (step 1 above).
+fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
+    let scan = LossScan::new(k, max, q);
+    (0..=max).find(|&j| scan.loses_at(k, right, j)).unwrap_or(max + 1)
 }
 
 /// Step 2: is index `j` (on side `right`) conflict-free?
@@ -105,13 +123,26 @@ fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
 /// runs are then partial and only their emptiness / fullness is meaningful.
 fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query, stop: Option<bool>) -> Vec<(i64, i64)> {
     let max = k.max_steps(right);
-    let cap = if k.tstep() > 0.0 { first_los(k, right, max, q) } else { max + 1 };
-    if stop == Some(false) && cap <= max {
-        return Vec::new();
-    }
+    // The first-loss cap is found on the way (see [`LossScan`]), so an early exit skips the
+    // loss tests beyond it; only the all-free test needs it first (any loss: not all free).
+    let scan = if k.tstep() <= 0.0 {
+        None
+    } else if stop == Some(false) {
+        if first_los(k, right, max, q) <= max {
+            return Vec::new();
+        }
+        None
+    } else {
+        Some(LossScan::new(k, max, q))
+    };
     let mut runs = Vec::new();
     let mut start: Option<i64> = None;
-    for j in 0..cap.min(max + 1) {
+    let mut cap = max + 1;
+    for j in 0..=max {
+        if scan.as_ref().is_some_and(|s| s.loses_at(k, right, j)) {
+            cap = j;
+            break;
+        }
         let free = conflict_free(k, right, j, q);
         if stop == Some(free) {
             return if free { vec![(j, j)] } else { Vec::new() };
@@ -123,7 +154,7 @@ fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query, stop: Option<bool>) ->
         }
     }
     if let Some(d) = start {
-        runs.push((d, cap.min(max + 1) - 1));
+        runs.push((d, cap - 1));
     }
     runs
 }
@@ -160,9 +191,12 @@ pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
 /// free, found a free pair).
 fn side_pair<K: Kinematic>(k: &K, right: bool, q: &Query) -> (bool, bool, bool) {
     let max = k.max_steps(right);
-    let cap = if k.tstep() > 0.0 { first_los(k, right, max, q) } else { max + 1 };
+    let scan = (k.tstep() > 0.0).then(|| LossScan::new(k, max, q));
     let (mut f0, mut f1, mut prev) = (false, false, false);
-    for j in 0..cap.min(max + 1) {
+    for j in 0..=max {
+        if scan.as_ref().is_some_and(|s| s.loses_at(k, right, j)) {
+            break;
+        }
         let free = conflict_free(k, right, j, q);
         if j == 0 {
             f0 = free;
