@@ -221,6 +221,7 @@ impl Altitude {
 }
 
 impl Family for Altitude {
+    type RecoveryMemo = ();
     fn index_range(&self) -> (i64, i64) {
         (0, self.maxk)
     }
@@ -366,6 +367,77 @@ impl RunBuilder {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::daa::config::Config;
+    use crate::daa::detector::Detector;
+    use rand::{Rng, SeedableRng};
+
+    /// The runs target by target (every far target visited; the far answer taken once per side).
+    fn runs_target_by_target(f: &Altitude, q: &Query) -> Vec<(i64, i64)> {
+        let z0 = f.own.s.z;
+        let reach = f.reach(q.t);
+        let mut far: [Option<bool>; 2] = [None, None];
+        let mut pre: [Option<f64>; 2] = [None, None];
+        let (mut runs, mut start) = (Vec::new(), None);
+        for k in 0..=f.maxk {
+            let target = f.min + k as f64 * f.step;
+            let ok = if (target - z0).abs() > reach {
+                *far[usize::from(target > z0)].get_or_insert_with(|| f.free_with(target, q, &mut pre))
+            } else {
+                f.free_with(target, q, &mut pre)
+            };
+            if ok {
+                start.get_or_insert(k);
+            } else if let Some(d) = start.take() {
+                runs.push((d, k - 1));
+            }
+        }
+        if let Some(d) = start {
+            runs.push((d, f.maxk));
+        }
+        runs
+    }
+
+    /// Block-wise runs equal the target-by-target runs, and the early-exit answers agree with
+    /// them, for random ownship altitudes (near the floor and ceiling too) and intruders.
+    #[test]
+    fn block_runs_equal_target_by_target_runs() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(13);
+        let cfg = Config::builtin_noncoop();
+        let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
+        let rec = Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery };
+        let mut partial = 0;
+        for case in 0..300 {
+            let z0 = match case % 3 {
+                0 => rng.random_range(0.0..200.0),
+                1 => rng.random_range(14_000.0..15_300.0),
+                _ => rng.random_range(200.0..3000.0),
+            };
+            let vz = if rng.random::<bool>() { 0.0 } else { rng.random_range(-8.0..8.0) };
+            let own = TrafficState { s: Vect3::new(0.0, 0.0, z0), v: Vect3::new(60.0, 0.0, vz) };
+            let intr = TrafficState {
+                s: Vect3::new(
+                    rng.random_range(1000.0..8000.0),
+                    rng.random_range(-800.0..800.0),
+                    z0 + rng.random_range(-300.0..300.0),
+                ),
+                v: Vect3::new(-60.0, 0.0, rng.random_range(-3.0..3.0)),
+            };
+            let f = Altitude::new(&cfg, &own);
+            for (rec, b) in
+                [(None, 0.0), (Some(&rec), rng.random_range(0.0..cfg.lookahead_time)), (Some(&rec), cfg.lookahead_time)]
+            {
+                let q = Query { det: &det, rec, b, t: cfg.lookahead_time, intr: &intr };
+                let want = runs_target_by_target(&f, &q);
+                assert_eq!(f.free_runs(&q, false), want, "case {case}");
+                let interval = !super::super::none_set(&f, &want).is_empty();
+                assert_eq!(f.any_free_interval(&q), interval, "case {case}");
+                assert_eq!(f.any_free(&q), !want.is_empty(), "case {case}");
+                assert_eq!(f.all_free(&q), want == [(0, f.maxk)], "case {case}");
+                partial += usize::from(!want.is_empty() && want != [(0, f.maxk)]);
+            }
+        }
+        assert!(partial > 100, "{partial} queries with partial runs");
+    }
 
     #[test]
     fn level_out_reaches_target_level() {

@@ -9,8 +9,9 @@
 //!    conflict over [max(0, kτ), B];
 //! 3. maximal conflict-free runs become integer intervals (left indices negated).
 
-use crate::daa::detector::Detector;
+use crate::daa::detector::{Detector, FixedSpan};
 use crate::daa::state::TrafficState;
+use crate::daa::vect::Vect3;
 
 /// A monotone maneuver family: trajectory of the ownship while it maneuvers.
 pub trait Kinematic {
@@ -54,8 +55,8 @@ fn violates(det: &Detector, own: &TrafficState, intr: &TrafficState, t: f64) -> 
 /// B ≤ j·τ ≤ T (⌈B/τ⌉ ≤ j ≤ ⌊T/τ⌋). The two index ranges meet at most at one index, where a
 /// recovery violation comes first, so scanning both in one ascending pass finds the same index
 /// as scanning the recovery range and then the conflict range below its first loss.
-struct LossScan<'q> {
-    q: &'q Query<'q>,
+#[derive(Debug, Clone, Copy)]
+struct LossScan {
     ts: f64,
     /// Last index of the recovery range (−1 without a recovery detector).
     rec_hi: i64,
@@ -64,35 +65,69 @@ struct LossScan<'q> {
     det_hi: i64,
 }
 
-impl<'q> LossScan<'q> {
-    fn new<K: Kinematic>(k: &K, max: i64, q: &'q Query<'q>) -> Self {
+impl LossScan {
+    /// `None` for instantaneous maneuvers (τ = 0: no first-loss cap).
+    fn new<K: Kinematic>(k: &K, max: i64, q: &Query) -> Option<Self> {
         let ts = k.tstep();
+        if ts <= 0.0 {
+            return None;
+        }
         let rec_hi = if q.rec.is_some() { ((q.b / ts).floor() as i64).min(max) } else { -1 };
         let det_lo = ((q.b / ts).ceil() as i64).max(0);
         let det_hi = ((q.t / ts).floor() as i64).min(max);
-        Self { q, ts, rec_hi, det_lo, det_hi }
+        Some(Self { ts, rec_hi, det_lo, det_hi })
+    }
+}
+
+/// The two per-index tests of a scan of one side, in ascending index order.
+trait SideTests {
+    /// Number of index steps of the side.
+    fn max(&self) -> i64;
+    /// Whether index `j` is the first-loss index ([`LossScan`]; false for instantaneous
+    /// maneuvers).
+    fn loses_at(&mut self, j: i64) -> bool;
+    /// Step 2: is index `j` conflict-free?
+    fn conflict_free(&mut self, j: i64) -> bool;
+}
+
+/// The tests computed afresh.
+struct Fresh<'a, K> {
+    k: &'a K,
+    right: bool,
+    q: &'a Query<'a>,
+    scan: Option<LossScan>,
+}
+
+impl<'a, K: Kinematic> Fresh<'a, K> {
+    fn new(k: &'a K, right: bool, q: &'a Query<'a>) -> Self {
+        Self { k, right, q, scan: LossScan::new(k, k.max_steps(right), q) }
+    }
+}
+
+impl<K: Kinematic> SideTests for Fresh<'_, K> {
+    fn max(&self) -> i64 {
+        self.k.max_steps(self.right)
     }
 
-    /// Whether index `j` (ascending scan) is the first-loss index.
-    fn loses_at<K: Kinematic>(&self, k: &K, right: bool, j: i64) -> bool {
+    fn loses_at(&mut self, j: i64) -> bool {
+        let Some(scan) = self.scan else { return false };
         let Query { det, rec, intr, .. } = *self.q;
-        let t = j as f64 * self.ts;
+        let (k, right) = (self.k, self.right);
+        let t = j as f64 * scan.ts;
         if let Some(rec) = rec {
-            if j <= self.rec_hi && violates(rec, &k.step_state(j, right), intr, t) {
+            if j <= scan.rec_hi && violates(rec, &k.step_state(j, right), intr, t) {
                 return true;
             }
         }
-        self.det_lo <= j && j <= self.det_hi && violates(det, &k.step_state(j, right), intr, t)
+        scan.det_lo <= j && j <= scan.det_hi && violates(det, &k.step_state(j, right), intr, t)
+    }
+
+    fn conflict_free(&mut self, j: i64) -> bool {
+        conflict_free(self.k, self.right, j, self.q)
     }
 }
 
-/// First violating index (or `max + 1`) along the maneuver (step 1 above).
-fn first_los<K: Kinematic>(k: &K, right: bool, max: i64, q: &Query) -> i64 {
-    let scan = LossScan::new(k, max, q);
-    (0..=max).find(|&j| scan.loses_at(k, right, j)).unwrap_or(max + 1)
-}
-
-/// Step 2: is index `j` (on side `right`) conflict-free?
+/// Step 2 afresh: is index `j` (on side `right`) conflict-free?
 fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
     let Query { det, rec, b, t, intr } = *q;
     let ts = k.tstep();
@@ -119,31 +154,162 @@ fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
     !det.conflict(s, v, lo, t)
 }
 
+/// What the queries of one recovery search share (avoidance.md §6.3, "Recovery bands"): the
+/// bisection asks the same family, detectors, look-ahead T and intruder at each pivot B, and
+/// most per-index facts do not depend on B — the maneuver lines, the violations at j·τ, the
+/// recovery cylinder's loss interval of each line before clipping to [j·τ, B], and the conflict
+/// over [j·τ, T] (the window whenever B ≤ j·τ). Each fact is computed on first use and then
+/// reused, bit for bit. The memo clears itself when a query's detectors, T or intruder differ.
+#[derive(Debug, Default)]
+pub struct ScanMemo {
+    key: Option<MemoKey>,
+    /// [left, right] facts per index.
+    sides: [Vec<IndexFacts>; 2],
+}
+
+/// The exact inputs a [`ScanMemo`] is valid for (bit patterns).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct MemoKey {
+    det: [u64; 5],
+    rec: Option<[u64; 5]>,
+    t: u64,
+    intr: [u64; 6],
+}
+
+impl MemoKey {
+    fn of(q: &Query) -> Self {
+        let i = q.intr;
+        Self {
+            det: q.det.key_bits(),
+            rec: q.rec.map(Detector::key_bits),
+            t: q.t.to_bits(),
+            intr: [i.s.x, i.s.y, i.s.z, i.v.x, i.v.y, i.v.z].map(f64::to_bits),
+        }
+    }
+}
+
+/// B-independent facts of one index (`None` = not computed yet).
+#[derive(Debug, Clone, Copy, Default)]
+struct IndexFacts {
+    /// Relative position at the virtual start and relative velocity of the post-maneuver line.
+    line: Option<(Vect3, Vect3)>,
+    rec_point: Option<bool>,
+    det_point: Option<bool>,
+    /// The recovery detector's unclipped loss interval of the line (inner `None`: not a fixed
+    /// interval, see [`Detector::fixed_span`]).
+    rec_span: Option<Option<FixedSpan>>,
+    /// Conflict over [j·τ, T].
+    det_tail: Option<bool>,
+}
+
+impl ScanMemo {
+    /// The facts of side `right` for query `q`, sized for `max` steps.
+    fn side(&mut self, q: &Query, right: bool, max: i64) -> &mut Vec<IndexFacts> {
+        let key = MemoKey::of(q);
+        if self.key != Some(key) {
+            self.key = Some(key);
+            self.sides = Default::default();
+        }
+        let facts = &mut self.sides[usize::from(right)];
+        let n = usize::try_from(max + 1).unwrap_or(0);
+        if facts.len() < n {
+            facts.resize(n, IndexFacts::default());
+        }
+        facts
+    }
+}
+
+/// The tests through a [`ScanMemo`] (equal to [`Fresh`]'s, bit for bit).
+struct Memoised<'a, K> {
+    fresh: Fresh<'a, K>,
+    facts: &'a mut Vec<IndexFacts>,
+}
+
+impl<'a, K: Kinematic> Memoised<'a, K> {
+    fn new(k: &'a K, right: bool, q: &'a Query<'a>, memo: &'a mut ScanMemo) -> Self {
+        let facts = memo.side(q, right, k.max_steps(right));
+        Self { fresh: Fresh::new(k, right, q), facts }
+    }
+}
+
+impl<K: Kinematic> SideTests for Memoised<'_, K> {
+    fn max(&self) -> i64 {
+        self.fresh.max()
+    }
+
+    fn loses_at(&mut self, j: i64) -> bool {
+        let Fresh { k, right, q, scan } = self.fresh;
+        let (Some(scan), Some(f)) = (scan, usize::try_from(j).ok().and_then(|i| self.facts.get_mut(i))) else {
+            return self.fresh.loses_at(j);
+        };
+        let Query { det, rec, intr, .. } = *q;
+        let t = j as f64 * scan.ts;
+        if let Some(rec) = rec {
+            if j <= scan.rec_hi && *f.rec_point.get_or_insert_with(|| violates(rec, &k.step_state(j, right), intr, t)) {
+                return true;
+            }
+        }
+        scan.det_lo <= j
+            && j <= scan.det_hi
+            && *f.det_point.get_or_insert_with(|| violates(det, &k.step_state(j, right), intr, t))
+    }
+
+    fn conflict_free(&mut self, j: i64) -> bool {
+        let Fresh { k, right, q, .. } = self.fresh;
+        let ts = k.tstep();
+        let f = match usize::try_from(j).ok().and_then(|i| self.facts.get_mut(i)) {
+            Some(f) if ts > 0.0 => f,
+            _ => return self.fresh.conflict_free(j),
+        };
+        // As [`conflict_free`], with the B-independent parts from the memo.
+        let Query { det, rec, b, t, intr } = *q;
+        let tsk = j as f64 * ts;
+        let (s, v) = *f.line.get_or_insert_with(|| {
+            let own = k.step_state(j, right);
+            (own.s.linear(own.v, -tsk) - intr.s, own.v - intr.v)
+        });
+        if let Some(rec) = rec {
+            let lo = tsk.max(0.0);
+            if lo <= b {
+                let c = match *f.rec_span.get_or_insert_with(|| rec.fixed_span(s, v)) {
+                    Some(span) => span.conflict(s, v, lo, b),
+                    None => rec.conflict(s, v, lo, b),
+                };
+                if c {
+                    return false;
+                }
+            }
+        }
+        let lo = b.max(tsk);
+        if lo > t {
+            return true;
+        }
+        if lo.to_bits() == tsk.to_bits() {
+            return !*f.det_tail.get_or_insert_with(|| det.conflict(s, v, tsk, t));
+        }
+        !det.conflict(s, v, lo, t)
+    }
+}
+
 /// `stop`: return as soon as an index is (`Some(true)`) or is not (`Some(false)`) free; the
 /// runs are then partial and only their emptiness / fullness is meaningful.
-fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query, stop: Option<bool>) -> Vec<(i64, i64)> {
-    let max = k.max_steps(right);
+fn side_runs(tests: &mut impl SideTests, stop: Option<bool>) -> Vec<(i64, i64)> {
+    let max = tests.max();
     // The first-loss cap is found on the way (see [`LossScan`]), so an early exit skips the
     // loss tests beyond it; only the all-free test needs it first (any loss: not all free).
-    let scan = if k.tstep() <= 0.0 {
-        None
-    } else if stop == Some(false) {
-        if first_los(k, right, max, q) <= max {
-            return Vec::new();
-        }
-        None
-    } else {
-        Some(LossScan::new(k, max, q))
-    };
+    let lazy_cap = stop != Some(false);
+    if !lazy_cap && (0..=max).any(|j| tests.loses_at(j)) {
+        return Vec::new();
+    }
     let mut runs = Vec::new();
     let mut start: Option<i64> = None;
     let mut cap = max + 1;
     for j in 0..=max {
-        if scan.as_ref().is_some_and(|s| s.loses_at(k, right, j)) {
+        if lazy_cap && tests.loses_at(j) {
             cap = j;
             break;
         }
-        let free = conflict_free(k, right, j, q);
+        let free = tests.conflict_free(j);
         if stop == Some(free) {
             return if free { vec![(j, j)] } else { Vec::new() };
         }
@@ -159,10 +325,8 @@ fn side_runs<K: Kinematic>(k: &K, right: bool, q: &Query, stop: Option<bool>) ->
     runs
 }
 
-/// Conflict-free index runs of both sides, merged in ascending order (left indices negated).
-pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
-    let left = side_runs(k, false, q, None);
-    let right = side_runs(k, true, q, None);
+/// Both sides' runs merged in ascending order (left indices negated).
+fn merge_sides(left: Vec<(i64, i64)>, right: Vec<(i64, i64)>) -> Vec<(i64, i64)> {
     let mut out: Vec<(i64, i64)> = left.iter().rev().map(|&(a, b)| (-b, -a)).collect();
     for r in right {
         match out.last_mut() {
@@ -173,15 +337,27 @@ pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
     out
 }
 
+/// Conflict-free index runs of both sides, merged in ascending order (left indices negated).
+pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
+    merge_sides(side_runs(&mut Fresh::new(k, false, q), None), side_runs(&mut Fresh::new(k, true, q), None))
+}
+
+/// [`monotone_runs`] through a recovery-search memo ([`ScanMemo`]).
+pub fn monotone_runs_memo<K: Kinematic>(k: &K, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
+    let left = side_runs(&mut Memoised::new(k, false, q, memo), None);
+    merge_sides(left, side_runs(&mut Memoised::new(k, true, q, memo), None))
+}
+
 /// True when some index is conflict-free (early exit).
 pub fn monotone_any_free<K: Kinematic>(k: &K, q: &Query) -> bool {
-    !side_runs(k, true, q, Some(true)).is_empty() || !side_runs(k, false, q, Some(true)).is_empty()
+    !side_runs(&mut Fresh::new(k, true, q), Some(true)).is_empty()
+        || !side_runs(&mut Fresh::new(k, false, q), Some(true)).is_empty()
 }
 
 /// True when every index is conflict-free (early exit).
 pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
     let full = |right: bool| {
-        let r = side_runs(k, right, q, Some(false));
+        let r = side_runs(&mut Fresh::new(k, right, q), Some(false));
         r.len() == 1 && r[0] == (0, k.max_steps(right))
     };
     full(true) && full(false)
@@ -189,15 +365,13 @@ pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
 
 /// Scans one side until two adjacent free indices are found; returns (index 0 free, index 1
 /// free, found a free pair).
-fn side_pair<K: Kinematic>(k: &K, right: bool, q: &Query) -> (bool, bool, bool) {
-    let max = k.max_steps(right);
-    let scan = (k.tstep() > 0.0).then(|| LossScan::new(k, max, q));
+fn side_pair(tests: &mut impl SideTests) -> (bool, bool, bool) {
     let (mut f0, mut f1, mut prev) = (false, false, false);
-    for j in 0..=max {
-        if scan.as_ref().is_some_and(|s| s.loses_at(k, right, j)) {
+    for j in 0..=tests.max() {
+        if tests.loses_at(j) {
             break;
         }
-        let free = conflict_free(k, right, j, q);
+        let free = tests.conflict_free(j);
         if j == 0 {
             f0 = free;
         } else if j == 1 {
@@ -214,10 +388,158 @@ fn side_pair<K: Kinematic>(k: &K, right: bool, q: &Query) -> (bool, bool, bool) 
 /// True when some run of at least two adjacent indices is free (a non-degenerate interval of
 /// a direction family), with early exit.
 pub fn monotone_any_pair<K: Kinematic>(k: &K, q: &Query) -> bool {
-    let (r0, r1, rp) = side_pair(k, true, q);
+    let (r0, r1, rp) = side_pair(&mut Fresh::new(k, true, q));
     if rp {
         return true;
     }
-    let (_, l1, lp) = side_pair(k, false, q);
+    let (_, l1, lp) = side_pair(&mut Fresh::new(k, false, q));
     lp || (r0 && (r1 || l1))
+}
+
+/// [`monotone_any_pair`] through a recovery-search memo ([`ScanMemo`]).
+pub fn monotone_any_pair_memo<K: Kinematic>(k: &K, q: &Query, memo: &mut ScanMemo) -> bool {
+    let (r0, r1, rp) = side_pair(&mut Memoised::new(k, true, q, memo));
+    if rp {
+        return true;
+    }
+    let (_, l1, lp) = side_pair(&mut Memoised::new(k, false, q, memo));
+    lp || (r0 && (r1 || l1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::daa::bands::horizontal_direction::HorizontalDirection;
+    use crate::daa::bands::horizontal_speed::HorizontalSpeed;
+    use crate::daa::bands::vertical_speed::VerticalSpeed;
+    use crate::daa::bands::{Family, none_set};
+    use crate::daa::config::Config;
+    use rand::{Rng, SeedableRng};
+
+    /// A converging pair in SI (own at the origin): ground speeds 20–90 m/s, closest approach
+    /// within 0–60 s at 0–600 m, intruder within ±150 m vertically, some vertical rates.
+    fn random_pair(rng: &mut impl Rng) -> (TrafficState, TrafficState) {
+        let (gs_o, gs_i): (f64, f64) = (rng.random_range(20.0..90.0), rng.random_range(20.0..90.0));
+        let (to, ti): (f64, f64) = (rng.random_range(0.0..6.3), rng.random_range(0.0..6.3));
+        let mut vz = || if rng.random::<bool>() { 0.0 } else { rng.random_range(-5.0..5.0) };
+        let vo = Vect3::new(gs_o * to.sin(), gs_o * to.cos(), vz());
+        let vi = Vect3::new(gs_i * ti.sin(), gs_i * ti.cos(), vz());
+        let (t, miss, dz): (f64, f64, f64) =
+            (rng.random_range(0.0..60.0), rng.random_range(0.0..600.0), rng.random_range(-150.0..150.0));
+        // Relative motion rv; the intruder starts so that it passes `miss` m abeam after t s.
+        let rv = vi - vo;
+        let k = miss / rv.h().norm().max(1e-9);
+        let si = Vect3::new(-rv.x * t - rv.y * k, -rv.y * t + rv.x * k, 1000.0 + dz - rv.z * t);
+        (TrafficState { s: Vect3::new(0.0, 0.0, 1000.0), v: vo }, TrafficState { s: si, v: vi })
+    }
+
+    /// Queries as the recovery search asks them (the same detectors, T and intruder; B at the
+    /// bisection pivots, at 0, at T, exactly at index times j·τ and at random), interleaved with
+    /// a second cylinder and a second intruder (the memo must clear itself): the memoised runs and
+    /// answers equal the fresh ones.
+    fn check_family<F: Family<RecoveryMemo = ScanMemo>>(
+        f: &F,
+        tstep: f64,
+        cfg: &Config,
+        intr: [&TrafficState; 2],
+        rng: &mut impl Rng,
+    ) -> (usize, usize) {
+        let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
+        let t = cfg.lookahead_time;
+        let recs = [
+            Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery },
+            Detector::Cylinder { d_m: 0.9 * cfg.min_horizontal_recovery, h_m: 0.9 * cfg.min_vertical_recovery },
+        ];
+        let mut bs = vec![0.0, t];
+        let (mut red, mut green) = (0.0, t);
+        while green - red > 0.5 {
+            let pivot = 0.5 * (red + green);
+            bs.push(pivot);
+            if rng.random::<bool>() { red = pivot } else { green = pivot }
+        }
+        for _ in 0..6 {
+            bs.push(rng.random_range(0.0..t));
+            if tstep > 0.0 {
+                bs.push(rng.random_range(0..200) as f64 * tstep);
+            }
+        }
+        let mut memo = ScanMemo::default();
+        let mut free = 0;
+        for (n, &b) in bs.iter().enumerate() {
+            let (rec, intr) = (&recs[usize::from(n % 7 == 6)], intr[usize::from(n % 11 == 10)]);
+            let q = Query { det: &det, rec: Some(rec), b, t, intr };
+            let runs = f.none_runs(&q);
+            assert_eq!(f.none_runs_memo(&q, &mut memo), runs, "query {n}: B {b}");
+            let any = f.any_free_interval(&q);
+            assert_eq!(f.any_free_interval_memo(&q, &mut memo), any, "query {n}: B {b}");
+            assert_eq!(any, !none_set(f, &runs).is_empty());
+            free += usize::from(any);
+        }
+        (free, bs.len())
+    }
+
+    /// Step 1 as specified: the first recovery violation over j ≤ ⌊B/τ⌋, else the first
+    /// conflict violation over ⌈B/τ⌉ ≤ j ≤ ⌊T/τ⌋ (or max + 1).
+    fn two_pass_first_loss<K: Kinematic>(k: &K, right: bool, q: &Query) -> i64 {
+        let (ts, max) = (k.tstep(), k.max_steps(right));
+        let at = |det: &Detector, j: i64| violates(det, &k.step_state(j, right), q.intr, j as f64 * ts);
+        let mut first = max + 1;
+        if let Some(rec) = q.rec {
+            if let Some(j) = (0..=((q.b / ts).floor() as i64).min(max)).find(|&j| at(rec, j)) {
+                first = j;
+            }
+        }
+        let (lo, hi) = (((q.b / ts).ceil() as i64).max(0), ((q.t / ts).floor() as i64).min(max).min(first - 1));
+        (lo..=hi).find(|&j| at(q.det, j)).unwrap_or(first)
+    }
+
+    #[test]
+    fn one_pass_first_loss_equals_two_passes() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+        let cfg = Config::builtin_noncoop();
+        let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
+        let rec = Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery };
+        let mut capped = 0;
+        for _ in 0..300 {
+            let (own, intr) = random_pair(&mut rng);
+            let hd = HorizontalDirection::new(&cfg, &own);
+            for b in [0.0, 20.0, 20.0 * hd.tstep(), rng.random_range(0.0..60.0), cfg.lookahead_time] {
+                for rec in [None, Some(&rec)] {
+                    let q = Query { det: &det, rec, b, t: cfg.lookahead_time, intr: &intr };
+                    for right in [false, true] {
+                        let mut tests = Fresh::new(&hd, right, &q);
+                        let max = hd.max_steps(right);
+                        let one = (0..=max).find(|&j| tests.loses_at(j)).unwrap_or(max + 1);
+                        assert_eq!(one, two_pass_first_loss(&hd, right, &q), "B {b}");
+                        capped += usize::from(one <= max);
+                    }
+                }
+            }
+        }
+        assert!(capped > 100, "{capped} capped scans");
+    }
+
+    #[test]
+    fn memoised_scans_equal_fresh_scans() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let cfg = Config::builtin_noncoop();
+        let (mut free, mut queries) = (0, 0);
+        for _ in 0..150 {
+            let (own, intr) = random_pair(&mut rng);
+            let (_, intr2) = random_pair(&mut rng);
+            let hd = HorizontalDirection::new(&cfg, &own);
+            let hs = HorizontalSpeed::new(&cfg, &own);
+            let vs = VerticalSpeed::new(&cfg, &own);
+            for (f, n) in [
+                check_family(&hd, hd.tstep(), &cfg, [&intr, &intr2], &mut rng),
+                check_family(&hs, hs.tstep(), &cfg, [&intr, &intr2], &mut rng),
+                check_family(&vs, vs.tstep(), &cfg, [&intr, &intr2], &mut rng),
+            ] {
+                free += f;
+                queries += n;
+            }
+        }
+        // Both answers occur often (the geometries are not all trivially free or saturated).
+        assert!(free > queries / 5 && free < queries * 4 / 5, "{free} of {queries} queries free");
+    }
 }
