@@ -20,9 +20,9 @@ pub fn almost_equals_ulps(a: f64, b: f64, max_ulps: i64) -> bool {
     if !a.is_finite() || !b.is_finite() {
         return false;
     }
-    let ia = ordered_bits(a);
-    let ib = ordered_bits(b);
-    (ia as i128 - ib as i128).abs() <= max_ulps as i128
+    // |ia − ib| without overflow (u64); a negative tolerance admits nothing, as before.
+    let diff = ordered_bits(a).abs_diff(ordered_bits(b));
+    u64::try_from(max_ulps).is_ok_and(|m| diff <= m)
 }
 
 /// Lexicographically ordered integer image of a double (adjacent doubles differ by 1).

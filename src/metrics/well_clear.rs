@@ -41,6 +41,13 @@ impl Default for WellClearThresholds {
 pub fn is_wcv(own: &TrackSample, int: &TrackSample, th: &WellClearThresholds) -> bool {
     let (sx, sy, sz) = (int.n_ft - own.n_ft, int.e_ft - own.e_ft, int.h_ft - own.h_ft);
     let (vx, vy, vz) = (int.vn_ftps - own.vn_ftps, int.ve_ftps - own.ve_ftps, int.vh_ftps - own.vh_ftps);
+    // The vertical test first: most steps fail it, and the horizontal one costs a square
+    // root and divisions (the conjunction is the same either way).
+    let tcoa = if vz == 0.0 { f64::INFINITY } else { -sz / vz };
+    let vertical = sz.abs() <= th.zthr_ft || (0.0..=th.tcoa_s).contains(&tcoa);
+    if !vertical {
+        return false;
+    }
     let r = (sx * sx + sy * sy).sqrt();
     let r_dot = if r > 0.0 { (sx * vx + sy * vy) / r } else { 0.0 };
     let tau_mod = if r_dot >= 0.0 && r >= th.dmod_ft {
@@ -57,10 +64,7 @@ pub fn is_wcv(own: &TrackSample, int: &TrackSample, th: &WellClearThresholds) ->
     } else {
         f64::NEG_INFINITY
     };
-    let tcoa = if vz == 0.0 { f64::INFINITY } else { -sz / vz };
-    let vertical = sz.abs() <= th.zthr_ft || (0.0..=th.tcoa_s).contains(&tcoa);
-    let horizontal = hmd_p <= th.hmd_ft && (0.0..=th.tau_s).contains(&tau_mod);
-    vertical && horizontal
+    hmd_p <= th.hmd_ft && (0.0..=th.tau_s).contains(&tau_mod)
 }
 
 /// Encounter-level well-clear outcome (§5.2): first WCV time, duration, LoWC.

@@ -65,11 +65,15 @@ pub enum GuidanceError {
 impl Default for Guidance {
     /// Conflict-free guidance (all codes 0, altitude cells 0).
     fn default() -> Self {
-        Guidance { heading_codes: [0; HEADING_CELLS], alt_pairs: [AltitudePair { alt_ft: 0.0, level: 0 }; ALT_PAIRS] }
+        Self::NONE
     }
 }
 
 impl Guidance {
+    /// Conflict-free guidance (all codes 0, altitude cells 0), as a constant (no per-use fill).
+    pub const NONE: Guidance =
+        Guidance { heading_codes: [0; HEADING_CELLS], alt_pairs: [AltitudePair { alt_ft: 0.0, level: 0 }; ALT_PAIRS] };
+
     /// Parse the flat 283-element G (heading cells, then alt1, level1, …, alt6, level6), e.g. one
     /// row of the DEGAS `daaGuidance` matrix.
     pub fn from_flat(g: &[f64]) -> Result<Self, GuidanceError> {

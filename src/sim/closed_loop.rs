@@ -696,8 +696,8 @@ fn tick(
     let own_vs_ftps = own.state.vertical_speed_ftps();
     let shadow_vs_ftps = shadow.map_or(own_vs_ftps, AircraftState::vertical_speed_ftps);
     let own_state = OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own_vs_ftps };
-    let none = Guidance::default();
-    let base = PilotInput { t_s, own: own_state, daa_alert_level: f, guidance: &none, valid, visual_trigger_s };
+    let base =
+        PilotInput { t_s, own: own_state, daa_alert_level: f, guidance: &Guidance::NONE, valid, visual_trigger_s };
     // Guidance is only read at decisions (and for the heading-recovery update level), and no
     // decision happens before the first trigger (the maneuver sub-block's counters stay at
     // zero), so it is offered from then on. The pilot asks for it only where the tick's
