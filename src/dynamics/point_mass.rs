@@ -164,10 +164,128 @@ impl PointMass {
         }
     }
 
+    /// [`PointMass::rates_memo`] of `N` aircraft at once, lane by lane: the same operations in
+    /// the same order per lane (so each lane equals the one-aircraft call bit for bit; tested),
+    /// written statement by statement across the lanes so that the independent dependency
+    /// chains of two aircraft (divisions and square roots) overlap in the core instead of
+    /// running one after the other. (As the one-lane form of `rates_memo` it compiles to twice
+    /// the instructions, so `rates_memo` keeps its own body.)
+    #[inline]
+    fn rates_lanes<const N: usize>(
+        &self,
+        s: [&AircraftState; N],
+        c: [&Command; N],
+        memo: [&mut TrigMemo; N],
+    ) -> [StateRates; N] {
+        let l = &self.limits;
+        let g = G_FTPS2;
+        let v = lane::<N>(|i| s[i].v_ftps);
+        let vc = lane::<N>(|i| v[i].max(1.0));
+        let dv_cmd = lane::<N>(|i| c[i].dv_ftps2);
+        let v_dot = lane::<N>(|i| match self.speed_mode {
+            SpeedLimitMode::RateClamp => clamp(
+                clamp(dv_cmd[i], -l.dv_max_ftps2, l.dv_max_ftps2),
+                10.0 * (l.v_min_ftps - v[i]),
+                10.0 * (l.v_max_ftps - v[i]),
+            ),
+            SpeedLimitMode::StateClamp => dv_cmd[i],
+        });
+        let mut trig = [((0.0, 1.0), (0.0, 1.0), (0.0, 1.0)); N];
+        for (i, m) in memo.into_iter().enumerate() {
+            trig[i] = m.trig(s[i]);
+        }
+        let (sth, cth) = (lane::<N>(|i| trig[i].0.0), lane::<N>(|i| trig[i].0.1));
+        let (sph, cph) = (lane::<N>(|i| trig[i].1.0), lane::<N>(|i| trig[i].1.1));
+        let (sps, cps) = (lane::<N>(|i| trig[i].2.0), lane::<N>(|i| trig[i].2.1));
+        // Reciprocals computed once (divisions dominate the step's cost).
+        let inv_cth = lane::<N>(|i| 1.0 / cth[i]);
+        let tth = lane::<N>(|i| sth[i] * inv_cth[i]);
+        let inv_vc = lane::<N>(|i| 1.0 / vc[i]);
+        let hd_now = lane::<N>(|i| v[i] * sth[i]);
+        let hdd_cmd = lane::<N>(|i| match c[i].vertical {
+            Vertical::AccelFtps2(a) => a,
+            Vertical::RateFtps(dh) => (clamp(dh, -l.dh_max_ftps, l.dh_max_ftps) - hd_now[i]) * INV_DT,
+            Vertical::Hold => (clamp(hd_now[i], -l.dh_max_ftps, l.dh_max_ftps) - hd_now[i]) * INV_DT,
+        });
+        // Bank limit from the vertical demand (item 3).
+        let hdd_lim = lane::<N>(|i| hdd_cmd[i].min(vc[i] * l.q_max_radps * cph[i] * cth[i]));
+        let d = lane::<N>(|i| {
+            vc[i] * vc[i] * l.q_max_radps * l.q_max_radps - 4.0 * g * dv_cmd[i] * sth[i]
+                + 4.0 * g * hdd_lim[i]
+                + 4.0 * g * g * cth[i] * cth[i]
+        });
+        // φ_lim = 0.98·acos(c). acos is only evaluated when the cheap lower bound
+        // acos(c) ≥ √(2(1 − c)) cannot show that the new bank stays inside the limit; the
+        // result is bit-identical either way (the limit only matters when it binds).
+        let cc = lane::<N>(|i| {
+            if d[i] < 0.0 { Real::NAN } else { (-vc[i] * l.q_max_radps + d[i].sqrt()) * inv_cth[i] * (0.5 / g) }
+        });
+        let phi_max_of = |i: usize| {
+            if d[i] < 0.0 {
+                l.phi_max_rad
+            } else if cc[i].abs() < 1.0 {
+                l.phi_max_rad.min(0.98 * cc[i].acos())
+            } else {
+                0.0
+            }
+        };
+        // Pitch and yaw rates (items 4–5).
+        let q = lane::<N>(|i| {
+            clamp(
+                (hdd_cmd[i] * inv_cth[i] + g * cth[i] * sph[i] * sph[i] - dv_cmd[i] * tth[i]) * inv_vc[i] / cph[i],
+                -l.q_max_radps,
+                l.q_max_radps,
+            )
+        });
+        let r = lane::<N>(|i| clamp(g * sph[i] * cth[i] * inv_vc[i], -l.r_max_radps, l.r_max_radps));
+        let yaw = lane::<N>(|i| q[i] * sph[i] + r[i] * cph[i]);
+        let psi_dot = lane::<N>(|i| yaw[i] * inv_cth[i]);
+        // Roll rate (item 6).
+        let mut p = lane::<N>(|i| clamp(ROLL_GAIN * (c[i].dpsi_radps - psi_dot[i]), -l.p_max_radps, l.p_max_radps));
+        let phi_new = lane::<N>(|i| (s[i].phi_rad + DT_S * p[i]).abs());
+        for i in 0..N {
+            let surely_inside = d[i] < 0.0 && phi_new[i] <= l.phi_max_rad
+                || cc[i].abs() < 1.0
+                    && phi_new[i] <= l.phi_max_rad.min(0.98 * (1.0 - 1e-12) * (2.0 * (1.0 - cc[i])).sqrt());
+            let phi_max = if surely_inside { l.phi_max_rad } else { phi_max_of(i) };
+            if s[i].phi_rad + DT_S * p[i] > phi_max {
+                p[i] = (phi_max - s[i].phi_rad) * INV_DT;
+            } else if s[i].phi_rad + DT_S * p[i] < -phi_max {
+                p[i] = (-phi_max - s[i].phi_rad) * INV_DT;
+            }
+        }
+        std::array::from_fn(|i| StateRates {
+            v_dot_ftps2: v_dot[i],
+            n_dot_ftps: v[i] * cth[i] * cps[i],
+            e_dot_ftps: v[i] * cth[i] * sps[i],
+            h_dot_ftps: hd_now[i],
+            psi_dot_radps: psi_dot[i],
+            theta_dot_radps: q[i] * cph[i] - r[i] * sph[i],
+            phi_dot_radps: p[i] + q[i] * sph[i] * tth[i] + r[i] * cph[i] * tth[i],
+        })
+    }
+
     /// One explicit-Euler step of `DT_S`: `y ← y + dt·F(y, u)`; returns `F(y_old, u)`.
     /// Allocates nothing.
     pub fn step(&self, s: &mut AircraftState, c: &Command) -> StateRates {
         self.step_memo(s, c, &mut TrigMemo::default())
+    }
+
+    /// [`PointMass::step_memo`] of two aircraft at once ([`PointMass::rates_lanes`]): each
+    /// equals its own `step_memo` bit for bit, and the two computations overlap.
+    #[inline]
+    pub fn step_memo_pair(
+        &self,
+        s: &mut [AircraftState; 2],
+        c: [&Command; 2],
+        memo: &mut [TrigMemo; 2],
+    ) -> [StateRates; 2] {
+        let [m0, m1] = memo;
+        let f = self.rates_lanes([&s[0], &s[1]], c, [m0, m1]);
+        for (s, f) in s.iter_mut().zip(&f) {
+            self.advance(s, f);
+        }
+        f
     }
 
     /// [`PointMass::step`] through a [`TrigMemo`] ([`PointMass::rates_memo`]); keep one memo
@@ -175,6 +293,13 @@ impl PointMass {
     #[inline]
     pub fn step_memo(&self, s: &mut AircraftState, c: &Command, memo: &mut TrigMemo) -> StateRates {
         let f = self.rates_memo(s, c, memo);
+        self.advance(s, &f);
+        f
+    }
+
+    /// The Euler update `y ← y + dt·f` (and the state clamp of [`SpeedLimitMode::StateClamp`]).
+    #[inline(always)]
+    fn advance(&self, s: &mut AircraftState, f: &StateRates) {
         s.v_ftps += DT_S * f.v_dot_ftps2;
         s.n_ft += DT_S * f.n_dot_ftps;
         s.e_ft += DT_S * f.e_dot_ftps;
@@ -185,7 +310,6 @@ impl PointMass {
         if self.speed_mode == SpeedLimitMode::StateClamp {
             s.v_ftps = clamp(s.v_ftps, self.limits.v_min_ftps, self.limits.v_max_ftps - 1e-6);
         }
-        f
     }
 }
 
@@ -225,6 +349,12 @@ fn memo_sin_cos(e: &mut (u64, Real, Real), x: Real, zero_shortcut: bool) -> (Rea
         *e = (x.to_bits(), s, c);
     }
     (e.1, e.2)
+}
+
+/// One value per lane.
+#[inline(always)]
+fn lane<const N: usize>(f: impl FnMut(usize) -> Real) -> [Real; N] {
+    std::array::from_fn(f)
 }
 
 /// `f64::clamp` without its `lo ≤ hi` assertion: the same two selects (NaN stays NaN), so the
@@ -285,6 +415,50 @@ mod tests {
             assert_eq!(bits(&got), bits(&want), "step {k}: {s:?}");
         }
         assert!(hits > 1000, "{hits}");
+    }
+
+    /// The two-aircraft step equals two one-aircraft steps bit for bit (states and rates),
+    /// along random flights of both speed modes that cross the bank, speed and pitch limits,
+    /// with every vertical command kind and repeated, zero and large angles.
+    #[test]
+    fn pair_step_equals_two_single_steps() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        for m in [PointMass::degas_basic(), PointMass::em_core()] {
+            let mut pair = [
+                AircraftState { v_ftps: 150.0, h_ft: 1000.0, ..Default::default() },
+                AircraftState { v_ftps: 90.0, h_ft: 800.0, psi_rad: 2.0, ..Default::default() },
+            ];
+            let mut single = pair;
+            let (mut pair_memo, mut single_memo) = ([TrigMemo::default(); 2], [TrigMemo::default(); 2]);
+            for k in 0..20_000 {
+                let mut command = || {
+                    let vertical = match rng.random_range(0..4) {
+                        0 => Vertical::Hold,
+                        1 => Vertical::AccelFtps2(rng.random_range(-40.0..40.0)),
+                        _ => Vertical::RateFtps(rng.random_range(-60.0..60.0)),
+                    };
+                    let turn = if rng.random_range(0..3) == 0 { 0.0 } else { rng.random_range(-0.6..0.6) };
+                    Command { vertical, dv_ftps2: rng.random_range(-30.0..30.0), dpsi_radps: turn }
+                };
+                let c = [command(), command()];
+                if k % 500 == 0 {
+                    // Occasional large angles and speeds near the limits.
+                    pair[1].psi_rad = rng.random_range(-2e5..2e5);
+                    pair[0].v_ftps = rng.random_range(0.5..1200.0);
+                    single = pair;
+                }
+                let got = m.step_memo_pair(&mut pair, [&c[0], &c[1]], &mut pair_memo);
+                for i in 0..2 {
+                    let want = m.step_memo(&mut single[i], &c[i], &mut single_memo[i]);
+                    assert_eq!(format!("{:?}", got[i]), format!("{want:?}"), "step {k} aircraft {i}");
+                    let b = |s: &AircraftState| {
+                        [s.v_ftps, s.n_ft, s.e_ft, s.h_ft, s.psi_rad, s.theta_rad, s.phi_rad].map(f64::to_bits)
+                    };
+                    assert_eq!(b(&pair[i]), b(&single[i]), "step {k} aircraft {i}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -96,10 +96,11 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
             break;
         }
         let t_m = (n + 1) as f64 * DT_S;
-        for i in 0..2 {
-            let c = cursors[i].command_at(&enc.aircraft[i].script, t_m);
-            rates[i] = dyn_.step_memo(&mut states[i], &c, &mut trig[i]);
-            check_finite(enc.id, t_m, i, &states[i])?;
+        let [c0, c1] = [0, 1].map(|i| cursors[i].command_at(&enc.aircraft[i].script, t_m));
+        // Both aircraft in one call: their computations overlap (each as `step_memo`).
+        rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], &mut trig);
+        for (i, s) in states.iter().enumerate() {
+            check_finite(enc.id, t_m, i, s)?;
         }
     }
     Ok((steps, inside, summary))
