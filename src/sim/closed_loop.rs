@@ -196,7 +196,17 @@ pub fn to_dynamics(c: &AircraftCommand) -> Command {
     }
 }
 
+/// A non-finite state is an error naming the first non-finite field (checked every step, so
+/// the all-finite test is inline and the error is built out of line).
+#[inline]
 pub(super) fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
+    let all = [s.v_ftps, s.n_ft, s.e_ft, s.h_ft, s.psi_rad, s.theta_rad, s.phi_rad].iter().all(|v| v.is_finite());
+    if all { Ok(()) } else { non_finite(id, t_s, i, s) }
+}
+
+#[cold]
+#[inline(never)]
+fn non_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
     let f = [
         ("v_ftps", s.v_ftps),
         ("n_ft", s.n_ft),
