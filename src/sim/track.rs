@@ -96,7 +96,8 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
             break;
         }
         let t_m = (n + 1) as f64 * DT_S;
-        let [c0, c1] = [0, 1].map(|i| cursors[i].command_at(&enc.aircraft[i].script, t_m));
+        let [k0, k1] = &mut cursors;
+        let (c0, c1) = (k0.command_at(&enc.aircraft[0].script, t_m), k1.command_at(&enc.aircraft[1].script, t_m));
         // Both aircraft in one call: their computations overlap (each as `step_memo`).
         rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], &mut trig);
         for (i, s) in states.iter().enumerate() {
