@@ -272,7 +272,9 @@ impl PointMass {
     }
 
     /// [`PointMass::step_memo`] of two aircraft at once ([`PointMass::rates_lanes`]): each
-    /// equals its own `step_memo` bit for bit, and the two computations overlap.
+    /// equals its own `step_memo` bit for bit, and the two computations overlap. Its one caller
+    /// is the nominal loop, where it is inlined: a second caller (the general loop) made the
+    /// compiler keep it out of line, and the sweep then took 6 % more instructions.
     #[inline]
     pub fn step_memo_pair(
         &self,
