@@ -367,8 +367,6 @@ impl RunBuilder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::daa::config::Config;
-    use crate::daa::detector::Detector;
     use rand::{Rng, SeedableRng};
 
     /// The runs target by target (every far target visited; the far answer taken once per side).
@@ -402,9 +400,7 @@ mod tests {
     #[test]
     fn block_runs_equal_target_by_target_runs() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(13);
-        let cfg = Config::builtin_noncoop();
-        let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
-        let rec = Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery };
+        let (cfg, det, rec) = crate::daa::bands::noncoop_recovery_setup();
         let mut partial = 0;
         for case in 0..300 {
             let z0 = match case % 3 {

@@ -496,9 +496,7 @@ mod tests {
     #[test]
     fn one_pass_first_loss_equals_two_passes() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
-        let cfg = Config::builtin_noncoop();
-        let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
-        let rec = Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery };
+        let (cfg, det, rec) = crate::daa::bands::noncoop_recovery_setup();
         let mut capped = 0;
         for _ in 0..300 {
             let (own, intr) = random_pair(&mut rng);

@@ -212,3 +212,13 @@ pub fn compute<F: Family>(
         colour::resolutions(&bands, f.own_val(), f.circular(), f.domain());
     FamilyBands { bands, recovery, resolution_up, resolution_down, preferred_up }
 }
+
+/// Test setup shared by the band-search tests: the study's noncoop configuration, its
+/// corrective (MID) detector and its first recovery cylinder.
+#[cfg(test)]
+pub(crate) fn noncoop_recovery_setup() -> (Config, Detector, Detector) {
+    let cfg = Config::builtin_noncoop();
+    let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
+    let rec = Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery };
+    (cfg, det, rec)
+}
