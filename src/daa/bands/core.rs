@@ -159,7 +159,9 @@ fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
 /// most per-index facts do not depend on B — the maneuver lines, the violations at j·τ, the
 /// recovery cylinder's loss interval of each line before clipping to [j·τ, B], and the conflict
 /// over [j·τ, T] (the window whenever B ≤ j·τ). Each fact is computed on first use and then
-/// reused, bit for bit. The memo clears itself when a query's detectors, T or intruder differ.
+/// reused, bit for bit. The memo clears itself when a query's detectors, T or intruder differ;
+/// it does not know the family, so one memo serves one family value (`recovery::compute` makes
+/// one per search).
 #[derive(Debug, Default)]
 pub struct ScanMemo {
     key: Option<MemoKey>,
