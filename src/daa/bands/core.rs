@@ -79,81 +79,6 @@ impl LossScan {
     }
 }
 
-/// The two per-index tests of a scan of one side, in ascending index order.
-trait SideTests {
-    /// Number of index steps of the side.
-    fn max(&self) -> i64;
-    /// Whether index `j` is the first-loss index ([`LossScan`]; false for instantaneous
-    /// maneuvers).
-    fn loses_at(&mut self, j: i64) -> bool;
-    /// Step 2: is index `j` conflict-free?
-    fn conflict_free(&mut self, j: i64) -> bool;
-}
-
-/// The tests computed afresh.
-struct Fresh<'a, K> {
-    k: &'a K,
-    right: bool,
-    q: &'a Query<'a>,
-    scan: Option<LossScan>,
-}
-
-impl<'a, K: Kinematic> Fresh<'a, K> {
-    fn new(k: &'a K, right: bool, q: &'a Query<'a>) -> Self {
-        Self { k, right, q, scan: LossScan::new(k, k.max_steps(right), q) }
-    }
-}
-
-impl<K: Kinematic> SideTests for Fresh<'_, K> {
-    fn max(&self) -> i64 {
-        self.k.max_steps(self.right)
-    }
-
-    fn loses_at(&mut self, j: i64) -> bool {
-        let Some(scan) = self.scan else { return false };
-        let Query { det, rec, intr, .. } = *self.q;
-        let (k, right) = (self.k, self.right);
-        let t = j as f64 * scan.ts;
-        if let Some(rec) = rec {
-            if j <= scan.rec_hi && violates(rec, &k.step_state(j, right), intr, t) {
-                return true;
-            }
-        }
-        scan.det_lo <= j && j <= scan.det_hi && violates(det, &k.step_state(j, right), intr, t)
-    }
-
-    fn conflict_free(&mut self, j: i64) -> bool {
-        conflict_free(self.k, self.right, j, self.q)
-    }
-}
-
-/// Step 2 afresh: is index `j` (on side `right`) conflict-free?
-fn conflict_free<K: Kinematic>(k: &K, right: bool, j: i64, q: &Query) -> bool {
-    let Query { det, rec, b, t, intr } = *q;
-    let ts = k.tstep();
-    let (own, tsk) = if ts > 0.0 {
-        let tsk = j as f64 * ts;
-        (k.step_state(j, right), tsk)
-    } else {
-        (k.instantaneous(j, right), 0.0)
-    };
-    // Virtual start: the post-maneuver straight line projected back to t = 0.
-    let s0 = own.s.linear(own.v, -tsk);
-    let s = s0 - intr.s;
-    let v = own.v - intr.v;
-    if let Some(rec) = rec {
-        let lo = tsk.max(0.0);
-        if lo <= b && rec.conflict(s, v, lo, b) {
-            return false;
-        }
-    }
-    let lo = b.max(tsk);
-    if lo > t {
-        return true;
-    }
-    !det.conflict(s, v, lo, t)
-}
-
 /// What the queries of one recovery search share (avoidance.md §6.3, "Recovery bands"): the
 /// bisection asks the same family, detectors, look-ahead T and intruder at each pivot B, and
 /// most per-index facts do not depend on B — the maneuver lines, the violations at j·τ, the
@@ -221,59 +146,68 @@ impl ScanMemo {
     }
 }
 
-/// The tests through a [`ScanMemo`] (equal to [`Fresh`]'s, bit for bit).
-struct Memoised<'a, K> {
-    fresh: Fresh<'a, K>,
-    facts: &'a mut Vec<IndexFacts>,
+/// One side's scan of a query: the per-index tests of steps 1 and 2, in ascending index
+/// order. Within a recovery search the B-independent facts go through the search's
+/// [`ScanMemo`] (computed once each); without a memo they are computed every time, by the
+/// same operations.
+struct SideScan<'a, K> {
+    k: &'a K,
+    right: bool,
+    q: &'a Query<'a>,
+    loss: Option<LossScan>,
+    facts: Option<&'a mut Vec<IndexFacts>>,
 }
 
-impl<'a, K: Kinematic> Memoised<'a, K> {
-    fn new(k: &'a K, right: bool, q: &'a Query<'a>, memo: &'a mut ScanMemo) -> Self {
-        let facts = memo.side(q, right, k.max_steps(right));
-        Self { fresh: Fresh::new(k, right, q), facts }
+impl<'a, K: Kinematic> SideScan<'a, K> {
+    fn new(k: &'a K, right: bool, q: &'a Query<'a>, memo: Option<&'a mut ScanMemo>) -> Self {
+        let max = k.max_steps(right);
+        Self { k, right, q, loss: LossScan::new(k, max, q), facts: memo.map(|m| m.side(q, right, max)) }
     }
-}
 
-impl<K: Kinematic> SideTests for Memoised<'_, K> {
+    /// Number of index steps of the side.
     fn max(&self) -> i64 {
-        self.fresh.max()
+        self.k.max_steps(self.right)
     }
 
+    fn facts(&mut self, j: i64) -> Option<&mut IndexFacts> {
+        let facts = self.facts.as_deref_mut()?;
+        usize::try_from(j).ok().and_then(|i| facts.get_mut(i))
+    }
+
+    /// Whether index `j` is the first-loss index ([`LossScan`]; false for instantaneous
+    /// maneuvers).
+    #[inline(always)]
     fn loses_at(&mut self, j: i64) -> bool {
-        let Fresh { k, right, q, scan } = self.fresh;
-        let (Some(scan), Some(f)) = (scan, usize::try_from(j).ok().and_then(|i| self.facts.get_mut(i))) else {
-            return self.fresh.loses_at(j);
-        };
-        let Query { det, rec, intr, .. } = *q;
+        let Some(scan) = self.loss else { return false };
+        let (k, right, Query { det, rec, intr, .. }) = (self.k, self.right, *self.q);
         let t = j as f64 * scan.ts;
+        let at = |d: &Detector| violates(d, &k.step_state(j, right), intr, t);
+        let mut f = self.facts(j);
         if let Some(rec) = rec {
-            if j <= scan.rec_hi && *f.rec_point.get_or_insert_with(|| violates(rec, &k.step_state(j, right), intr, t)) {
+            if j <= scan.rec_hi && cached(f.as_deref_mut().map(|f| &mut f.rec_point), || at(rec)) {
                 return true;
             }
         }
-        scan.det_lo <= j
-            && j <= scan.det_hi
-            && *f.det_point.get_or_insert_with(|| violates(det, &k.step_state(j, right), intr, t))
+        scan.det_lo <= j && j <= scan.det_hi && cached(f.map(|f| &mut f.det_point), || at(det))
     }
 
+    /// Step 2: is index `j` conflict-free?
+    #[inline(always)]
     fn conflict_free(&mut self, j: i64) -> bool {
-        let Fresh { k, right, q, .. } = self.fresh;
+        let (k, right, Query { det, rec, b, t, intr }) = (self.k, self.right, *self.q);
         let ts = k.tstep();
-        let f = match usize::try_from(j).ok().and_then(|i| self.facts.get_mut(i)) {
-            Some(f) if ts > 0.0 => f,
-            _ => return self.fresh.conflict_free(j),
-        };
-        // As [`conflict_free`], with the B-independent parts from the memo.
-        let Query { det, rec, b, t, intr } = *q;
-        let tsk = j as f64 * ts;
-        let (s, v) = *f.line.get_or_insert_with(|| {
-            let own = k.step_state(j, right);
+        let tsk = if ts > 0.0 { j as f64 * ts } else { 0.0 };
+        let mut f = self.facts(j);
+        // Virtual start: the post-maneuver straight line projected back to t = 0.
+        let (s, v) = cached(f.as_deref_mut().map(|f| &mut f.line), || {
+            let own = if ts > 0.0 { k.step_state(j, right) } else { k.instantaneous(j, right) };
             (own.s.linear(own.v, -tsk) - intr.s, own.v - intr.v)
         });
         if let Some(rec) = rec {
             let lo = tsk.max(0.0);
             if lo <= b {
-                let c = match *f.rec_span.get_or_insert_with(|| rec.fixed_span(s, v)) {
+                let span = f.as_deref_mut().and_then(|f| *f.rec_span.get_or_insert_with(|| rec.fixed_span(s, v)));
+                let c = match span {
                     Some(span) => span.conflict(s, v, lo, b),
                     None => rec.conflict(s, v, lo, b),
                 };
@@ -287,15 +221,25 @@ impl<K: Kinematic> SideTests for Memoised<'_, K> {
             return true;
         }
         if lo.to_bits() == tsk.to_bits() {
-            return !*f.det_tail.get_or_insert_with(|| det.conflict(s, v, tsk, t));
+            // The window [j·τ, T] does not depend on B.
+            return !cached(f.map(|f| &mut f.det_tail), || det.conflict(s, v, tsk, t));
         }
         !det.conflict(s, v, lo, t)
     }
 }
 
+/// `slot`'s value, computed into it on first use; computed afresh without a slot.
+#[inline(always)]
+fn cached<T: Copy>(slot: Option<&mut Option<T>>, f: impl FnOnce() -> T) -> T {
+    match slot {
+        Some(s) => *s.get_or_insert_with(f),
+        None => f(),
+    }
+}
+
 /// `stop`: return as soon as an index is (`Some(true)`) or is not (`Some(false)`) free; the
 /// runs are then partial and only their emptiness / fullness is meaningful.
-fn side_runs(tests: &mut impl SideTests, stop: Option<bool>) -> Vec<(i64, i64)> {
+fn side_runs<K: Kinematic>(tests: &mut SideScan<K>, stop: Option<bool>) -> Vec<(i64, i64)> {
     let max = tests.max();
     // The first-loss cap is found on the way (see [`LossScan`]), so an early exit skips the
     // loss tests beyond it; only the all-free test needs it first (any loss: not all free).
@@ -341,25 +285,29 @@ fn merge_sides(left: Vec<(i64, i64)>, right: Vec<(i64, i64)>) -> Vec<(i64, i64)>
 
 /// Conflict-free index runs of both sides, merged in ascending order (left indices negated).
 pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
-    merge_sides(side_runs(&mut Fresh::new(k, false, q), None), side_runs(&mut Fresh::new(k, true, q), None))
+    runs_of(k, q, None)
 }
 
 /// [`monotone_runs`] through a recovery-search memo ([`ScanMemo`]).
 pub fn monotone_runs_memo<K: Kinematic>(k: &K, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
-    let left = side_runs(&mut Memoised::new(k, false, q, memo), None);
-    merge_sides(left, side_runs(&mut Memoised::new(k, true, q, memo), None))
+    runs_of(k, q, Some(memo))
+}
+
+fn runs_of<K: Kinematic>(k: &K, q: &Query, mut memo: Option<&mut ScanMemo>) -> Vec<(i64, i64)> {
+    let left = side_runs(&mut SideScan::new(k, false, q, memo.as_deref_mut()), None);
+    merge_sides(left, side_runs(&mut SideScan::new(k, true, q, memo), None))
 }
 
 /// True when some index is conflict-free (early exit).
 pub fn monotone_any_free<K: Kinematic>(k: &K, q: &Query) -> bool {
-    !side_runs(&mut Fresh::new(k, true, q), Some(true)).is_empty()
-        || !side_runs(&mut Fresh::new(k, false, q), Some(true)).is_empty()
+    !side_runs(&mut SideScan::new(k, true, q, None), Some(true)).is_empty()
+        || !side_runs(&mut SideScan::new(k, false, q, None), Some(true)).is_empty()
 }
 
 /// True when every index is conflict-free (early exit).
 pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
     let full = |right: bool| {
-        let r = side_runs(&mut Fresh::new(k, right, q), Some(false));
+        let r = side_runs(&mut SideScan::new(k, right, q, None), Some(false));
         r.len() == 1 && r[0] == (0, k.max_steps(right))
     };
     full(true) && full(false)
@@ -367,7 +315,7 @@ pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
 
 /// Scans one side until two adjacent free indices are found; returns (index 0 free, index 1
 /// free, found a free pair).
-fn side_pair(tests: &mut impl SideTests) -> (bool, bool, bool) {
+fn side_pair<K: Kinematic>(tests: &mut SideScan<K>) -> (bool, bool, bool) {
     let (mut f0, mut f1, mut prev) = (false, false, false);
     for j in 0..=tests.max() {
         if tests.loses_at(j) {
@@ -390,21 +338,20 @@ fn side_pair(tests: &mut impl SideTests) -> (bool, bool, bool) {
 /// True when some run of at least two adjacent indices is free (a non-degenerate interval of
 /// a direction family), with early exit.
 pub fn monotone_any_pair<K: Kinematic>(k: &K, q: &Query) -> bool {
-    let (r0, r1, rp) = side_pair(&mut Fresh::new(k, true, q));
-    if rp {
-        return true;
-    }
-    let (_, l1, lp) = side_pair(&mut Fresh::new(k, false, q));
-    lp || (r0 && (r1 || l1))
+    any_pair_of(k, q, None)
 }
 
 /// [`monotone_any_pair`] through a recovery-search memo ([`ScanMemo`]).
 pub fn monotone_any_pair_memo<K: Kinematic>(k: &K, q: &Query, memo: &mut ScanMemo) -> bool {
-    let (r0, r1, rp) = side_pair(&mut Memoised::new(k, true, q, memo));
+    any_pair_of(k, q, Some(memo))
+}
+
+fn any_pair_of<K: Kinematic>(k: &K, q: &Query, mut memo: Option<&mut ScanMemo>) -> bool {
+    let (r0, r1, rp) = side_pair(&mut SideScan::new(k, true, q, memo.as_deref_mut()));
     if rp {
         return true;
     }
-    let (_, l1, lp) = side_pair(&mut Memoised::new(k, false, q, memo));
+    let (_, l1, lp) = side_pair(&mut SideScan::new(k, false, q, memo));
     lp || (r0 && (r1 || l1))
 }
 
@@ -507,7 +454,7 @@ mod tests {
                 for rec in [None, Some(&rec)] {
                     let q = Query { det: &det, rec, b, t: cfg.lookahead_time, intr: &intr };
                     for right in [false, true] {
-                        let mut tests = Fresh::new(&hd, right, &q);
+                        let mut tests = SideScan::new(&hd, right, &q, None);
                         let max = hd.max_steps(right);
                         let one = (0..=max).find(|&j| tests.loses_at(j)).unwrap_or(max + 1);
                         assert_eq!(one, two_pass_first_loss(&hd, right, &q), "B {b}");
