@@ -108,6 +108,11 @@ impl Altitude {
         }
     }
 
+    /// Target altitude of index `k`, m.
+    fn target(&self, k: i64) -> f64 {
+        self.min + k as f64 * self.step
+    }
+
     fn state(&self, p: &LevelOut, t: f64) -> TrafficState {
         let (z, vz) = p.at(t);
         let (s, v) = (self.own.s, self.own.v);
@@ -206,7 +211,7 @@ impl Altitude {
         let z0 = self.own.s.z;
         let reach = self.reach(q.t);
         let lo_far = self.min;
-        let hi_far = self.min + self.maxk as f64 * self.step;
+        let hi_far = self.target(self.maxk);
         let mut pre: [Option<f64>; 2] = [None, None];
         if (z0 - lo_far) > reach && self.free_with(lo_far, q, &mut pre) == want {
             return true;
@@ -216,12 +221,15 @@ impl Altitude {
         }
         // The targets within reach ([`Altitude::far_blocks`]).
         let (below, above) = self.far_blocks(z0, reach);
-        (below..above).any(|k| self.free_with(self.min + k as f64 * self.step, q, &mut pre) == want)
+        (below..above).any(|k| self.free_with(self.target(k), q, &mut pre) == want)
     }
 }
 
 impl Family for Altitude {
     type RecoveryMemo = ();
+    fn any_free_interval_memo(&self, q: &Query, _memo: &mut ()) -> bool {
+        self.any_free_interval(q)
+    }
     fn index_range(&self) -> (i64, i64) {
         (0, self.maxk)
     }
@@ -245,8 +253,8 @@ impl Family for Altitude {
         !super::none_set(self, &self.free_runs(q, true)).is_empty()
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
-        let a = self.min + lo as f64 * self.step;
-        let b = (self.min + hi as f64 * self.step).min(self.max);
+        let a = self.target(lo);
+        let b = self.target(hi).min(self.max);
         if a < b { vec![(a, b)] } else { Vec::new() }
     }
     fn domain(&self) -> (f64, f64) {
@@ -275,7 +283,6 @@ impl Altitude {
     fn free_runs(&self, q: &Query, first_interval: bool) -> Vec<(i64, i64)> {
         let z0 = self.own.s.z;
         let reach = self.reach(q.t);
-        let target = |k: i64| self.min + k as f64 * self.step;
         let (below, above) = self.far_blocks(z0, reach);
         let mut pre: [Option<f64>; 2] = [None, None];
         let mut runs = RunBuilder { first_interval, start: None, runs: Vec::new() };
@@ -284,14 +291,14 @@ impl Altitude {
                 continue;
             }
             if far {
-                let ok = self.free_with(target(lo), q, &mut pre);
+                let ok = self.free_with(self.target(lo), q, &mut pre);
                 if runs.block(self, lo, hi, ok) {
                     return runs.runs;
                 }
                 continue;
             }
             for k in lo..=hi {
-                let ok = self.free_with(target(k), q, &mut pre);
+                let ok = self.free_with(self.target(k), q, &mut pre);
                 if runs.block(self, k, k, ok) {
                     return runs.runs;
                 }
@@ -305,10 +312,9 @@ impl Altitude {
     /// monotone along the ascending targets on each side, so the boundaries are found from an
     /// estimate by local search).
     fn far_blocks(&self, z0: f64, reach: f64) -> (i64, i64) {
-        let target = |k: i64| self.min + k as f64 * self.step;
-        let far = |k: i64| (target(k) - z0).abs() > reach;
-        let is_below = |k: i64| far(k) && target(k) <= z0;
-        let is_above = |k: i64| far(k) && target(k) > z0;
+        let far = |k: i64| (self.target(k) - z0).abs() > reach;
+        let is_below = |k: i64| far(k) && self.target(k) <= z0;
+        let is_above = |k: i64| far(k) && self.target(k) > z0;
         let n = self.maxk + 1;
         let guess = |z: f64| (((z - self.min) / self.step).floor() as i64).clamp(0, n);
         let mut below = guess(z0 - reach);

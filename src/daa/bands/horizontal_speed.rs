@@ -74,9 +74,6 @@ impl Family for HorizontalSpeed {
     fn none_runs_memo(&self, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
         monotone_runs_memo(self, q, memo)
     }
-    fn any_free_interval_memo(&self, q: &Query, memo: &mut ScanMemo) -> bool {
-        !super::none_set(self, &self.none_runs_memo(q, memo)).is_empty()
-    }
     fn certainly_free(&self, q: &Query) -> bool {
         // The maneuver keeps the vertical path, so no vertical loss means no loss at all.
         let (s, v) = self.own.relative_to(q.intr);

@@ -52,9 +52,10 @@ pub trait Family: Sized {
     fn none_runs_memo(&self, q: &Query, _memo: &mut Self::RecoveryMemo) -> Vec<(i64, i64)> {
         self.none_runs(q)
     }
-    /// [`Family::any_free_interval`] through the recovery memo (same answer).
-    fn any_free_interval_memo(&self, q: &Query, _memo: &mut Self::RecoveryMemo) -> bool {
-        self.any_free_interval(q)
+    /// [`Family::any_free_interval`] through the recovery memo (same answer; default: from
+    /// the memoised full runs, as `any_free_interval`'s default).
+    fn any_free_interval_memo(&self, q: &Query, memo: &mut Self::RecoveryMemo) -> bool {
+        !none_set(self, &self.none_runs_memo(q, memo)).is_empty()
     }
     /// True when no maneuver of the family can conflict (a cheap sound filter; default none).
     fn certainly_free(&self, _q: &Query) -> bool {
