@@ -118,6 +118,12 @@ impl Hazard {
         self.k_per_ft
     }
 
+    /// Visual range R, ft (∞ allowed): RLIM never exceeds it.
+    #[inline]
+    pub fn visual_range_ft(&self) -> Real {
+        self.visual_range_ft
+    }
+
     /// RLIM = min(1.1284·√A/δ, R), ft, for area `a_ft2` (spec §1.2, V5).
     #[inline]
     pub fn rlim_ft(&self, a_ft2: Real) -> Real {

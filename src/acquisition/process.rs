@@ -228,9 +228,15 @@ impl AcquisitionProcess {
     /// drawn only when the probability is positive.
     #[inline]
     pub fn step(&mut self, mid: &Look, a_ft2: Real) -> Result<StepOutcome, AcquisitionError> {
-        if !(a_ft2 > 0.0 && a_ft2.is_finite()) {
-            return Err(AcquisitionError::NonFinite { what: "projected area a_ft2", value: a_ft2 });
-        }
+        check_area(a_ft2)?;
+        self.step_with(mid, || a_ft2)
+    }
+
+    /// [`AcquisitionProcess::step`] with the area looked up only when it matters: within the
+    /// visual range R. Beyond it, RLIM = min(1.1284·√A/δ, R) ≤ R < r whatever A, so λ = 0
+    /// and the RLIM flag is false, and `a_ft2` is not called (same outcome, bit for bit).
+    #[inline]
+    pub fn step_with(&mut self, mid: &Look, a_ft2: impl FnOnce() -> Real) -> Result<StepOutcome, AcquisitionError> {
         if !(mid.range_ft >= 0.0 && mid.bearing_deg.is_finite() && mid.elevation_deg.is_finite()) {
             return Err(AcquisitionError::NonFinite { what: "look geometry", value: mid.range_ft });
         }
@@ -239,9 +245,19 @@ impl AcquisitionProcess {
         let left = self.crew.pl > 0.0 && self.fov.left_seat_sees(b, e);
         let right = self.crew.pr > 0.0 && self.fov.right_seat_sees(b, e);
         let in_view = left || right;
-        let weight = self.seat_weight(left, right, b, dt);
-        let rlim_ft = self.hazard.rlim_ft(a_ft2);
+        // (A, RLIM); beyond R neither is needed (A = NaN is never read there).
+        let (a_ft2, rlim_ft) = if mid.range_ft > self.hazard.visual_range_ft() {
+            (Real::NAN, self.hazard.visual_range_ft())
+        } else {
+            let a = a_ft2();
+            check_area(a)?;
+            (a, self.hazard.rlim_ft(a))
+        };
         let in_rlim = mid.range_ft <= rlim_ft;
+        // Outside RLIM λ = 0 whatever the weight, so only a gaze (whose state advances every
+        // step) needs it there.
+        let gaze = matches!(self.scan, Scan::Pattern(_, ScanMode::Gaze { .. }));
+        let weight = if in_rlim || gaze { self.seat_weight(left, right, b, dt) } else { 0.0 };
         let beta = self.hazard.beta_per_sr_s(self.alerted);
         let lambda = self.hazard.rate_within_rlim(beta * weight, a_ft2, mid.range_ft, rlim_ft);
         let integral = lambda * dt;
@@ -365,6 +381,16 @@ impl AcquisitionProcess {
     }
 }
 
+/// A projected area must be > 0 and finite.
+#[inline]
+fn check_area(a_ft2: Real) -> Result<(), AcquisitionError> {
+    if a_ft2 > 0.0 && a_ft2.is_finite() {
+        Ok(())
+    } else {
+        Err(AcquisitionError::NonFinite { what: "projected area a_ft2", value: a_ft2 })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -380,6 +406,53 @@ mod tests {
 
     fn sure() -> HazardParams {
         HazardParams { beta_per_sr_s: 1e12, ..HazardParams::default() }
+    }
+
+    /// The lazy area and weight of `step_with` change nothing: along random looks (ranges up
+    /// to 2 R, all bearings) the hazard integral and RLIM flag equal the full formula with
+    /// the area always looked up, and the area is never asked for beyond R.
+    #[test]
+    fn step_with_needs_the_area_only_within_the_visual_range() {
+        use rand::SeedableRng;
+        for (scan, mode) in [("weighted", "expected"), ("uniform", "mean-preserving"), ("weighted", "gaze")] {
+            let cfg = ObserverConfig {
+                hazard: HazardParams { beta_per_sr_s: 8500.0, visual_range_nmi: 3.0, ..HazardParams::default() },
+                scan: Scan::from_names(scan, mode, 2.0).unwrap(),
+                ..ObserverConfig::default()
+            };
+            let (mut lazy, mut full) = (process(&cfg), process(&cfg));
+            let r_ft = lazy.hazard().visual_range_ft();
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+            let (mut asked, mut skipped) = (0, 0);
+            for _ in 0..20_000 {
+                let look = Look {
+                    range_ft: rng.random_range(0.0..2.0 * r_ft),
+                    bearing_deg: rng.random_range(-180.0..180.0),
+                    elevation_deg: rng.random_range(-30.0..30.0),
+                    ..Look::default()
+                };
+                let a_ft2 = rng.random_range(5.0..300.0);
+                // The full formula on a twin that only draws weights: its gaze advances with
+                // the lazy one's (a gaze's weight is computed at every step).
+                let (b, e) = (look.bearing_deg, look.elevation_deg);
+                let (left, right) = (full.fov.left_seat_sees(b, e), full.fov.right_seat_sees(b, e));
+                let w = full.seat_weight(left, right, b, full.dt_s);
+                let h = full.hazard();
+                let want = h.rate_per_s(h.beta_per_sr_s(false) * w, a_ft2, look.range_ft) * full.dt_s;
+                let want_rlim = look.range_ft <= h.rlim_ft(a_ft2);
+                let got = lazy
+                    .step_with(&look, || {
+                        assert!(look.range_ft <= r_ft, "area asked for at {} ft beyond R", look.range_ft);
+                        asked += 1;
+                        a_ft2
+                    })
+                    .unwrap();
+                skipped += usize::from(look.range_ft > r_ft);
+                assert_eq!(got.hazard_integral.to_bits(), want.to_bits(), "{scan}/{mode} at {look:?}");
+                assert_eq!(got.in_rlim, want_rlim);
+            }
+            assert!(asked > 5000 && skipped > 5000, "{asked} asked, {skipped} skipped");
+        }
     }
 
     #[test]

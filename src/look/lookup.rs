@@ -58,6 +58,9 @@ pub struct AreaLookup {
     n_az: usize,
     /// Elevation rows (13 on the 15° grid).
     n_el: usize,
+    /// `n_az` and `n_el − 1` as reals (the scalar lookup's bounds, converted once).
+    n_az_real: Real,
+    last_v: Real,
     inv_step_per_deg: Real,
     head_on_ft2: Real,
 }
@@ -87,6 +90,8 @@ impl AreaLookup {
             cells,
             n_az,
             n_el: g.n_el(),
+            n_az_real: n_az as Real,
+            last_v: (g.n_el() - 1) as Real,
             inv_step_per_deg: 1.0 / Real::from(g.step_deg()),
             head_on_ft2: table.at(0, g.n_el() / 2),
         }
@@ -98,16 +103,19 @@ impl AreaLookup {
     /// (see [`super::Look`]). Non-finite angles give NaN (states are checked upstream).
     #[inline]
     pub fn area_ft2(&self, az_deg: Real, el_deg: Real) -> Real {
-        let n = self.n_az as Real;
+        let n = self.n_az_real;
         let mut u = az_deg * self.inv_step_per_deg;
         if !(0.0..n).contains(&u) {
             u = u.rem_euclid(n);
         }
-        let i = (u as usize).min(self.n_az - 1);
+        // u, v ≥ 0 (or NaN, which casts to 0): signed casts give the same indices and are
+        // cheaper than unsigned ones.
+        let i = (u as i64).min(self.n_az as i64 - 1);
         let fu = u - i as Real;
-        let v = ((el_deg + 90.0) * self.inv_step_per_deg).clamp(0.0, (self.n_el - 1) as Real);
-        let j = (v as usize).min(self.n_el - 2);
+        let v = ((el_deg + 90.0) * self.inv_step_per_deg).clamp(0.0, self.last_v);
+        let j = (v as i64).min(self.n_el as i64 - 2);
         let fv = v - j as Real;
+        let (i, j) = (i as usize, j as usize);
         let c = &self.cells[j * self.n_az + i];
         let a_lo = c[0] + fu * (c[1] - c[0]);
         let a_hi = c[2] + fu * (c[3] - c[2]);

@@ -23,32 +23,36 @@ pub struct Kinematics {
     att: Attitude,
 }
 
+/// The first non-finite component (the cold path of [`Kinematics::ned`]).
+#[cold]
+#[inline(never)]
+fn non_finite_field(pos_ned_ft: Vec3, vel_ned_ftps: Vec3, att: Attitude) -> StateError {
+    let fields: [(&'static str, Real); 9] = [
+        ("pos_ned_ft.n", pos_ned_ft.x),
+        ("pos_ned_ft.e", pos_ned_ft.y),
+        ("pos_ned_ft.d", pos_ned_ft.z),
+        ("vel_ned_ftps.n", vel_ned_ftps.x),
+        ("vel_ned_ftps.e", vel_ned_ftps.y),
+        ("vel_ned_ftps.d", vel_ned_ftps.z),
+        ("psi_rad", att.psi_rad),
+        ("theta_rad", att.theta_rad),
+        ("phi_rad", att.phi_rad),
+    ];
+    let (field, value) = fields.into_iter().find(|(_, v)| !v.is_finite()).unwrap_or(("pose", Real::NAN));
+    StateError { field, value }
+}
+
 impl Kinematics {
     /// From NED position (ft), NED velocity (ft/s) and attitude (rad). Errors on any
     /// non-finite component (as [`Pose::ned`]).
+    #[inline(always)]
     pub fn ned(pos_ned_ft: Vec3, vel_ned_ftps: Vec3, att: Attitude) -> Result<Self, StateError> {
         // Fast path: x·0 is 0 exactly for every finite x and NaN otherwise.
         let zero = (pos_ned_ft * 0.0 + vel_ned_ftps * 0.0).sum() + (att.psi_rad + att.theta_rad + att.phi_rad) * 0.0;
         if zero == 0.0 {
             return Ok(Self { pos_ned_ft, vel_ned_ftps, att });
         }
-        let fields: [(&'static str, Real); 9] = [
-            ("pos_ned_ft.n", pos_ned_ft.x),
-            ("pos_ned_ft.e", pos_ned_ft.y),
-            ("pos_ned_ft.d", pos_ned_ft.z),
-            ("vel_ned_ftps.n", vel_ned_ftps.x),
-            ("vel_ned_ftps.e", vel_ned_ftps.y),
-            ("vel_ned_ftps.d", vel_ned_ftps.z),
-            ("psi_rad", att.psi_rad),
-            ("theta_rad", att.theta_rad),
-            ("phi_rad", att.phi_rad),
-        ];
-        for (field, value) in fields {
-            if !value.is_finite() {
-                return Err(StateError { field, value });
-            }
-        }
-        Ok(Self { pos_ned_ft, vel_ned_ftps, att })
+        Err(non_finite_field(pos_ned_ft, vel_ned_ftps, att))
     }
 
     /// From a DEGAS state (`n_ft, e_ft, h_ft`, h up) and its rates (`Ndot, Edot, hdot`, ft/s):

@@ -177,8 +177,6 @@ struct Agent {
     /// The shadow's trig memo ([`TrigMemo`]).
     shadow_trig: TrigMemo,
     observer: Option<(AcquisitionProcess, Arc<AreaLookup>)>,
-    /// The target areas along the nominal track ([`NominalTrack::target_areas`]), on a track.
-    track_areas: Option<Arc<[f64]>>,
     first_acq_s: Option<f64>,
 }
 
@@ -433,7 +431,6 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             }
             None => None,
         };
-        let track_areas = track.zip(observer.as_ref()).map(|(t, (_, area))| t.target_areas(i, area));
         let key = PilotKey { seed: cfg.seed, encounter_id: enc.id, aircraft: i as u64 };
         agents.push(Agent {
             responds,
@@ -447,7 +444,6 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             shadow_cursor: ScriptCursor::default(),
             shadow_trig: TrigMemo::default(),
             observer,
-            track_areas,
             first_acq_s: None,
         });
     }
@@ -607,11 +603,8 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
             let Some(look) = looks[i].as_ref() else {
                 return Err(SimError::NonFinite { id: enc.id, t_s: t_m, aircraft: i, field: "pose", value: f64::NAN });
             };
-            let a_ft2 = match (stays, &agent.track_areas) {
-                (Some(_), Some(a)) => a[m],
-                _ => area.area_ft2(look.view_az_deg, look.view_el_deg),
-            };
-            let out = proc_.step(look, a_ft2).map_err(|e| SimError::Observer {
+            let a_ft2 = || area.area_ft2(look.view_az_deg, look.view_el_deg);
+            let out = proc_.step_with(look, a_ft2).map_err(|e| SimError::Observer {
                 id: enc.id,
                 t_s: t_m,
                 aircraft: i,

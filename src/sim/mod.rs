@@ -33,8 +33,9 @@
 //! are computed only at deciding ticks ([`StagedGuidance`]). Steps on the track reach a
 //! [`StepSink`] as [`TrackStep`]s (no state copies; the default rebuilds the full record). The
 //! track also holds what its runs share: the guidance per tick before divergence, the DAIDALUS
-//! answers after divergence keyed by their exact inputs, the target areas along the track and
-//! the StopConditions flags, so the configurations of an encounter compute each of them once.
+//! answers after divergence keyed by their exact inputs and the StopConditions flags, so the
+//! configurations of an encounter compute each of them once. A target's area is looked up only
+//! within the visual range ([`crate::acquisition::AcquisitionProcess::step_with`]).
 
 mod alert_window;
 mod closed_loop;

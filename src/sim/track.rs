@@ -5,12 +5,12 @@
 //! response delay, pilot model or airframe areas — only on the encounter, the dynamics, the
 //! DAIDALUS configuration and the StopConditions setting.
 
-use std::sync::{Arc, Mutex, PoisonError};
+use std::sync::Arc;
 
 use crate::daa::Config as DaaConfig;
 use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor, TrigMemo};
+use crate::look::Look;
 use crate::look::batch::step_pair_looks_by;
-use crate::look::{AreaLookup, Look};
 
 use super::SimError;
 use super::alert_window::AlertWindow;
@@ -20,20 +20,6 @@ use super::closed_loop::{
 use super::config::SimConfig;
 use super::daa_tick::{DaaCache, GuidanceMemo, Surveillance, raw_alert};
 use super::encounter::SimEncounter;
-
-/// Target areas per (observer, area table) along a track; a clone starts empty (the areas
-/// are recomputed on demand, identically).
-#[derive(Debug, Default)]
-struct AreaCache(Mutex<Vec<TargetAreas>>);
-
-/// Observer index, the target's area table and the areas along the track.
-type TargetAreas = (usize, Arc<AreaLookup>, Arc<[f64]>);
-
-impl Clone for AreaCache {
-    fn clone(&self) -> Self {
-        Self::default()
-    }
-}
 
 /// See the module documentation. Built by [`NominalTrack::fly`], used by
 /// [`super::run_on_track`].
@@ -54,8 +40,6 @@ pub struct NominalTrack {
     inside: Vec<bool>,
     /// DAIDALUS answers after runs left the track, keyed by their exact inputs.
     daa_cache: DaaCache,
-    /// Target areas along the track per (observer, area table).
-    areas: AreaCache,
     summary: RunSummary,
 }
 
@@ -136,7 +120,6 @@ impl NominalTrack {
             guidance,
             inside,
             daa_cache: DaaCache::default(),
-            areas: AreaCache::default(),
             summary,
         })
     }
@@ -191,29 +174,6 @@ impl NominalTrack {
     /// (`inside_stop_cylinder` of the track's states).
     pub(super) fn inside_stop_cylinder(&self, n: usize) -> bool {
         self.inside[n]
-    }
-
-    /// The area observer `i` sees of its target (table `area`) at every step m ≥ 1 of the track
-    /// (`area.area_ft2` of the view angles of `looks(m)[i]`; NaN where there is no look),
-    /// computed once per (observer, table) and shared by all runs on the track.
-    pub(super) fn target_areas(&self, i: usize, area: &Arc<AreaLookup>) -> Arc<[f64]> {
-        let mut cache = self.areas.0.lock().unwrap_or_else(PoisonError::into_inner);
-        if let Some((_, _, a)) = cache.iter().find(|(j, l, _)| *j == i && Arc::ptr_eq(l, area)) {
-            return a.clone();
-        }
-        // Batched bilinear lookups (bit-identical to `area_ft2` per step); NaN where no look.
-        let az: Vec<f64> = self.looks.iter().map(|l| l[i].map_or(0.0, |l| l.view_az_deg)).collect();
-        let el: Vec<f64> = self.looks.iter().map(|l| l[i].map_or(0.0, |l| l.view_el_deg)).collect();
-        let mut out = vec![0.0; az.len()];
-        area.areas_ft2(&az, &el, &mut out);
-        for (o, l) in out.iter_mut().zip(&self.looks) {
-            if l[i].is_none() {
-                *o = f64::NAN;
-            }
-        }
-        let a: Arc<[f64]> = out.into();
-        cache.push((i, area.clone(), a.clone()));
-        a
     }
 
     /// DAIDALUS answers of runs that left the track ([`DaaCache`]).
@@ -318,28 +278,14 @@ mod tests {
         assert_eq!(got.to_string(), want.to_string());
     }
 
-    /// The per-track target areas and stop-cylinder flags equal the per-step computations,
-    /// and the areas are computed once per (observer, table).
+    /// The per-track stop-cylinder flags equal the per-step computation.
     #[test]
-    fn track_areas_and_stop_flags_equal_per_step_values() {
+    fn stop_flags_equal_per_step_values() {
         let records = synthetic_records(5, 1..=3);
         let cfg = SimConfig::degas_integration_test(Arc::new(DaaConfig::builtin_noncoop()));
-        let grid = AzElGrid::default();
-        let cells: Vec<f64> =
-            grid.cells().map(|(az, el)| 20.0 + 30.0 * (1.0 + az.to_radians().cos()) + 0.2 * el.abs()).collect();
-        let area =
-            Arc::new(AreaLookup::new(&AreaTable::new(grid, cells).expect("table"), crate::look::PoleRows::RowMean));
         for r in &records {
             let enc = SimEncounter::from_record(r).expect("encounter");
             let t = NominalTrack::fly(&cfg, &enc).expect("track");
-            for i in 0..2 {
-                let a = t.target_areas(i, &area);
-                assert!(Arc::ptr_eq(&a, &t.target_areas(i, &area)));
-                for m in 1..t.len() {
-                    let l = t.looks(m)[i].expect("finite look");
-                    assert_eq!(a[m].to_bits(), area.area_ft2(l.view_az_deg, l.view_el_deg).to_bits());
-                }
-            }
             for n in 0..t.len() {
                 let s = t.step_states(n);
                 assert_eq!(t.inside_stop_cylinder(n), inside_stop_cylinder(&s[0].state, &s[1].state));
