@@ -170,7 +170,7 @@ impl PointMass {
     /// chains of two aircraft (divisions and square roots) overlap in the core instead of
     /// running one after the other. (As the one-lane form of `rates_memo` it compiles to twice
     /// the instructions, so `rates_memo` keeps its own body.)
-    #[inline]
+    #[inline(always)]
     fn rates_lanes<const N: usize>(
         &self,
         s: [&AircraftState; N],
@@ -272,10 +272,10 @@ impl PointMass {
     }
 
     /// [`PointMass::step_memo`] of two aircraft at once ([`PointMass::rates_lanes`]): each
-    /// equals its own `step_memo` bit for bit, and the two computations overlap. Its one caller
-    /// is the nominal loop, where it is inlined: a second caller (the general loop) made the
-    /// compiler keep it out of line, and the sweep then took 6 % more instructions.
-    #[inline]
+    /// equals its own `step_memo` bit for bit, and the two computations overlap. Always
+    /// inlined: with its two callers (the nominal and the general loop) the compiler kept it
+    /// out of line, and the sweep then took 6 % more instructions.
+    #[inline(always)]
     pub fn step_memo_pair(
         &self,
         s: &mut [AircraftState; 2],

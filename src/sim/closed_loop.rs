@@ -571,12 +571,17 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                 diverged = true;
                 let before =
                     last_poses.take().unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]);
+                let command = |i: usize, a: &mut Agent| {
+                    let nominal = a.cursor.command_at(&enc.aircraft[i].script, t_m);
+                    let held = held_m.and_then(|k| a.ticks.get(k)).filter(|o| o.maneuver);
+                    held.map_or(nominal, |o| o.cmd)
+                };
+                let [a0, a1] = &mut agents[..] else { unreachable!("two agents") };
+                let (c0, c1) = (command(0, a0), command(1, a1));
+                // Both aircraft in one call: their computations overlap (each as `step_memo`).
+                rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], &mut trig);
                 for (i, a) in agents.iter_mut().enumerate() {
                     let script = &enc.aircraft[i].script;
-                    let nominal = a.cursor.command_at(script, t_m);
-                    let held = held_m.and_then(|k| a.ticks.get(k)).filter(|o| o.maneuver);
-                    let c = held.map_or(nominal, |o| o.cmd);
-                    rates[i] = dyn_.step_memo(&mut states[i], &c, &mut trig[i]);
                     check_finite(enc.id, t_m, i, &states[i])?;
                     if a.responds {
                         // The shadow flies the script from the initial state: it is the nominal
