@@ -271,10 +271,25 @@ impl PointMass {
         self.step_memo(s, c, &mut TrigMemo::default())
     }
 
-    /// [`PointMass::step_memo`] of two aircraft at once ([`PointMass::rates_lanes`]): each
-    /// equals its own `step_memo` bit for bit, and the two computations overlap. Always
-    /// inlined: with its two callers (the nominal and the general loop) the compiler kept it
-    /// out of line, and the sweep then took 6 % more instructions.
+    /// [`PointMass::step_memo`] of `N` aircraft at once ([`PointMass::rates_lanes`]): each
+    /// equals its own `step_memo` bit for bit, and the computations overlap. Always inlined:
+    /// with two callers (the nominal and the general loop) the compiler kept it out of line,
+    /// and the sweep then took 6 % more instructions.
+    #[inline(always)]
+    pub fn step_memo_lanes<const N: usize>(
+        &self,
+        s: &mut [AircraftState; N],
+        c: [&Command; N],
+        memo: &mut [TrigMemo; N],
+    ) -> [StateRates; N] {
+        let f = self.rates_lanes(s.each_ref(), c, memo.each_mut());
+        for (s, f) in s.iter_mut().zip(&f) {
+            self.advance(s, f);
+        }
+        f
+    }
+
+    /// [`PointMass::step_memo_lanes`] of the two aircraft of an encounter.
     #[inline(always)]
     pub fn step_memo_pair(
         &self,
@@ -282,12 +297,7 @@ impl PointMass {
         c: [&Command; 2],
         memo: &mut [TrigMemo; 2],
     ) -> [StateRates; 2] {
-        let [m0, m1] = memo;
-        let f = self.rates_lanes([&s[0], &s[1]], c, [m0, m1]);
-        for (s, f) in s.iter_mut().zip(&f) {
-            self.advance(s, f);
-        }
-        f
+        self.step_memo_lanes(s, c, memo)
     }
 
     /// [`PointMass::step`] through a [`TrigMemo`] ([`PointMass::rates_memo`]); keep one memo

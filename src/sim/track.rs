@@ -8,7 +8,7 @@
 use std::sync::Arc;
 
 use crate::daa::Config as DaaConfig;
-use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor, TrigMemo};
+use crate::dynamics::{Command, DT_S, PointMass, ScriptCursor, StateRates, TrigMemo};
 use crate::look::Look;
 use crate::look::batch::step_pair_looks_by;
 
@@ -56,9 +56,10 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
     for (i, s) in states.iter().enumerate() {
         check_finite(enc.id, 0.0, i, s)?;
     }
-    let mut rates = [dyn_.rates(&states[0], &Command::default()), dyn_.rates(&states[1], &Command::default())];
-    let mut cursors = [ScriptCursor::default(), ScriptCursor::default()];
+    let mut rates: [StateRates; 2] = std::array::from_fn(|i| dyn_.rates(&states[i], &Command::default()));
+    let mut cursors = [ScriptCursor::default(); 2];
     let mut trig = [TrigMemo::default(); 2];
+    let mut commands = [Command::default(); 2];
     let mut steps = Vec::with_capacity(n_steps + 1);
     let mut inside = Vec::with_capacity(n_steps + 1);
     let mut summary = RunSummary::default();
@@ -80,10 +81,11 @@ fn fly_states(cfg: &SimConfig, enc: &SimEncounter) -> Result<FlownStates, SimErr
             break;
         }
         let t_m = (n + 1) as f64 * DT_S;
-        let [k0, k1] = &mut cursors;
-        let (c0, c1) = (k0.command_at(&enc.aircraft[0].script, t_m), k1.command_at(&enc.aircraft[1].script, t_m));
+        for i in 0..2 {
+            commands[i] = cursors[i].command_at(&enc.aircraft[i].script, t_m);
+        }
         // Both aircraft in one call: their computations overlap (each as `step_memo`).
-        rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], &mut trig);
+        rates = dyn_.step_memo_lanes(&mut states, std::array::from_fn(|i| &commands[i]), &mut trig);
         for (i, s) in states.iter().enumerate() {
             check_finite(enc.id, t_m, i, s)?;
         }
@@ -98,7 +100,12 @@ impl NominalTrack {
     /// Flies the nominal run of `enc` without observers and precomputes the looks and the raw
     /// alerts (alerter 1, with `cfg.daa_prefilter`). Errors: non-finite states, as [`super::run`].
     pub fn fly(cfg: &SimConfig, enc: &SimEncounter) -> Result<Self, SimError> {
-        let (steps, inside, summary) = fly_states(cfg, enc)?;
+        Self::from_flown(cfg, enc, fly_states(cfg, enc)?)
+    }
+
+    /// The track of `enc` from its flown states.
+    fn from_flown(cfg: &SimConfig, enc: &SimEncounter, flown: FlownStates) -> Result<Self, SimError> {
+        let (steps, inside, summary) = flown;
         // Both observers at every step midpoint, batched (bit-identical to `looks_between`).
         let mut looks = Vec::with_capacity(steps.len());
         looks.push([None, None]);
