@@ -217,7 +217,6 @@ impl NominalTrack {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tables::{AreaTable, AzElGrid};
 
     /// Encounters `ids` of the built-in synthetic set, generated with `seed`.
     fn synthetic_records(seed: u64, ids: std::ops::RangeInclusive<u64>) -> Vec<crate::encounter::EncounterRecord> {
