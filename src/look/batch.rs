@@ -277,7 +277,17 @@ pub fn step_pair_looks(steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<
 /// [`step_pair_looks`] at instruction-set level `simd` (portably when the CPU lacks it), for
 /// benchmarks and comparisons; every level gives the same bits.
 pub fn step_pair_looks_with(simd: Simd, steps: &[[Option<Kinematics>; 2]], out: &mut Vec<[Option<Look>; 2]>) {
-    dispatch::run_with(simd, PairLooks { len: steps.len(), state_at: |n: usize| steps[n], out });
+    with_pair_scratch(|scratch| {
+        dispatch::run_with(simd, PairLooks { len: steps.len(), state_at: |n: usize| steps[n], out, scratch });
+    });
+}
+
+/// Runs `f` with the thread's [`PairScratch`] (about 40 KB): short calls (the closed loop's
+/// blocks of ten steps) would otherwise spend more on clearing a fresh one than on the looks.
+/// Taken outside the dispatched kernel, whose body must not be a closure of another function
+/// (it would not be compiled at the kernel's instruction-set level).
+fn with_pair_scratch<R>(f: impl FnOnce(&mut PairScratch) -> R) -> R {
+    PAIR_SCRATCH.with_borrow_mut(|scratch| f(scratch.get_or_insert_with(Default::default)))
 }
 
 /// [`step_pair_looks`] of the `len` states `state_at(0) … state_at(len − 1)`, each built once
@@ -287,7 +297,7 @@ pub fn step_pair_looks_by(
     state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
     out: &mut Vec<[Option<Look>; 2]>,
 ) {
-    dispatch::run_with(dispatch::selected(), PairLooks { len, state_at, out });
+    with_pair_scratch(|scratch| dispatch::run_with(dispatch::selected(), PairLooks { len, state_at, out, scratch }));
 }
 
 /// [`step_pair_looks_by`] as a dispatchable kernel.
@@ -295,13 +305,14 @@ struct PairLooks<'a, F> {
     len: usize,
     state_at: F,
     out: &'a mut Vec<[Option<Look>; 2]>,
+    scratch: &'a mut PairScratch,
 }
 
 impl<F: Fn(usize) -> [Option<Kinematics>; 2]> Kernel for PairLooks<'_, F> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        step_pair_looks_inline(self.len, self.state_at, self.out);
+        step_pair_looks_inline(self.len, self.state_at, self.out, self.scratch);
     }
 }
 
@@ -310,15 +321,50 @@ fn step_pair_looks_inline(
     len: usize,
     state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
     out: &mut Vec<[Option<Look>; 2]>,
+    scratch: &mut PairScratch,
 ) {
     if len < 2 {
         return;
     }
     out.reserve(len - 1);
-    let mut s = Scratch::new();
-    let (mut own, mut intr) = ([Kinematics::default(); CHUNK], [Kinematics::default(); CHUNK]);
-    // The states of the chunk's steps m − 1 … end − 1 (the first one carried over).
-    let mut at: [[Option<Kinematics>; 2]; CHUNK + 1] = [[None; 2]; CHUNK + 1];
+    let PairScratch { s, own, intr, at } = scratch;
+    pair_looks_with(len, state_at, out, s, own, intr, at);
+}
+
+/// The scratch of [`step_pair_looks_inline`] (one per thread, [`with_pair_scratch`]).
+struct PairScratch {
+    s: Scratch,
+    own: [Kinematics; CHUNK],
+    intr: [Kinematics; CHUNK],
+    /// The states of the chunk's steps m − 1 … end − 1 (the first one carried over).
+    at: [[Option<Kinematics>; 2]; CHUNK + 1],
+}
+
+impl Default for PairScratch {
+    fn default() -> Self {
+        Self {
+            s: Scratch::new(),
+            own: [Kinematics::default(); CHUNK],
+            intr: [Kinematics::default(); CHUNK],
+            at: [[None; 2]; CHUNK + 1],
+        }
+    }
+}
+
+thread_local! {
+    static PAIR_SCRATCH: std::cell::RefCell<Option<Box<PairScratch>>> = const { std::cell::RefCell::new(None) };
+}
+
+#[inline(always)]
+fn pair_looks_with(
+    len: usize,
+    state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
+    out: &mut Vec<[Option<Look>; 2]>,
+    s: &mut Scratch,
+    own: &mut [Kinematics; CHUNK],
+    intr: &mut [Kinematics; CHUNK],
+    at: &mut [[Option<Kinematics>; 2]; CHUNK + 1],
+) {
     at[0] = state_at(0);
     let mut m = 1;
     while m < len {
@@ -335,7 +381,7 @@ fn step_pair_looks_inline(
             }
         }
         if complete {
-            pair_chunk(&mut s, &own[..n], &intr[..n], out);
+            pair_chunk(s, &own[..n], &intr[..n], out);
         } else {
             out.extend((0..n).map(|k| step_pair_scalar(&at[k], &at[k + 1])));
         }

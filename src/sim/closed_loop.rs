@@ -7,8 +7,9 @@ use std::sync::Arc;
 
 use crate::acquisition::{AcquisitionEvent, AcquisitionProcess, ObserverStreams};
 use crate::daa::alert_filter::AlertFilter;
-use crate::dynamics::{AircraftState, Command, DT_S, ScriptCursor, StateRates, TrigMemo, Vertical};
-use crate::look::{AreaLookup, Kinematics, Look, Pose};
+use crate::dynamics::{AircraftState, Command, DT_S, PointMass, ScriptCursor, StateRates, TrigMemo, Vertical};
+use crate::look::batch::step_pair_looks;
+use crate::look::{AreaLookup, Kinematics, Look};
 use crate::math::Attitude;
 use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
 
@@ -249,34 +250,6 @@ pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
     Kinematics::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
 }
 
-/// Each observer's look over one step (geometry at the interval midpoint):
-/// `[ownship at intruder, intruder at ownship]`, `None` when a state is non-finite or the look
-/// is not `needed`. Each aircraft's midpoint pose is built once (one DCM) and serves as
-/// observer and as target; with both looks needed, [`Look::pair`] (bit-identical to two
-/// [`Look::between`] calls) shares the two rotations and angle pairs.
-pub(super) fn looks_between(
-    before: &[Option<Kinematics>; 2],
-    after: &[Option<Kinematics>; 2],
-    needed: [bool; 2],
-) -> [Option<Look>; 2] {
-    if !(needed[0] || needed[1]) {
-        return [None, None];
-    }
-    let mid = |i: usize| match (before[i], after[i]) {
-        (Some(a), Some(b)) => Some(Pose::midpoint_of(&a, &b)),
-        _ => None,
-    };
-    let (Some(m0), Some(m1)) = (mid(0), mid(1)) else { return [None, None] };
-    match needed {
-        [true, true] => {
-            let (a, b) = Look::pair(&m0, &m1);
-            [Some(a), Some(b)]
-        }
-        [true, false] => [Some(Look::between(&m0, &m1)), None],
-        _ => [None, Some(Look::between(&m1, &m0))],
-    }
-}
-
 /// Flies `enc` once. `sink` receives every recorded 10 Hz step in order.
 ///
 /// Errors: configuration mismatches (trigger mode vs pilot trigger, missing visual setup,
@@ -458,7 +431,7 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
     let mut obs_steps: [Option<ObserverStep>; 2] = [None, None];
     let mut latch = StopLatch::default();
     let window = if cfg.daa_prefilter { AlertWindow::new(&cfg.daa) } else { None };
-    let mut last_poses: Option<[Option<Kinematics>; 2]> = None;
+    let mut ahead = Ahead::default();
     // States equal the track's until the first step flown with a pilot command; while they do,
     // they are read from the track (`states`/`rates` are loaded when the run leaves it).
     let mut diverged = track.is_none();
@@ -569,36 +542,11 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
                     }
                 }
                 diverged = true;
-                let before =
-                    last_poses.take().unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]);
-                let command = |i: usize, a: &mut Agent| {
-                    let nominal = a.cursor.command_at(&enc.aircraft[i].script, t_m);
-                    let held = held_m.and_then(|k| a.ticks.get(k)).filter(|o| o.maneuver);
-                    held.map_or(nominal, |o| o.cmd)
-                };
-                let [a0, a1] = &mut agents[..] else { unreachable!("two agents") };
-                let (c0, c1) = (command(0, a0), command(1, a1));
-                // Both aircraft in one call: their computations overlap (each as `step_memo`).
-                rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], &mut trig);
-                for (i, a) in agents.iter_mut().enumerate() {
-                    let script = &enc.aircraft[i].script;
-                    check_finite(enc.id, t_m, i, &states[i])?;
-                    if a.responds {
-                        // The shadow flies the script from the initial state: it is the nominal
-                        // track's state (same arithmetic) while the track lasts.
-                        match track.filter(|t| m < t.len()) {
-                            Some(t) => a.shadow = t.step_states(m)[i].state,
-                            None => {
-                                let c = a.shadow_cursor.command_at(script, t_m);
-                                dyn_.step_memo(&mut a.shadow, &c, &mut a.shadow_trig);
-                            }
-                        }
-                    }
+                if !ahead.covers(m) {
+                    let end = ((n / STEPS_PER_TICK + 1) * STEPS_PER_TICK).min(n_steps);
+                    ahead.fly(dyn_, enc, &mut agents, track, (states, rates), &mut trig, n..end);
                 }
-                let after = [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])];
-                let needed = [agents[0].observer.is_some(), agents[1].observer.is_some()];
-                computed = looks_between(&before, &after, needed);
-                last_poses = Some(after);
+                (states, rates, computed) = ahead.take(m)?;
                 &computed
             }
         };
@@ -637,6 +585,111 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
         }
     }
     Ok(summary)
+}
+
+/// Off-track steps flown ahead of their observers: the steps from n to the next tick take
+/// their commands from ticks already made, so they are flown first and the looks of the
+/// whole block come from one batched call ([`step_pair_looks`]: `Look::pair` of the two
+/// midpoint poses per step). The loop then takes them one by one, in the same order as flying them
+/// one at a time: states, observers, sink, stop test and errors are unchanged.
+#[derive(Default)]
+struct Ahead {
+    /// Step index m of `steps[0]`.
+    first_m: usize,
+    /// Per step: states, rates and the observers' looks over (m − 1, m].
+    steps: Vec<AheadStep>,
+    /// A non-finite state at the step after the last of `steps`.
+    error: Option<SimError>,
+    /// Both poses at the last flown step (the next block's start).
+    last_poses: Option<[Option<Kinematics>; 2]>,
+    /// Scratch: the poses of a block.
+    poses: Vec<[Option<Kinematics>; 2]>,
+}
+
+/// One step flown ahead: both aircraft's states and rates, both observers' looks.
+type AheadStep = ([AircraftState; 2], [StateRates; 2], [Option<Look>; 2]);
+
+impl Ahead {
+    /// Whether step m is flown (or is the failing one).
+    fn covers(&self, m: usize) -> bool {
+        let j = m.wrapping_sub(self.first_m);
+        j < self.steps.len() || (j == self.steps.len() && self.error.is_some())
+    }
+
+    /// Step m, or the error of the step that failed.
+    fn take(&mut self, m: usize) -> Result<AheadStep, SimError> {
+        match self.steps.get(m.wrapping_sub(self.first_m)) {
+            Some(s) => Ok(*s),
+            None => Err(self.error.take().unwrap_or_else(|| SimError::Config(format!("step {m} was not flown")))),
+        }
+    }
+
+    /// Flies steps `span.start` → … → `span.end` from `at` (both aircraft at `span.start`),
+    /// each with the commands the loop would sample (script, or a maneuver held from a tick),
+    /// the shadows along, until a state is non-finite.
+    #[allow(clippy::too_many_arguments)]
+    fn fly(
+        &mut self,
+        dyn_: &PointMass,
+        enc: &SimEncounter,
+        agents: &mut [Agent],
+        track: Option<&NominalTrack>,
+        at: ([AircraftState; 2], [StateRates; 2]),
+        trig: &mut [TrigMemo; 2],
+        span: std::ops::Range<usize>,
+    ) {
+        let (mut states, mut rates) = at;
+        self.first_m = span.start + 1;
+        self.steps.clear();
+        self.error = None;
+        self.poses.clear();
+        self.poses
+            .push(self.last_poses.take().unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]));
+        for n in span {
+            let m = n + 1;
+            let t_m = m as f64 * DT_S;
+            let held_m = (m / STEPS_PER_TICK).checked_sub(1);
+            let command = |i: usize, a: &mut Agent| {
+                let nominal = a.cursor.command_at(&enc.aircraft[i].script, t_m);
+                let held = held_m.and_then(|k| a.ticks.get(k)).filter(|o| o.maneuver);
+                held.map_or(nominal, |o| o.cmd)
+            };
+            let [a0, a1] = agents else { unreachable!("two agents") };
+            let (c0, c1) = (command(0, a0), command(1, a1));
+            // Both aircraft in one call: their computations overlap (each as `step_memo`).
+            rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], trig);
+            for (i, a) in agents.iter_mut().enumerate() {
+                if let Err(e) = check_finite(enc.id, t_m, i, &states[i]) {
+                    self.error = Some(e);
+                    break;
+                }
+                if a.responds {
+                    // The shadow flies the script from the initial state: it is the nominal
+                    // track's state (same arithmetic) while the track lasts.
+                    match track.filter(|t| m < t.len()) {
+                        Some(t) => a.shadow = t.step_states(m)[i].state,
+                        None => {
+                            let c = a.shadow_cursor.command_at(&enc.aircraft[i].script, t_m);
+                            dyn_.step_memo(&mut a.shadow, &c, &mut a.shadow_trig);
+                        }
+                    }
+                }
+            }
+            if self.error.is_some() {
+                break;
+            }
+            self.poses.push([pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]);
+            self.steps.push((states, rates, [None, None]));
+        }
+        self.last_poses = self.poses.last().copied();
+        if agents.iter().any(|a| a.observer.is_some()) {
+            let mut looks = Vec::with_capacity(self.steps.len());
+            step_pair_looks(&self.poses, &mut looks);
+            for (s, l) in self.steps.iter_mut().zip(looks) {
+                s.2 = l;
+            }
+        }
+    }
 }
 
 /// How a tick obtains its raw alert.

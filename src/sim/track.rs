@@ -106,7 +106,7 @@ impl NominalTrack {
     /// The track of `enc` from its flown states.
     fn from_flown(cfg: &SimConfig, enc: &SimEncounter, flown: FlownStates) -> Result<Self, SimError> {
         let (steps, inside, summary) = flown;
-        // Both observers at every step midpoint, batched (bit-identical to `looks_between`).
+        // Both observers at every step midpoint, batched (as the general loop's `Ahead` blocks).
         let mut looks = Vec::with_capacity(steps.len());
         looks.push([None, None]);
         step_pair_looks_by(steps.len(), |n| steps[n].each_ref().map(|a| pose(&a.state, &a.rates)), &mut looks);
