@@ -289,17 +289,6 @@ impl PointMass {
         f
     }
 
-    /// [`PointMass::step_memo_lanes`] of the two aircraft of an encounter.
-    #[inline(always)]
-    pub fn step_memo_pair(
-        &self,
-        s: &mut [AircraftState; 2],
-        c: [&Command; 2],
-        memo: &mut [TrigMemo; 2],
-    ) -> [StateRates; 2] {
-        self.step_memo_lanes(s, c, memo)
-    }
-
     /// [`PointMass::step`] through a [`TrigMemo`] ([`PointMass::rates_memo`]); keep one memo
     /// per aircraft along its track. Bit-identical.
     #[inline]
@@ -460,7 +449,7 @@ mod tests {
                     pair[0].v_ftps = rng.random_range(0.5..1200.0);
                     single = pair;
                 }
-                let got = m.step_memo_pair(&mut pair, [&c[0], &c[1]], &mut pair_memo);
+                let got = m.step_memo_lanes(&mut pair, [&c[0], &c[1]], &mut pair_memo);
                 for i in 0..2 {
                     let want = m.step_memo(&mut single[i], &c[i], &mut single_memo[i]);
                     assert_eq!(format!("{:?}", got[i]), format!("{want:?}"), "step {k} aircraft {i}");

@@ -316,21 +316,6 @@ impl<F: Fn(usize) -> [Option<Kinematics>; 2]> Kernel for PairLooks<'_, F> {
     }
 }
 
-#[inline(always)]
-fn step_pair_looks_inline(
-    len: usize,
-    state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
-    out: &mut Vec<[Option<Look>; 2]>,
-    scratch: &mut PairScratch,
-) {
-    if len < 2 {
-        return;
-    }
-    out.reserve(len - 1);
-    let PairScratch { s, own, intr, at } = scratch;
-    pair_looks_with(len, state_at, out, s, own, intr, at);
-}
-
 /// The scratch of [`step_pair_looks_inline`] (one per thread, [`with_pair_scratch`]).
 struct PairScratch {
     s: Scratch,
@@ -356,15 +341,17 @@ thread_local! {
 }
 
 #[inline(always)]
-fn pair_looks_with(
+fn step_pair_looks_inline(
     len: usize,
     state_at: impl Fn(usize) -> [Option<Kinematics>; 2],
     out: &mut Vec<[Option<Look>; 2]>,
-    s: &mut Scratch,
-    own: &mut [Kinematics; CHUNK],
-    intr: &mut [Kinematics; CHUNK],
-    at: &mut [[Option<Kinematics>; 2]; CHUNK + 1],
+    scratch: &mut PairScratch,
 ) {
+    if len < 2 {
+        return;
+    }
+    out.reserve(len - 1);
+    let PairScratch { s, own, intr, at } = scratch;
     at[0] = state_at(0);
     let mut m = 1;
     while m < len {

@@ -58,7 +58,8 @@ pub struct AreaLookup {
     n_az: usize,
     /// Elevation rows (13 on the 15° grid).
     n_el: usize,
-    /// `n_az` and `n_el − 1` as reals (the scalar lookup's bounds, converted once).
+    /// `n_az` and `n_el − 1` as reals (the lookups' bounds, converted once; small integers,
+    /// so `− 1.0` on them is exact).
     n_az_real: Real,
     last_v: Real,
     inv_step_per_deg: Real,
@@ -171,8 +172,8 @@ impl AreaLookup {
     fn cell_weights(&self, az: &[Real], el: &[Real], cell: &mut [Real], fu: &mut [Real], fv: &mut [Real]) -> bool {
         let n = cell.len();
         let (az, el, fu, fv) = (&az[..n], &el[..n], &mut fu[..n], &mut fv[..n]);
-        let (n_az, last_i) = (self.n_az as Real, (self.n_az - 1) as Real);
-        let (last_v, last_j) = ((self.n_el - 1) as Real, (self.n_el - 2) as Real);
+        let (n_az, last_i) = (self.n_az_real, self.n_az_real - 1.0);
+        let (last_v, last_j) = (self.last_v, self.last_v - 1.0);
         let mut ok = true;
         for k in 0..n {
             let u = az[k] * self.inv_step_per_deg;

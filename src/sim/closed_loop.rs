@@ -590,8 +590,8 @@ pub(super) fn run_with<S: StepSink + ?Sized>(
 /// Off-track steps flown ahead of their observers: the steps from n to the next tick take
 /// their commands from ticks already made, so they are flown first and the looks of the
 /// whole block come from one batched call ([`step_pair_looks`]: `Look::pair` of the two
-/// midpoint poses per step). The loop then takes them one by one, in the same order as flying them
-/// one at a time: states, observers, sink, stop test and errors are unchanged.
+/// midpoint poses per step). The loop then takes them one by one, in the same order as
+/// flying them one at a time: states, observers, sink, stop test and errors are unchanged.
 #[derive(Default)]
 struct Ahead {
     /// Step index m of `steps[0]`.
@@ -600,9 +600,8 @@ struct Ahead {
     steps: Vec<AheadStep>,
     /// A non-finite state at the step after the last of `steps`.
     error: Option<SimError>,
-    /// Both poses at the last flown step (the next block's start).
-    last_poses: Option<[Option<Kinematics>; 2]>,
-    /// Scratch: the poses of a block.
+    /// Both poses at the block's start and at each of its steps (the last one starts the next
+    /// block, which begins where this one ends).
     poses: Vec<[Option<Kinematics>; 2]>,
 }
 
@@ -642,9 +641,9 @@ impl Ahead {
         self.first_m = span.start + 1;
         self.steps.clear();
         self.error = None;
+        let start = self.poses.last().copied();
         self.poses.clear();
-        self.poses
-            .push(self.last_poses.take().unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]));
+        self.poses.push(start.unwrap_or_else(|| [pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]));
         for n in span {
             let m = n + 1;
             let t_m = m as f64 * DT_S;
@@ -657,7 +656,7 @@ impl Ahead {
             let [a0, a1] = agents else { unreachable!("two agents") };
             let (c0, c1) = (command(0, a0), command(1, a1));
             // Both aircraft in one call: their computations overlap (each as `step_memo`).
-            rates = dyn_.step_memo_pair(&mut states, [&c0, &c1], trig);
+            rates = dyn_.step_memo_lanes(&mut states, [&c0, &c1], trig);
             for (i, a) in agents.iter_mut().enumerate() {
                 if let Err(e) = check_finite(enc.id, t_m, i, &states[i]) {
                     self.error = Some(e);
@@ -681,7 +680,6 @@ impl Ahead {
             self.poses.push([pose(&states[0], &rates[0]), pose(&states[1], &rates[1])]);
             self.steps.push((states, rates, [None, None]));
         }
-        self.last_poses = self.poses.last().copied();
         if agents.iter().any(|a| a.observer.is_some()) {
             let mut looks = Vec::with_capacity(self.steps.len());
             step_pair_looks(&self.poses, &mut looks);
