@@ -364,7 +364,7 @@ fn cases() -> Vec<Case> {
             expected: "seebeseen: --beta NaN: expected a finite number ≥ 0 (per sr per s)",
             run: |d| run_cli(d, &["--beta", "NaN"]) },
         Case { class: "unknown scan pattern", entry: "run --scan",
-            expected: "seebeseen: --scan \"diagonal\": scan: unknown value \"diagonal\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze or weighted-mean-preserving)",
+            expected: "seebeseen: --scan \"diagonal\": scan: unknown value \"diagonal\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze, weighted-mean-preserving or weighted-max)",
             run: |d| run_cli(d, &["--scan", "diagonal"]) },
         Case { class: "encounter file without encounters", entry: "run --encounters",
             expected: "seebeseen: {d}/e.jsonl: no encounters",

@@ -75,9 +75,10 @@ fn sweep_is_independent_of_the_thread_count_and_respects_the_delay() {
             if let Some(tm) = a.t_first_maneuver_s {
                 maneuvers += 1;
                 let ta = a.t_acquisitions_s[0];
-                // Trigger at the first tick ≥ t_acq + 10 s; the dynamics see it 1 s later.
-                assert!(tm >= ta + 10.0 + 1.0 - 1e-9, "encounter {} aircraft {i}: {tm} vs {ta}", o.id);
-                assert!(tm <= (ta + 10.0).ceil() + 1.0 + 1e-9);
+                // Trigger at the first tick ≥ t_acq + 10 s − 1 s; the dynamics see it 1 s later,
+                // within [10, 11) s of the acquisition (sim::DelayReference::Maneuver).
+                assert!(tm >= ta + 10.0 - 1e-9, "encounter {} aircraft {i}: {tm} vs {ta}", o.id);
+                assert!(tm < ta + 11.0 - 1e-9 && tm <= (ta + 9.0).ceil() + 1.0 + 1e-9);
             }
         }
     }

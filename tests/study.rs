@@ -104,7 +104,7 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
         ),
         (
             with("scan = \"weighted\"", "scan = \"weigthed\""),
-            "exp.toml: line 9: field fixed.scan: `weigthed` (expected one of none, uniform, weighted, uniform-gaze, weighted-gaze, weighted-mean-preserving)",
+            "exp.toml: line 9: field fixed.scan: `weigthed` (expected one of none, uniform, weighted, uniform-gaze, weighted-gaze, weighted-mean-preserving, weighted-max)",
         ),
         (
             with("count = 10\n", "count = 0\n"),

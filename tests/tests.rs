@@ -27,6 +27,7 @@ mod degas_pilot;
 mod oracle_csv;
 mod risk_ratio;
 mod sim_cli;
+mod sim_delay;
 mod sim_shared;
 mod sim_sweep;
 mod study;

@@ -38,6 +38,18 @@ pub enum Draw {
     /// the *cumulative* P(t_k) = 1 − exp(−Λ(t_k)), Λ the hazard integrated since the start. The
     /// chance of acquisition by step n becomes 1 − Π(1 − P_k): it grossly over-detects
     /// whenever P is not ≈ 0, so acquisitions come much earlier than the Andrews model says.
+    ///
+    /// Gated as `VisualAqSurveillanceBlock_devAlt` gates its draw (spec §2.6–2.7): no draw and
+    /// no acquisition in a step with the target outside the field of view of every searching
+    /// seat or beyond RLIM (≤ R), where the block's PACQ is 0 or its detection is masked by
+    /// inFOV. With [`PostAcquisition::TrackWhileInFov`] the track state then follows the
+    /// block's isValid_k = inFOV_k ∧ (isValid_{k−1} ∨ detected_k). What the mode does *not*
+    /// reproduce: the block's PACQ itself (a forward rectangle sum from RNG2 = RNG − RDOT·t2 in
+    /// mixed units, Q7 and Q14–Q19, which is 0 at every range ≥ 1 ft with the default t2 = 0),
+    /// its compass-bearing and horizontal-range geometry (Q3–Q5, Q8, Q9, Q13), PL/PR as
+    /// booleans (Q11) and one uniform sequence per seed for every encounter (Q21). Here Λ is
+    /// the Andrews hazard with body-frame angles, slant range and consistent units, so the mode
+    /// isolates the draw; [`crate::acquisition::degas_compat`] is the block quirk by quirk.
     DegasCumulative,
 }
 
@@ -144,7 +156,8 @@ pub struct AcquisitionProcess {
     post: PostAcquisition,
     draw: Draw,
     dt_s: Real,
-    /// [`ScanMode::MeanPreserving`] factors w_i/w̄ per partition (empty otherwise).
+    /// Per-partition rate factors: w_i/w̄ ([`ScanMode::MeanPreserving`]) or w_i/max w
+    /// ([`ScanMode::MaxNormalised`]); empty otherwise.
     scan_factors: Vec<Real>,
     streams: ObserverStreams,
     gaze: [GazeState; 2],
@@ -190,6 +203,7 @@ impl AcquisitionProcess {
             Scan::Pattern(p, ScanMode::MeanPreserving) => {
                 p.relative_weights(-config.fov.left_deg, config.fov.right_deg)
             }
+            Scan::Pattern(p, ScanMode::MaxNormalised) => p.max_relative_weights(),
             _ => Vec::new(),
         };
         Ok(Self {
@@ -279,7 +293,9 @@ impl AcquisitionProcess {
             // `expm1` (bit-identical decisions; most steps have x ≪ 1).
             let x = match self.draw {
                 Draw::PerStep => integral,
-                Draw::DegasCumulative => self.cumulative_hazard,
+                // DEGAS draws only where its probability is defined: in view and within RLIM.
+                Draw::DegasCumulative if in_view && in_rlim => self.cumulative_hazard,
+                Draw::DegasCumulative => 0.0,
             };
             if x > 0.0 {
                 let u: Real = self.streams.draw.random();
@@ -327,7 +343,7 @@ impl AcquisitionProcess {
                     |seat: bool, b: Real| if seat { p.partition_of(b).map_or(0.0, |i| p.fractions()[i]) } else { 0.0 };
                 self.crew.pl * f(left, bearing_deg) + self.crew.pr * f(right, -bearing_deg)
             }
-            Scan::Pattern(p, ScanMode::MeanPreserving) => {
+            Scan::Pattern(p, ScanMode::MeanPreserving | ScanMode::MaxNormalised) => {
                 let k = &self.scan_factors;
                 let f = |seat: bool, b: Real| if seat { p.partition_of(b).map_or(0.0, |i| k[i]) } else { 0.0 };
                 self.crew.pl * f(left, bearing_deg) + self.crew.pr * f(right, -bearing_deg)
@@ -586,6 +602,92 @@ mod tests {
             let got = frac(draw);
             let sigma = (want * (1.0 - want) / n_obs as Real).sqrt();
             assert!((got - want).abs() < 4.0 * sigma, "{draw:?}: {got} vs {want} (σ {sigma})");
+        }
+    }
+
+    /// A target outside the field of view (or beyond RLIM) is never acquired, under either
+    /// draw, even after Λ has grown in view: DEGAS masks its detection with inFOV and has no
+    /// PACQ beyond RLIM. (Before this gate the cumulative draw acquired such a target within a
+    /// few thousand steps: 20,000 draws against P ≈ 1e-3.)
+    #[test]
+    fn no_acquisition_out_of_view_or_beyond_rlim_under_either_draw() {
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let h = process(&ObserverConfig { hazard, ..ObserverConfig::default() })
+            .step(&at(4000.0, 0.0), 110.0)
+            .unwrap()
+            .hazard_integral;
+        // 1e-4 per step in view, so Λ ≈ 1e-3 after ten steps.
+        let hazard = HazardParams { beta_per_sr_s: 1e-4 / h, ..hazard };
+        for draw in [Draw::PerStep, Draw::DegasCumulative] {
+            let cfg = ObserverConfig { hazard, draw, ..ObserverConfig::default() };
+            let r_ft = process(&cfg).hazard().visual_range_ft();
+            let mut watched = 0;
+            for id in 0..200 {
+                let mut p = AcquisitionProcess::new(&cfg, 0.0, ObserverStreams::keyed(3, id, 0)).unwrap();
+                if (0..10).any(|_| p.step(&at(4000.0, 0.0), 110.0).unwrap().acquired) {
+                    continue;
+                }
+                watched += 1;
+                let lambda = p.cumulative_hazard();
+                assert!(lambda > 9e-4);
+                for k in 0..20_000 {
+                    // Out of the study FOV (right limit 80°), then in view beyond R.
+                    let look = if k % 2 == 0 { at(4000.0, 100.0) } else { at(1.1 * r_ft, 0.0) };
+                    let s = p.step(&look, 110.0).unwrap();
+                    assert!(!s.acquired && !s.tracking, "{draw:?}, observer {id}, step {k}");
+                }
+                assert_eq!(p.cumulative_hazard(), lambda);
+            }
+            assert!(watched > 190, "{draw:?}: {watched}");
+        }
+    }
+
+    /// With track-while-in-fov a target that leaves the field of view is lost, is not
+    /// re-acquired while out of view, and must be drawn again when it comes back.
+    #[test]
+    fn a_target_that_leaves_the_fov_is_lost_and_drawn_again_under_either_draw() {
+        for draw in [Draw::PerStep, Draw::DegasCumulative] {
+            let cfg =
+                ObserverConfig { hazard: sure(), post: PostAcquisition::TrackWhileInFov, draw, ..Default::default() };
+            let mut p = process(&cfg);
+            assert!(p.step(&at(5000.0, 0.0), 110.0).unwrap().acquired);
+            for _ in 0..50 {
+                let s = p.step(&at(5000.0, 100.0), 110.0).unwrap();
+                assert!(!s.acquired && !s.tracking && !s.in_view, "{draw:?}");
+            }
+            assert_eq!(p.events().len(), 1);
+            let s = p.step(&at(5000.0, 10.0), 110.0).unwrap();
+            assert!(s.acquired && s.tracking, "{draw:?}");
+            let second = p.events()[1];
+            assert!((second.t_s - 5.2).abs() < 1e-9 && second.bearing_deg == 10.0, "{draw:?}: {second:?}");
+        }
+    }
+
+    /// `weighted-max`: rate × w_i / max w, so the centre sectors keep the whole-FOV rate and
+    /// the side sectors get 3.5/5.75 of it; the uniform pattern in this mode is `none`.
+    #[test]
+    fn max_normalised_scan_keeps_the_centre_rate() {
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let integral = |scan: Scan, crew: Crew, bearing: Real| {
+            let mut p = process(&ObserverConfig { hazard, crew, scan, ..ObserverConfig::default() });
+            p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
+        };
+        let none = integral(Scan::None, Crew::default(), 10.0);
+        let max = |pattern: ScanPattern| Scan::Pattern(pattern, ScanMode::MaxNormalised);
+        for b in [-110.0, -30.0, 30.0, 75.0] {
+            assert_eq!(integral(max(ScanPattern::study_uniform()), Crew::default(), b), none);
+        }
+        let w = || Scan::from_name("weighted-max", 2.0).unwrap();
+        assert_eq!(integral(w(), Crew::default(), -30.0), none);
+        assert_eq!(integral(w(), Crew::default(), 30.0), none);
+        for b in [-90.0, 70.0] {
+            assert!((integral(w(), Crew::default(), b) - none * 3.5 / 5.75).abs() < 1e-15 * none);
+        }
+        // Right seat mirrored: bearing 90 is its Left partition.
+        assert!((integral(w(), Crew { pl: 0.0, pr: 1.0 }, 90.0) - none * 3.5 / 5.75).abs() < 1e-15 * none);
+        // Never above the unweighted rate: the reading that can only lower acquisition.
+        for b in (-120..=80).map(Real::from) {
+            assert!(integral(w(), Crew::default(), b) <= none);
         }
     }
 

@@ -13,7 +13,12 @@
 //! * `MeanPreserving` — λ × w_i / w̄, w̄ the bearing-width-weighted mean weight over the seat's
 //!   field of view (reading (i)): the scan redistributes search over bearings without changing
 //!   its average, so the uniform pattern equals no pattern. `Expected` instead divides the
-//!   whole-FOV rate among the partitions (a uniform four-partition scan quarters it).
+//!   whole-FOV rate among the partitions (a uniform four-partition scan quarters it);
+//! * `MaxNormalised` — λ × w_i / max w: the most-watched partitions keep the whole-FOV rate and
+//!   the others get their weight's share of it (the study's side sectors 3.5/5.75 = 0.609). The
+//!   uniform pattern again equals no pattern. It is the only reading of the three in which the
+//!   weighted pattern never raises the rate anywhere, so it is the one that can make weighted
+//!   dwell *raise* RR over uniform (the sign of the study's Figure 6).
 //!
 //! A target in the FOV but outside every partition gets no hazard. The study states the
 //! partitions and weights but not which reading it used, nor what happens in the part of its
@@ -127,6 +132,13 @@ impl ScanPattern {
         self.partitions.iter().map(|p| if mean > 0.0 { p.weight / mean } else { 0.0 }).collect()
     }
 
+    /// Rate factors w_i / max w of [`ScanMode::MaxNormalised`] (1 for the most-watched
+    /// partitions).
+    pub fn max_relative_weights(&self) -> Vec<Real> {
+        let max = self.partitions.iter().map(|p| p.weight).fold(0.0, Real::max);
+        self.partitions.iter().map(|p| p.weight / max).collect()
+    }
+
     /// Index of the partition holding `bearing_deg` (left-seat frame), if any.
     #[inline]
     pub fn partition_of(&self, bearing_deg: Real) -> Option<usize> {
@@ -153,13 +165,20 @@ pub enum ScanMode {
     },
     /// Rate × w_i / w̄ (mean over the seat's field of view preserved; reading (i)).
     MeanPreserving,
+    /// Rate × w_i / max w (the most-watched partitions keep the full rate).
+    MaxNormalised,
 }
 
 /// Scan names of experiment files and `seebeseen run --scan`: `none`, or a pattern
-/// (`uniform`, `weighted`) with an optional mode suffix (`-gaze`, `-mean-preserving`; none =
-/// expected value). `uniform-mean-preserving` is `none` in effect and therefore not offered.
+/// (`uniform`, `weighted`) with an optional mode suffix (`-gaze`, `-mean-preserving`, `-max`;
+/// none = expected value). `uniform-mean-preserving` and `uniform-max` are `none` in effect and
+/// therefore not offered.
 pub const SCAN_NAMES: &[&str] =
-    &["none", "uniform", "weighted", "uniform-gaze", "weighted-gaze", "weighted-mean-preserving"];
+    &["none", "uniform", "weighted", "uniform-gaze", "weighted-gaze", "weighted-mean-preserving", "weighted-max"];
+
+/// The accepted scan names, as an error message lists them.
+const SCAN_LIST: &str =
+    "none, uniform, weighted, uniform-gaze, weighted-gaze, weighted-mean-preserving or weighted-max";
 
 /// The scan model of one observer: no pattern (whole FOV always watched) or a pattern with a
 /// mode.
@@ -193,11 +212,12 @@ impl Scan {
             "expected" => ScanMode::Expected,
             "gaze" => ScanMode::Gaze { dwell_s },
             "mean-preserving" => ScanMode::MeanPreserving,
+            "max" => ScanMode::MaxNormalised,
             _ => {
                 return Err(AcquisitionError::UnknownName {
                     field: "scan.mode",
                     found: mode.to_string(),
-                    expected: "expected, gaze or mean-preserving",
+                    expected: "expected, gaze, mean-preserving or max",
                 });
             }
         };
@@ -209,11 +229,7 @@ impl Scan {
     /// The scan of one of [`SCAN_NAMES`] (gaze dwell `dwell_s`).
     pub fn from_name(name: &str, dwell_s: Real) -> Result<Self, AcquisitionError> {
         if !SCAN_NAMES.contains(&name) {
-            return Err(AcquisitionError::UnknownName {
-                field: "scan",
-                found: name.to_string(),
-                expected: "none, uniform, weighted, uniform-gaze, weighted-gaze or weighted-mean-preserving",
-            });
+            return Err(AcquisitionError::UnknownName { field: "scan", found: name.to_string(), expected: SCAN_LIST });
         }
         let (pattern, mode) = name.split_once('-').unwrap_or((name, "expected"));
         Self::from_names(pattern, mode, dwell_s)
@@ -351,9 +367,15 @@ mod tests {
         );
         assert_eq!(
             Scan::from_name("weighted-stare", 2.0).unwrap_err().to_string(),
-            "scan: unknown value \"weighted-stare\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze or \
-             weighted-mean-preserving)"
+            "scan: unknown value \"weighted-stare\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze, \
+             weighted-mean-preserving or weighted-max)"
         );
+        assert_eq!(
+            Scan::from_name("weighted-max", 2.0).unwrap(),
+            Scan::Pattern(ScanPattern::study_weighted(), ScanMode::MaxNormalised)
+        );
+        assert_eq!(ScanPattern::study_weighted().max_relative_weights(), vec![3.5 / 5.75, 1.0, 1.0, 3.5 / 5.75]);
+        assert_eq!(ScanPattern::study_uniform().max_relative_weights(), vec![1.0; 4]);
         assert!(Scan::from_names("weighted", "gaze", -1.0).is_err());
         let bad = Scan::Pattern(ScanPattern::study_weighted(), ScanMode::Gaze { dwell_s: 0.0 });
         assert!(bad.validate().unwrap_err().to_string().starts_with("scan.dwell_s = 0"));

@@ -50,6 +50,17 @@ pub enum DrawArg {
     DegasCumulative,
 }
 
+/// What the response delay is counted to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DelayReferenceArg {
+    /// Acquisition → first change in the commanded dynamics, within [d, d + 1) s (the study).
+    Maneuver,
+    /// Acquisition → the pilot block's trigger tick, as DEGAS counts pilot delays; the
+    /// dynamics follow one rate-transition second later.
+    PilotOutput,
+}
+
 /// Who sees and responds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -92,7 +103,7 @@ pub struct Scenario {
     #[arg(long, value_name = "B")]
     beta_alerted: Option<f64>,
     /// Scan: none, uniform or weighted (expected-value mode), or a pattern with a mode suffix:
-    /// uniform-gaze, weighted-gaze (2 s fixations), weighted-mean-preserving.
+    /// uniform-gaze, weighted-gaze (2 s fixations), weighted-mean-preserving, weighted-max.
     #[arg(long, value_name = "SCAN", default_value = "none")]
     scan: String,
     /// Acquisition draw: per-step (correct) or degas-cumulative (the DEGAS quirk of a fresh
@@ -103,9 +114,12 @@ pub struct Scenario {
     /// frame: LEFT,RIGHT (0–180) and UP,DOWN (0–90) of the nose. Default: the study's.
     #[arg(long, value_name = "L,R,U,D", default_value = "120,80,15,17")]
     fov: String,
-    /// Response delay from acquisition to the pilot trigger, s (≥ 0).
+    /// Response delay after acquisition, s (≥ 0), counted to --delay-reference.
     #[arg(long, value_name = "S", default_value_t = 10.0)]
     delay_s: f64,
+    /// What --delay-s is counted to.
+    #[arg(long, value_enum, default_value_t = DelayReferenceArg::Maneuver)]
+    delay_reference: DelayReferenceArg,
     /// Who sees and maneuvers.
     #[arg(long, value_enum, default_value_t = SeeArg::Both)]
     see: SeeArg,
@@ -340,6 +354,7 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         scan: sc.scan.clone(),
         fov: sc.fov.clone(),
         delay_s: sc.delay_s,
+        delay_reference: name(sc.delay_reference.to_possible_value()),
         pilot: name(sc.pilot.to_possible_value()),
         see: name(sc.see.to_possible_value()),
         post_acquisition: if sc.track_while_in_fov { "track-while-in-fov" } else { "latch" }.into(),

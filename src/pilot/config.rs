@@ -174,8 +174,8 @@ pub enum Trigger {
     /// delays are forced to 0, so the response latency is counted once (in the caller's delay):
     /// the first decision and its release happen at the first tick with t ≥ trigger time, and
     /// every later decision (update gate unchanged) is released at its own tick. The closed
-    /// loop's 1 s slow→fast rate transition comes on top: with a 10 s response delay the
-    /// dynamics maneuver 11 s after acquisition unless the caller subtracts that second.
+    /// loop's 1 s slow→fast rate transition comes on top, which the closed loop subtracts
+    /// from the trigger time by default (`sim::DelayReference`).
     Visual,
 }
 

@@ -741,7 +741,8 @@ fn tick(
             p.alert();
         }
     }
-    let visual_trigger_s = a.first_acq_s.map(|t| t + cfg.response_delay_s);
+    let after_s = cfg.delay_reference.trigger_after_acquisition_s(cfg.response_delay_s);
+    let visual_trigger_s = a.first_acq_s.map(|t| t + after_s);
     let trigger_now = match cfg.pilot.trigger {
         Trigger::DaaAlert { trigger_level } => f + 1 >= trigger_level,
         Trigger::Visual => visual_trigger_s.is_some_and(|ts| t_s >= ts),

@@ -54,6 +54,40 @@ pub enum TriggerMode {
     Visual,
 }
 
+/// What the visual trigger's response delay d is counted to (visual trigger).
+///
+/// Tick arithmetic: acquisition happens at the end of a 0.1 s step, t_acq; the pilot runs at
+/// the whole-second ticks k; a command made at tick k is flown from the step ending at k + 1
+/// (the 1 s slow→fast rate transition), which is where the dynamics first change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DelayReference {
+    /// d runs from acquisition to the first change in the commanded dynamics (the study:
+    /// "maneuvers commence 10 s after visual acquisition"): the pilot triggers at the first
+    /// tick k ≥ t_acq + d − 1 s, so the dynamics change after k + 1 − t_acq ∈ [d, d + 1) for
+    /// d ≥ 1 s (for d < 1 s the first tick after acquisition, [1, 2) s). Default.
+    #[default]
+    Maneuver,
+    /// d runs from acquisition to the pilot block's trigger, as DEGAS counts its pilot-model
+    /// delays (to the block output, ahead of the rate transition): the trigger is the first
+    /// tick k ≥ t_acq + d and the dynamics change after [d + 1, d + 2).
+    PilotOutput,
+}
+
+impl DelayReference {
+    /// The trigger time after acquisition for a response delay `delay_s`, s.
+    pub fn trigger_after_acquisition_s(self, delay_s: f64) -> f64 {
+        match self {
+            DelayReference::Maneuver => delay_s - RATE_TRANSITION_S,
+            DelayReference::PilotOutput => delay_s,
+        }
+    }
+}
+
+/// The closed loop's slow→fast rate transition: a 1 Hz command reaches the 10 Hz dynamics one
+/// tick later, s.
+pub const RATE_TRANSITION_S: f64 = 1.0;
+
 /// After the track of an acquired intruder is lost (visual trigger).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -90,8 +124,12 @@ pub struct SimConfig {
     pub trigger: TriggerMode,
     /// Who may see and maneuver.
     pub see: See,
-    /// Visual trigger: delay from acquisition to the pilot trigger, s (default 10).
+    /// Visual trigger: response delay after acquisition, s (default 10), counted to
+    /// `delay_reference`.
     pub response_delay_s: f64,
+    /// Visual trigger: what `response_delay_s` is counted to (default: the first change in
+    /// the commanded dynamics).
+    pub delay_reference: DelayReference,
     /// Visual trigger: behaviour after the track is lost.
     pub track_loss: TrackLoss,
     /// Visual models, [ownship observing intruder, intruder observing ownship]; required for
@@ -124,6 +162,7 @@ impl SimConfig {
             trigger: TriggerMode::DaaAlert,
             see: See::Own,
             response_delay_s: 10.0,
+            delay_reference: DelayReference::default(),
             track_loss: TrackLoss::default(),
             visual: [None, None],
             alerted_search: false,

@@ -16,8 +16,8 @@
 //!
 //! Triggers ([`TriggerMode`]): `DaaAlert` (the DEGAS reference: filtered alert + the model's
 //! delays) and `Visual` (the study: an Andrews observer per aircraft, [`crate::acquisition`];
-//! trigger = first acquisition + `response_delay_s`, default 10 s; the model's own delays are
-//! zero). With [`TrackLoss::HoldLastManeuver`] the pilot block is disabled while the track is
+//! the dynamics change `response_delay_s` (default 10 s) after the first acquisition, within
+//! one tick, [`DelayReference`]; the model's own delays are zero). With [`TrackLoss::HoldLastManeuver`] the pilot block is disabled while the track is
 //! lost, so the last commanded maneuver is flown until re-acquisition. [`See`] selects who
 //! responds. The nominal run ([`RunMode::Nominal`]) is the same loop with the operator
 //! disabled; a mitigated run with `See::None` equals it exactly.
@@ -50,7 +50,7 @@ pub use closed_loop::{
     TrackFork, TrackStep, resume_nominal_on_track, run, run_mitigated_on_track_forking, run_on_track,
     run_on_track_with, to_dynamics,
 };
-pub use config::{See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
+pub use config::{DelayReference, RATE_TRANSITION_S, See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
 pub use daa_tick::{
     StagedGuidance, Surveillance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert,
     staged_guidance, user_states,

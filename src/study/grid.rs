@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::experiment::{BUILTIN_AREA_SOURCE, DEFAULT_DRAW, Experiment};
+use super::experiment::{BUILTIN_AREA_SOURCE, DEFAULT_DELAY_REFERENCE, DEFAULT_DRAW, DEFAULT_SCAN, Experiment};
 
 /// One point of the grid: everything that distinguishes a mitigated run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -31,6 +31,8 @@ pub struct Configuration {
     pub fov: String,
     /// Response delay, s.
     pub delay_s: f64,
+    /// What the delay is counted to (`maneuver` or `pilot-output`).
+    pub delay_reference: String,
     /// Pilot mode.
     pub pilot: String,
     /// Who sees.
@@ -62,13 +64,14 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
     let ranges = num_axis(&a.visual_range_nmi, f.visual_range_nmi, 3.0);
     let betas = num_axis(&a.beta_per_sr_s, f.beta_per_sr_s, 17000.0);
     let delays = num_axis(&a.delay_s, f.delay_s, 10.0);
-    let scans = name_axis(&a.scan, &f.scan, "weighted");
+    let scans = name_axis(&a.scan, &f.scan, DEFAULT_SCAN);
     let fovs = name_axis(&a.fov, &f.fov, "study");
     let sources = name_axis(&a.area_source, &f.area_source, BUILTIN_AREA_SOURCE);
     let pilots = name_axis(&a.pilot, &f.pilot, "stochastic");
     let sees = name_axis(&a.see, &f.see, "both");
     let posts = name_axis(&a.post_acquisition, &f.post_acquisition, "latch");
     let draws = name_axis(&a.acquisition_draw, &f.acquisition_draw, DEFAULT_DRAW);
+    let refs = name_axis(&a.delay_reference, &f.delay_reference, DEFAULT_DELAY_REFERENCE);
     let mut out = Vec::new();
     for (si, set) in exp.encounter_sets.iter().enumerate() {
         if a.encounter_set.as_ref().is_some_and(|list| !list.contains(&set.name)) {
@@ -90,12 +93,14 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
             sees.len(),
             posts.len(),
             draws.len(),
+            refs.len(),
         ];
-        let mut k = [0usize; 12];
+        let mut k = [0usize; 13];
         loop {
             let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
             let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], &scans[k[5]], &fovs[k[6]], delays[k[7]]);
             let (pilot, see, post, draw) = (&pilots[k[8]], &sees[k[9]], &posts[k[10]], &draws[k[11]]);
+            let delay_reference = &refs[k[12]];
             let parts = [
                 format!("area-{src}"),
                 format!("own-{own}"),
@@ -109,6 +114,7 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 format!("see-{see}"),
                 post.clone(),
                 draw.clone(),
+                format!("dref-{delay_reference}"),
             ];
             let mut id = exp.short(si).to_string();
             for (p, n) in parts.iter().zip(dims) {
@@ -133,6 +139,7 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 see: see.clone(),
                 post_acquisition: post.clone(),
                 acquisition_draw: draw.clone(),
+                delay_reference: delay_reference.clone(),
             });
             // Odometer step.
             let mut axis = dims.len();

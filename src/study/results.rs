@@ -172,6 +172,7 @@ fn configuration_row(
         p_acq_own: p_acq(|f| before_tca(f.own_t_acq_s, f)) + 0.0,
         p_acq_int: p_acq(|f| before_tca(f.int_t_acq_s, f)) + 0.0,
         acquisition_draw: c.acquisition_draw.clone(),
+        delay_reference: c.delay_reference.clone(),
         extra: Default::default(),
     })
 }

@@ -22,12 +22,12 @@ int_t_maneuver_s";
 pub const CONFIGURATION_COLUMNS: &str = "config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,\
 beta_per_sr_s,scan,fov,delay_s,pilot,see,post_acquisition,n_encounters,n_failed,n_nominal_nmac,n_mitigated_nmac,rr,\
 rr_unresolved,rr_induced,rr_sigma,rr_ci_lo,rr_ci_hi,unresolved_ci_lo,unresolved_ci_hi,induced_ci_lo,induced_ci_hi,\
-lowc_ratio,p_acq_own,p_acq_int,acquisition_draw";
+lowc_ratio,p_acq_own,p_acq_int,acquisition_draw,delay_reference";
 
 /// Columns a reader may miss (filled with their default, an empty text): added after the first
-/// results format. Columns added later are appended at the end (`acquisition_draw`), so
-/// positional readers of older files keep working.
-pub const OPTIONAL_CONFIGURATION_COLUMNS: &[&str] = &["post_acquisition", "acquisition_draw"];
+/// results format. Columns added later are appended at the end (`acquisition_draw`,
+/// `delay_reference`), so positional readers of older files keep working.
+pub const OPTIONAL_CONFIGURATION_COLUMNS: &[&str] = &["post_acquisition", "acquisition_draw", "delay_reference"];
 
 /// `failures.csv` header.
 pub const FAILURE_COLUMNS: &str = "config_id,encounter_id,reason";
@@ -181,6 +181,10 @@ pub struct ConfigurationRow {
     /// column, which means `per-step`).
     #[serde(default)]
     pub acquisition_draw: String,
+    /// What `delay_s` is counted to (`maneuver` / `pilot-output`; empty when the results
+    /// predate the column, whose runs counted it to the pilot output).
+    #[serde(default)]
+    pub delay_reference: String,
     /// Unknown columns (extra axes), header → value: filled by readers, never written.
     #[serde(skip)]
     pub extra: BTreeMap<String, String>,
@@ -407,7 +411,7 @@ mod tests {
         assert_eq!(serde_header::<EncounterRow>(), ENCOUNTER_COLUMNS);
         assert_eq!(serde_header::<ConfigurationRow>(), CONFIGURATION_COLUMNS);
         assert_eq!(ENCOUNTER_COLUMNS.split(',').count(), 18);
-        assert_eq!(CONFIGURATION_COLUMNS.split(',').count(), 31);
+        assert_eq!(CONFIGURATION_COLUMNS.split(',').count(), 32);
     }
 
     #[test]

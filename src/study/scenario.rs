@@ -18,7 +18,7 @@ use crate::daa::conf_file::{self, ConfFileError};
 use crate::encounter::{EncounterConfig, Generator, SYNTHETIC, SyntheticModel};
 use crate::look::{AreaLookup, PoleRows};
 use crate::pilot::PilotParams;
-use crate::sim::{See, SimConfig, TriggerMode};
+use crate::sim::{DelayReference, See, SimConfig, TriggerMode};
 use crate::tables::{AirframeLibrary, LibraryError};
 
 /// Default airframe of fixed-wing classes (anything without "rotor").
@@ -30,6 +30,7 @@ pub const DEFAULT_ROTORCRAFT: &str = "r22";
 pub const BUILTIN_ENCOUNTER_CONFIGS: &[(&str, &str)] = &[
     ("fixed-wing", include_str!("../../configs/encounters/fixed-wing.toml")),
     ("rotary-wing", include_str!("../../configs/encounters/rotary-wing.toml")),
+    ("rotary-wing-fw-ownship", include_str!("../../configs/encounters/rotary-wing-fw-ownship.toml")),
 ];
 
 /// The airframe implied by an encounter class (`c172`, or `r22` when the class names a rotorcraft).
@@ -48,8 +49,10 @@ pub struct Scenario {
     pub scan: String,
     /// `study|degas|unlimited`.
     pub fov: String,
-    /// Acquisition → trigger delay, s.
+    /// Response delay after acquisition, s.
     pub delay_s: f64,
+    /// `maneuver|pilot-output`: what `delay_s` is counted to.
+    pub delay_reference: String,
     /// `stochastic|deterministic`.
     pub pilot: String,
     /// `none|own|int|both`.
@@ -73,6 +76,7 @@ impl Scenario {
             scan: c.scan.clone(),
             fov: c.fov.clone(),
             delay_s: c.delay_s,
+            delay_reference: c.delay_reference.clone(),
             pilot: c.pilot.clone(),
             see: c.see.clone(),
             post_acquisition: c.post_acquisition.clone(),
@@ -147,7 +151,12 @@ impl Scenario {
         if !(self.delay_s.is_finite() && self.delay_s >= 0.0) {
             return Err(bad(format!("delay_s {} (expected a finite delay ≥ 0 s)", self.delay_s)));
         }
-        Ok(SimConfig::see_and_avoid(
+        let delay_reference = match self.delay_reference.as_str() {
+            "maneuver" => DelayReference::Maneuver,
+            "pilot-output" => DelayReference::PilotOutput,
+            d => return Err(bad(format!("delay_reference `{d}` (expected maneuver or pilot-output)"))),
+        };
+        let cfg = SimConfig::see_and_avoid(
             daa,
             params,
             self.trigger,
@@ -156,7 +165,8 @@ impl Scenario {
             self.seed,
             observer,
             [ownship_area, intruder_area],
-        ))
+        );
+        Ok(SimConfig { delay_reference, ..cfg })
     }
 }
 

@@ -107,12 +107,13 @@ impl Experiment {
                 *v = Some(d.to_string());
             }
         };
-        fill(&mut f.scan, a.scan.is_some(), "weighted");
+        fill(&mut f.scan, a.scan.is_some(), DEFAULT_SCAN);
         fill(&mut f.fov, a.fov.is_some(), "study");
         fill(&mut f.area_source, a.area_source.is_some(), BUILTIN_AREA_SOURCE);
         fill(&mut f.pilot, a.pilot.is_some(), "stochastic");
         fill(&mut f.see, a.see.is_some(), "both");
         fill(&mut f.post_acquisition, a.post_acquisition.is_some(), "latch");
+        fill(&mut f.delay_reference, a.delay_reference.is_some(), DEFAULT_DELAY_REFERENCE);
         e
     }
 

@@ -23,6 +23,13 @@ pub const POSTS: &[&str] = &["latch", "track-while-in-fov"];
 /// Acquisition draws: the correct per-step draw, or the DEGAS cumulative-probability quirk
 /// (`acquisition::Draw`, sensitivity runs only).
 pub const DRAWS: &[&str] = &["per-step", "degas-cumulative"];
+/// What `delay_s` is counted to: the first change in the commanded dynamics (the study), or
+/// the pilot block's trigger as DEGAS counts its pilot delays (`sim::DelayReference`).
+pub const DELAY_REFERENCES: &[&str] = &["maneuver", "pilot-output"];
+/// Default scan: none (spec visual-acquisition.md §4.2 item 7: default to none).
+pub const DEFAULT_SCAN: &str = "none";
+/// Default delay reference.
+pub const DEFAULT_DELAY_REFERENCE: &str = "maneuver";
 /// Default acquisition draw. Left out of the normalised `[fixed]` when not given, so
 /// experiments written before the key existed keep their hash.
 pub const DEFAULT_DRAW: &str = "per-step";
@@ -84,15 +91,18 @@ pub struct Fixed {
     /// Search effectiveness β, sr⁻¹·s⁻¹ (≥ 0). Default 17000.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub beta_per_sr_s: Option<f64>,
-    /// Scan pattern (`none|uniform|weighted`). Default weighted.
+    /// Scan (`acquisition::SCAN_NAMES`). Default none (the whole field of view).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scan: Option<String>,
     /// Field of view (`study|degas|unlimited`). Default study.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fov: Option<String>,
-    /// Delay from acquisition to the pilot trigger, s (≥ 0). Default 10.
+    /// Response delay after acquisition, s (≥ 0), counted to `delay_reference`. Default 10.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub delay_s: Option<f64>,
+    /// What `delay_s` is counted to (`maneuver|pilot-output`). Default maneuver.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delay_reference: Option<String>,
     /// Ownship airframe for every set (overrides the class default).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ownship: Option<String>,
@@ -135,6 +145,9 @@ pub struct Axes {
     /// Response delays, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub delay_s: Option<Vec<f64>>,
+    /// Delay references.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delay_reference: Option<Vec<String>>,
     /// Ownship airframes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ownship: Option<Vec<String>>,

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use super::Experiment;
 use super::keys::line_of;
-use super::schema::{BUILTIN_AREA_SOURCE, DRAWS, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES};
+use super::schema::{BUILTIN_AREA_SOURCE, DELAY_REFERENCES, DRAWS, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES};
 use crate::io::Location;
 use crate::study::StudyError;
 
@@ -61,6 +61,7 @@ fn check_name(key: &str, v: &str) -> Result<(), String> {
         "see" => SEES,
         "post_acquisition" => POSTS,
         "acquisition_draw" => DRAWS,
+        "delay_reference" => DELAY_REFERENCES,
         _ => {
             return if v.trim().is_empty() {
                 Err("empty name (expected an ICAO designator or a name)".into())
@@ -211,7 +212,7 @@ impl Experiment {
                 }
             }
         }
-        let names: [NameParam<'_>; 9] = [
+        let names: [NameParam<'_>; 10] = [
             ("scan", &f.scan, &a.scan),
             ("fov", &f.fov, &a.fov),
             ("ownship", &f.ownship, &a.ownship),
@@ -221,6 +222,7 @@ impl Experiment {
             ("see", &f.see, &a.see),
             ("post_acquisition", &f.post_acquisition, &a.post_acquisition),
             ("acquisition_draw", &f.acquisition_draw, &a.acquisition_draw),
+            ("delay_reference", &f.delay_reference, &a.delay_reference),
         ];
         for (k, fv, av) in names {
             if fv.is_some() && av.is_some() {
