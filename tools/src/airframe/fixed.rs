@@ -91,7 +91,9 @@ pub(super) fn build(e: &Entry, gear_state: GearState) -> Airframe {
     let nose_prop = placement == EnginePlacement::Nose;
     let d_prop = propeller_diameter_ft(e, area);
     let spinner = 0.2 * d_prop;
-    let x_front = if nose_prop { -0.5 * spinner } else { 0.0 };
+    // The spinner sits ahead of the nose; capped so that a propeller sized from an outsized
+    // wing can never push the fuselage front behind its rear (a negative fuselage length).
+    let x_front = if nose_prop { -(0.5 * spinner).min(0.25 * len) } else { 0.0 };
     let fus = fuselage_for(e, fam, len, x_front, nose_prop);
 
     // Wing.

@@ -221,3 +221,26 @@ mod robustness {
         }
     }
 }
+
+/// A proptest case that once produced NaN vertices: an m20p 0.5 ft long with a 148 ft span and
+/// a square wing, whose nose propeller (sized from the wing area) put the fuselage front behind
+/// its rear.
+#[test]
+fn an_outsized_nose_propeller_keeps_the_fuselage_finite() {
+    let cat = committed();
+    let mut e = cat.aircraft.iter().find(|a| a.icao == "m20p").unwrap().clone();
+    let span = 147.84985475249528;
+    e.length_ft.value = 0.5;
+    e.height_ft.value = 0.2;
+    e.fuselage_width_ft.value = 0.05;
+    e.fuselage_height_ft.value = 0.055;
+    e.wingspan_ft.as_mut().unwrap().value = span;
+    e.wing_area_ft2.as_mut().unwrap().value = span * span;
+    if let Some(f) = e.fuselage_length_ft.as_mut() {
+        f.value = 0.4;
+    }
+    let af = super::generate(&e, super::GearState::Extended);
+    for p in &af.parts {
+        assert!(p.mesh.vertices_ft.iter().all(|v| v.coords.iter().all(|c| c.is_finite())), "part {}", p.name);
+    }
+}
