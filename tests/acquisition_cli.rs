@@ -112,6 +112,18 @@ fn acquire_with_degas_target_table() {
     assert!(err.starts_with("seebeseen: unknown aircraft type \"c17x\"") && err.contains("c172"), "{err}");
 }
 
+/// The built-in `degas` tables need no file: the same head-on area and P as the reference table.
+#[test]
+fn acquire_with_the_built_in_degas_tables() {
+    let args = ["--target", "c172", "--area-source", "degas", "--closing-kt", "200", "--tau-s", "12"];
+    let (code, out, err) = acquire(&[&args[..], &["--visual-range-nmi", "5"]].concat());
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("a_ft2 110.000\n"), "{out}");
+    assert!(out.contains("p_acq 0.412016\n"), "{out}");
+    let (code, _, err) = acquire(&[&args[..], &["--area-tables", "x"]].concat());
+    assert_eq!(code, 2, "--area-source and --area-tables conflict: {err}");
+}
+
 #[test]
 fn acquire_rejects_bad_input() {
     let cases: [(&[&str], &str); 5] = [

@@ -68,6 +68,16 @@ fn run_cli_reproduces_the_integration_outcome() {
     assert_eq!(summary["daa_config"], conf.display().to_string());
 }
 
+/// `--area-source degas` selects the built-in DEGAS tables (named in summary.json). The
+/// alert-triggered integration outcome itself does not depend on the areas.
+#[test]
+fn run_cli_selects_the_built_in_degas_tables() {
+    let Some(enc) = reference::path("degas-oracles/integration-test/encounter.json") else { return };
+    let summary = check_integration_outcome(&enc, &["--area-source", "degas"]);
+    assert_eq!(summary["area_tables"], "<embedded area_tables/degas>");
+    assert_eq!(summary["config"]["area_source"], "degas");
+}
+
 #[test]
 fn run_cli_defaults_to_the_builtin_daa_configuration() {
     let Some(enc) = reference::path("degas-oracles/integration-test/encounter.json") else { return };

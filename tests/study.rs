@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use crate::util::reference;
 use seebeseen::encounter::Shard;
-use seebeseen::study::{Experiment, STUDY_TOML, merge, prepare};
+use seebeseen::study::{Experiment, GeneratorKind, STUDY_TOML, merge, prepare};
 
 /// A small valid experiment: 2 synthetic sets × R {2, 5} (4 configurations).
 pub fn small_toml(daa: &Path, count: u64, chunk: u64) -> String {
@@ -119,8 +119,8 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
             "exp.toml: line 19: field encounter_set[0].model_dir: given for a synthetic set (contradictory: model files are used only with generator = \"mit-ll\")",
         ),
         (
-            with("scan = \"weighted\"", "scan = \"weighted\"\narea_source = \"degas\""),
-            "exp.toml: line 10: field fixed.area_source: `degas` is not a declared area source (expected `seebeseen` or a [[area_source]] name)",
+            with("scan = \"weighted\"", "scan = \"weighted\"\narea_source = \"paper\""),
+            "exp.toml: line 10: field fixed.area_source: `paper` is not a declared area source (expected `seebeseen`, `degas` or a [[area_source]] name)",
         ),
         (with("seed = 5", "seed = \"five\""), "exp.toml: line 2: invalid type: string \"five\", expected u64"),
         (
@@ -171,6 +171,8 @@ fn the_study_file_is_the_64_configuration_grid() {
     let exp = Experiment::parse(STUDY_TOML, Path::new("configs/study.toml")).unwrap();
     assert_eq!(exp.encounter_sets.len(), 2);
     assert!(exp.encounter_sets.iter().all(|s| s.count == 10_000));
+    // The MIT LL models by default (embedded in the binary; no model_dir needed).
+    assert!(exp.encounter_sets.iter().all(|s| s.generator == GeneratorKind::MitLl && s.model_dir.is_none()));
     // Normalising is idempotent and the normalised text parses to the same experiment.
     let text = exp.to_toml().unwrap();
     let again = Experiment::parse(&text, Path::new("experiment.toml")).unwrap();
@@ -386,4 +388,37 @@ fn beta_matters_more_at_small_r_only_with_the_degas_cumulative_draw() {
     assert!(contrast(&correct) < 0.5 * contrast(&degas), "correct draw: no strong R dependence of the β gain");
     // The DEGAS draw acquires far more often, so its RR is far lower.
     assert!(degas["c-r5-b17000"].0 < 0.5 * correct["c-r5-b17000"].0);
+}
+
+/// `area_source = "degas"` names the built-in DEGAS tables with no `[[area_source]]`; a declared
+/// `degas` with a path replaces them. Built in and read from the reference folder, the results
+/// are identical (only the manifest's label differs).
+#[test]
+fn built_in_degas_area_source_needs_no_declaration_and_a_declared_one_replaces_it() {
+    let small = |extra: &str| {
+        small_toml(Path::new("/unused.conf"), 3, 3)
+            .replace("daa_config = \"/unused.conf\"\n", "")
+            .replace("scan = \"weighted\"", "scan = \"weighted\"\narea_source = \"degas\"")
+            + extra
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let exp_path = tmp.path().join("exp.toml");
+    let builtin = Experiment::parse(&small(""), &exp_path).unwrap();
+    let p = prepare(&builtin, &exp_path).unwrap();
+    assert_eq!(p.plan.area_sources, [("degas".to_string(), "<embedded area_tables/degas>".to_string())]);
+    let Some(dir) = reference::path("degas-target-area") else { return };
+    let declared = format!("\n[[area_source]]\nname = \"degas\"\npath = \"{}\"\n", dir.display());
+    let declared = Experiment::parse(&small(&declared), &exp_path).unwrap();
+    let q = prepare(&declared, &exp_path).unwrap();
+    assert_eq!(q.plan.area_sources, [("degas".to_string(), dir.display().to_string())]);
+    let (a, b) = (tmp.path().join("builtin"), tmp.path().join("declared"));
+    p.run(&a, None, &|_| {}).unwrap();
+    q.run(&b, None, &|_| {}).unwrap();
+    let (ta, tb) = (results_tree(&a), results_tree(&b));
+    for (name, bytes) in &ta {
+        if name != "experiment.toml" && name != "manifest.json" {
+            assert!(bytes == &tb[name], "{name} differs between the built-in and the declared degas tables");
+        }
+    }
+    assert_eq!(ta.len(), tb.len());
 }

@@ -119,12 +119,18 @@ fn cli_shards_merge_and_errors() {
     );
 }
 
+const FWSE_SHA256: &str = "a40e47d0cd0735055017f572036bba4fa30cc44b54a5eda256416d891b465786";
+const ROTORCRAFT_SHA256: &str = "8556f14eab7117592439d4ed8c6e9551def98ef57aa62f1155772a447b75b34c";
+
+/// `seebeseen study` with no flag runs the MIT LL sets from the model files embedded in the
+/// binary: run from an empty directory (no `models/` beside it), with no reference data.
 #[test]
 fn study_runs_the_64_configurations_with_built_in_inputs_only() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("study");
     let r = bin()
         .args(["study", "--encounters-per-set", "3", "--out", out.to_str().unwrap(), "--quiet"])
+        .current_dir(tmp.path())
         .env("SEEBESEEN_REFERENCE", "/nonexistent")
         .output()
         .unwrap();
@@ -143,20 +149,70 @@ fn study_runs_the_64_configurations_with_built_in_inputs_only() {
     let m: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
     assert_eq!(m["configurations"], 64);
     assert_eq!(m["daa_config"], "builtin:noncoop");
-    assert_eq!(m["encounter_sets"][1]["source"], "synthetic");
-    assert_eq!(m["encounter_sets"][1]["count"], 3);
+    for (set, file, sha) in
+        [(0, "uncor_1200only_fwse_v1p2.txt", FWSE_SHA256), (1, "uncor_1200only_rotorcraft_v1p2.txt", ROTORCRAFT_SHA256)]
+    {
+        let s = &m["encounter_sets"][set];
+        assert_eq!(s["source"], "mit-ll");
+        assert_eq!(s["count"], 3);
+        for role in 0..2 {
+            assert_eq!(s["model_files"][role]["path"], file);
+            assert_eq!(s["model_files"][role]["sha256"], sha);
+            assert_eq!(s["model_files"][role]["embedded"], true, "no models/ beside the run: the embedded copy");
+        }
+    }
     assert_eq!(std::fs::read_dir(out.join("encounters")).unwrap().count(), 64);
     let exp = std::fs::read_to_string(out.join("experiment.toml")).unwrap();
-    assert!(exp.contains("count = 3"), "{exp}");
+    assert!(exp.contains("count = 3") && exp.contains("generator = \"mit-ll\""), "{exp}");
     // The report step ran (seebeseen::report::write_report).
     assert!(out.join("report.html").is_file() && out.join("summary.md").is_file());
     // A rerun reuses every chunk and accepts the report files in the directory.
     let r = bin()
         .args(["study", "--encounters-per-set", "3", "--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .current_dir(tmp.path())
         .output()
         .unwrap();
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert!(String::from_utf8_lossy(&r.stderr).contains("(0 chunks computed, 2 reused)"));
+    // --synthetic: the built-in synthetic aircraft model, labelled synthetic, no model files.
+    let syn = tmp.path().join("synthetic");
+    let r = bin()
+        .args(["study", "--synthetic", "--encounters-per-set", "3", "--out", syn.to_str().unwrap()])
+        .args(["--quiet", "--no-report"])
+        .current_dir(tmp.path())
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let m: serde_json::Value = serde_json::from_slice(&std::fs::read(syn.join("manifest.json")).unwrap()).unwrap();
+    for set in 0..2 {
+        assert_eq!(m["encounter_sets"][set]["source"], "synthetic");
+        assert_eq!(m["encounter_sets"][set]["model_files"], serde_json::json!([]));
+    }
+    let r = bin().args(["study", "--synthetic", "--model-dir", ".", "--out", "x"]).output().unwrap();
+    assert_eq!(r.status.code(), Some(2), "--synthetic and --model-dir conflict");
+}
+
+/// `--area-source seebeseen,degas`: both built-in table sets side by side, no files needed.
+#[test]
+fn study_runs_the_built_in_degas_tables_beside_ours() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("areas");
+    let r = bin()
+        .args(["study", "--synthetic", "--encounters-per-set", "2", "--area-source", "seebeseen,degas"])
+        .args(["--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .current_dir(tmp.path())
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = conf.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 128);
+    assert_eq!(rows.iter().filter(|f| f[2] == "degas").count(), 64);
+    assert_eq!(rows[32][0], "fw-area-degas-r2-b4250-uniform");
+    let m: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(m["area_sources"][0], serde_json::json!({"name": "degas", "label": "<embedded area_tables/degas>"}));
+    let r = bin().args(["study", "--area-source", "paper", "--out", "x"]).output().unwrap();
+    assert_eq!(r.status.code(), Some(2));
 }
 
 #[test]
@@ -199,17 +255,45 @@ fn study_with_mit_ll_models_records_their_provenance() {
     assert_eq!(sets[0]["model_files"][0]["path"], "uncor_1200only_fwse_v1p2.txt");
     assert_eq!(sets[0]["model_files"][0]["sha256"], "a40e47d0cd0735055017f572036bba4fa30cc44b54a5eda256416d891b465786");
     assert_eq!(sets[1]["model_files"][1]["path"], "uncor_1200only_rotorcraft_v1p2.txt");
+    assert_eq!(sets[1]["model_files"][1]["embedded"], false, "read from --model-dir");
     let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
     assert_eq!(conf.lines().count(), 65);
-    // A wrong model directory fails before any work, naming the model.
+    // The results equal those of the embedded copies (same bytes, same sha256).
+    let embedded = tmp.path().join("embedded");
+    let r = bin()
+        .args(["study", "--encounters-per-set", "2", "--out", embedded.to_str().unwrap(), "--quiet", "--no-report"])
+        .current_dir(tmp.path())
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert_eq!(std::fs::read(embedded.join("configurations.csv")).unwrap(), conf.as_bytes());
+    // --model-dir overrides the embedded copy: a model file there with other bytes fails the
+    // sha256 pin before any work, naming the file.
+    let dir = tmp.path().join("models");
+    std::fs::create_dir(&dir).unwrap();
+    let mut text = std::fs::read(models.join("uncor_1200only_fwse_v1p2.txt")).unwrap();
+    text.extend_from_slice(b"\n");
+    std::fs::write(dir.join("uncor_1200only_fwse_v1p2.txt"), text).unwrap();
     let bad = tmp.path().join("bad");
     let r = bin()
-        .args(["study", "--encounters-per-set", "2", "--model-dir", tmp.path().to_str().unwrap()])
+        .args(["study", "--encounters-per-set", "2", "--model-dir", dir.to_str().unwrap()])
         .args(["--out", bad.to_str().unwrap(), "--quiet"])
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
     let msg = String::from_utf8_lossy(&r.stderr);
-    assert!(msg.contains("model file \"uncor_1200only_fwse_v1p2.txt\" not found"), "{msg}");
+    assert!(
+        msg.contains(&format!("{}: sha256 ", dir.join("uncor_1200only_fwse_v1p2.txt").display()))
+            && msg.contains(&format!("differs from the pinned {FWSE_SHA256}")),
+        "{msg}"
+    );
     assert!(!bad.exists(), "nothing written");
+    // A --model-dir that does not exist is an error, not a silent fallback.
+    let r = bin()
+        .args(["study", "--model-dir", tmp.path().join("nope").to_str().unwrap(), "--out", bad.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&r.stderr);
+    assert!(msg.contains("nope: no such directory"), "{msg}");
 }

@@ -11,6 +11,8 @@ use seebeseen::io::AtomicFile;
 use seebeseen::tables::AirframeLibrary;
 use seebeseen::units::visual::{FT_PER_NMI, FTPS_PER_KT};
 
+use super::run::AreaSourceArg;
+
 /// Searching pilots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Pilots {
@@ -30,9 +32,12 @@ pub struct Args {
     #[arg(long, value_name = "TYPE")]
     target: Option<String>,
     /// Area tables for --target: a directory of DEGAS-format <icao>.csv files, one such file,
-    /// or an areas.bin pack; default: the built-in tables.
+    /// or an areas.bin pack; default: the built-in --area-source.
     #[arg(long, value_name = "DIR", requires = "target")]
     area_tables: Option<PathBuf>,
+    /// Built-in area tables for --target: seebeseen (ours) or degas (the DEGAS tables).
+    #[arg(long, value_enum, default_value_t = AreaSourceArg::Seebeseen, conflicts_with = "area_tables")]
+    area_source: AreaSourceArg,
     /// Closing speed v, kt (> 0).
     #[arg(long, value_name = "V")]
     closing_kt: f64,
@@ -70,7 +75,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         (Some(name), _) => {
             let lib = match &args.area_tables {
                 Some(path) => AirframeLibrary::from_path(path)?,
-                None => AirframeLibrary::builtin()?,
+                None => args.area_source.library()?,
             };
             let table = lib.get(name)?;
             for w in lib.warnings().iter().filter(|w| w.icao.eq_ignore_ascii_case(name)) {

@@ -73,6 +73,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     "seebeseen: note: SYNTHETIC encounter set (built-in aircraft model, not an MIT LL encounter model)"
                 );
             }
+            let mut embedded: Vec<String> = generator
+                .header(seed, count, shard)
+                .models
+                .into_iter()
+                .filter(|m| m.embedded)
+                .map(|m| m.file)
+                .collect();
+            embedded.dedup();
+            for file in embedded {
+                eprintln!("seebeseen: note: model {file}: the copy embedded in this build (no such file on disk)");
+            }
             let ids = Shard::ids_of(shard, count);
             let n = ids.clone().count() as u64;
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build()?;

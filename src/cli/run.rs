@@ -64,6 +64,26 @@ pub enum SeeArg {
     Both,
 }
 
+/// A built-in area-table source.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AreaSourceArg {
+    /// Our tables (`area_tables/areas.bin`, embedded).
+    Seebeseen,
+    /// The DEGAS tables (`area_tables/degas/`, embedded; the study paper's own).
+    Degas,
+}
+
+impl AreaSourceArg {
+    /// The library of this source.
+    pub fn library(self) -> Result<AirframeLibrary, seebeseen::tables::LibraryError> {
+        match self {
+            AreaSourceArg::Seebeseen => AirframeLibrary::builtin(),
+            AreaSourceArg::Degas => AirframeLibrary::builtin_degas(),
+        }
+    }
+}
+
 /// The scenario flags shared by `seebeseen run` and `seebeseen trace`.
 #[derive(Debug, clap::Args, serde::Serialize)]
 pub struct Scenario {
@@ -118,9 +138,13 @@ pub struct Scenario {
     /// Keep the track only while the target is in the field of view (the study); default: latch.
     #[arg(long)]
     track_while_in_fov: bool,
-    /// Area tables: a directory of <icao>.csv, one CSV or an areas.bin pack; default built-in.
+    /// Area tables: a directory of <icao>.csv, one CSV or an areas.bin pack; default: the
+    /// built-in --area-source.
     #[arg(long, value_name = "DIR")]
     area_tables: Option<PathBuf>,
+    /// Built-in area tables: seebeseen (ours) or degas (the DEGAS tables).
+    #[arg(long, value_enum, default_value_t = AreaSourceArg::Seebeseen, conflicts_with = "area_tables")]
+    area_source: AreaSourceArg,
     /// Run seed (pilot and acquisition streams, bootstrap).
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -328,7 +352,7 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     let (daa, daa_label) = load_daa_config(sc.daa_config.as_deref())?;
     let lib = match &sc.area_tables {
         Some(p) => AirframeLibrary::from_path(p)?,
-        None => AirframeLibrary::builtin()?,
+        None => sc.area_source.library()?,
     };
     let lookup = |t: &str| area_lookup(&lib, t).with_context(|| format!("airframe {t}"));
     // The flags as a study scenario (the value names are the experiment-file names), so `run`

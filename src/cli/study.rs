@@ -1,11 +1,12 @@
-//! `seebeseen study [--quick] [--model-dir DIR] [--area-tables DIR] [--encounters-per-set N]
-//! --out DIR [--threads T] [--shard I/N]`: the embedded `configs/study.toml` (64 configurations)
-//! run as `seebeseen sweep`, then the report (docs/study.md).
+//! `seebeseen study [--quick] [--synthetic | --model-dir DIR] [--area-source NAME,...]
+//! [--area-tables DIR] [--encounters-per-set N] --out DIR [--threads T] [--shard I/N]`: the
+//! embedded `configs/study.toml` (64 configurations; both sets from the MIT LL models embedded
+//! in the binary) run as `seebeseen sweep`, then the report (docs/study.md).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::bail;
-use seebeseen::study::experiment::BUILTIN_AREA_SOURCE;
+use seebeseen::study::experiment::{BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE};
 use seebeseen::study::{AreaSourceSpec, Experiment, GeneratorKind, QUICK_ENCOUNTERS_PER_SET, STUDY_TOML};
 
 /// Arguments of `seebeseen study`.
@@ -14,11 +15,21 @@ pub struct Args {
     /// The quick preset: the same grid with 200 encounters per set (a first look in ≤ 2 min).
     #[arg(long)]
     quick: bool,
-    /// MIT LL em-model-manned-bayes model directory: both sets use the real encounter models.
+    /// Both sets from the built-in synthetic aircraft model on the study's geometry (labelled
+    /// synthetic) instead of the MIT LL encounter models.
+    #[arg(long, conflicts_with = "model_dir")]
+    synthetic: bool,
+    /// Read the MIT LL em-model-manned-bayes model files from DIR instead of the copies
+    /// embedded in the binary (the sha256 pins are checked either way).
     #[arg(long, value_name = "DIR")]
     model_dir: Option<PathBuf>,
-    /// A second area-table source (DEGAS-format directory, CSV or areas.bin): every
-    /// configuration is run with the built-in tables and with these (area_source column).
+    /// Area-table sources to run, comma-separated: `seebeseen` (ours) and `degas` (the DEGAS
+    /// tables), both built in. Two or more become an axis (area_source column). Default: seebeseen.
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',', value_parser = ["seebeseen", "degas"])]
+    area_source: Vec<String>,
+    /// One more area-table source (DEGAS-format directory, CSV or areas.bin), run beside the
+    /// --area-source ones; named `degas` when the path contains "degas" (replacing the built-in
+    /// DEGAS tables), else `custom`.
     #[arg(long, value_name = "DIR")]
     area_tables: Option<PathBuf>,
     /// Encounters per set (default 10000; 200 with --quick).
@@ -58,9 +69,18 @@ fn experiment(args: &Args) -> anyhow::Result<Experiment> {
         (None, true) => Some(QUICK_ENCOUNTERS_PER_SET),
         (None, false) => None,
     };
+    if let Some(d) = &args.model_dir {
+        if !d.exists() {
+            bail!("--model-dir {}: no such directory (expected the em-model-manned-bayes model folder)", d.display());
+        }
+    }
     for s in &mut exp.encounter_sets {
         if let Some(n) = count {
             s.count = n;
+        }
+        if args.synthetic {
+            s.generator = GeneratorKind::Synthetic;
+            s.model_dir = None;
         }
         if let Some(d) = &args.model_dir {
             s.generator = GeneratorKind::MitLl;
@@ -70,11 +90,29 @@ fn experiment(args: &Args) -> anyhow::Result<Experiment> {
     if let Some(d) = &args.daa_config {
         exp.daa_config = Some(absolute(d)?);
     }
+    let mut sources: Vec<String> = args.area_source.clone();
     if let Some(t) = &args.area_tables {
-        let name = if t.to_string_lossy().contains("degas") { "degas" } else { "custom" };
+        let name = if t.to_string_lossy().contains("degas") { DEGAS_AREA_SOURCE } else { "custom" };
         exp.area_sources.push(AreaSourceSpec { name: name.into(), path: absolute(t)? });
-        exp.fixed.area_source = None;
-        exp.axes.area_source = Some(vec![BUILTIN_AREA_SOURCE.into(), name.into()]);
+        if sources.is_empty() {
+            sources.push(BUILTIN_AREA_SOURCE.into());
+        }
+        sources.push(name.into());
+    }
+    let mut unique: Vec<String> = Vec::new();
+    for s in sources {
+        if !unique.contains(&s) {
+            unique.push(s);
+        }
+    }
+    let mut sources = unique;
+    match sources.len() {
+        0 => {}
+        1 => exp.fixed.area_source = sources.pop(),
+        _ => {
+            exp.fixed.area_source = None;
+            exp.axes.area_source = Some(sources);
+        }
     }
     exp.validate(STUDY_TOML, embedded)?;
     Ok(exp)

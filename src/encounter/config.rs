@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use super::aircraft::AircraftModel;
 use super::bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
+use super::embedded::{EMBEDDED_MODELS, embedded_label, embedded_model};
 use super::format::ModelProvenance;
 use super::generate::Generator;
 use super::model_file::EncounterModel;
@@ -317,11 +318,19 @@ impl EncounterConfig {
                     class: ac.class.clone(),
                     file: "builtin-synthetic".into(),
                     sha256: String::new(),
+                    embedded: false,
                 });
             } else {
-                let file = find_model(&ac.model, model_paths, config_dir)
+                let found = find_model(&ac.model, model_paths, config_dir)
                     .map_err(|e| Located::new(Location::file(path).with_field(key("model")), e))?;
-                let model = EncounterModel::read(&file).map_err(|e| {
+                let (model, file, embedded) = match found {
+                    Found::File(p) => (EncounterModel::read(&p), p, false),
+                    Found::Embedded(bytes) => {
+                        let label = PathBuf::from(embedded_label(&ac.model));
+                        (EncounterModel::from_bytes(bytes, &label), label, true)
+                    }
+                };
+                let model = model.map_err(|e| {
                     Located::new(Location::file(path).with_field(key("model")), ConfigError::Model(Box::new(e)))
                 })?;
                 if let Some(pin) = &ac.model_sha256 {
@@ -341,6 +350,7 @@ impl EncounterConfig {
                     class: ac.class.clone(),
                     file: ac.model.clone(),
                     sha256: model.sha256.clone(),
+                    embedded,
                 });
                 let s = BayesSampler::new(
                     model,
@@ -394,17 +404,26 @@ impl EncounterConfig {
     }
 }
 
-fn find_model(name: &str, paths: &[PathBuf], config_dir: Option<&Path>) -> Result<PathBuf, ConfigError> {
+/// Where a model file was found.
+enum Found {
+    File(PathBuf),
+    Embedded(&'static [u8]),
+}
+
+/// Search order: an absolute `name`; the `--model` / `model_dir` paths (files matched by
+/// file name, directories joined with `name`); the config's folder; `models/encounter/` (of
+/// the working directory); the copy embedded in the binary (`super::embedded`).
+fn find_model(name: &str, paths: &[PathBuf], config_dir: Option<&Path>) -> Result<Found, ConfigError> {
     let mut looked = Vec::new();
     let direct = Path::new(name);
     if direct.is_absolute() && direct.is_file() {
-        return Ok(direct.to_path_buf());
+        return Ok(Found::File(direct.to_path_buf()));
     }
     let mut dirs: Vec<PathBuf> = Vec::new();
     for p in paths {
         if p.is_file() {
             if p.file_name().is_some_and(|f| Some(f) == direct.file_name()) {
-                return Ok(p.clone());
+                return Ok(Found::File(p.clone()));
             }
             looked.push(p.display().to_string());
         } else {
@@ -418,9 +437,14 @@ fn find_model(name: &str, paths: &[PathBuf], config_dir: Option<&Path>) -> Resul
     for d in dirs {
         let c = d.join(name);
         if c.is_file() {
-            return Ok(c);
+            return Ok(Found::File(c));
         }
         looked.push(d.display().to_string());
     }
-    Err(ConfigError::ModelNotFound { name: name.into(), looked: looked.join(", ") })
+    if let Some(bytes) = embedded_model(name) {
+        return Ok(Found::Embedded(bytes));
+    }
+    let names: Vec<&str> = EMBEDDED_MODELS.iter().map(|(n, _)| *n).collect();
+    let looked = format!("{}; embedded in this build: {}", looked.join(", "), names.join(", "));
+    Err(ConfigError::ModelNotFound { name: name.into(), looked })
 }

@@ -93,6 +93,10 @@ pub struct ModelProvenance {
     pub file: String,
     /// sha256 of the model file (empty for the synthetic generator).
     pub sha256: String,
+    /// True when the model was the copy embedded in the binary (no file of that name was
+    /// found on disk; `models/encounter/SOURCE.md`). Written only when true.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub embedded: bool,
 }
 
 /// One aircraft: initial conditions and control script (DEGAS scripted-encounter keys).

@@ -17,10 +17,13 @@
 //!    [`Shard`] (0-based `I/N`) selects a contiguous id range; shared with `study`.
 //! 5. [`write_jsonl`] / [`read_encounter_file`] store and load encounter files; [`read_scripted`]
 //!    reads DEGAS scripted encounters.
-//! 6. [`fetch_models`] downloads the model files at a pinned commit (sha256-verified).
+//! 6. [`fetch_models`] downloads the model files at a pinned commit (sha256-verified);
+//!    the study's two model files are also embedded in the binary ([`EMBEDDED_MODELS`]), the
+//!    last place a configured model is looked for.
 mod aircraft;
 mod bayes;
 mod config;
+mod embedded;
 mod fetch;
 mod format;
 mod generate;
@@ -35,6 +38,7 @@ mod weight;
 pub use aircraft::{AircraftModel, AircraftSample, SampleError, u01_open};
 pub use bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy, quantize_alt_500_ft};
 pub use config::{AircraftConfig, ConfigError, EncounterConfig, SYNTHETIC};
+pub use embedded::{EMBEDDED_MODELS, embedded_label, embedded_model};
 pub use fetch::{
     FetchError, FetchStatus, MODEL_ASSETS, MODEL_COMMIT, MODEL_REPO, ModelAsset, default_base_url, fetch_models,
 };

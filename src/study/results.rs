@@ -31,6 +31,10 @@ pub struct SetPlan {
     pub source: String,
     /// Model files (name, sha256).
     pub model_files: Vec<(String, String)>,
+    /// Model files taken from the copies embedded in the binary (names; empty when every model
+    /// file was read from disk, and for synthetic sets).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub embedded_models: Vec<String>,
     /// Encounters (ids 1..=count).
     pub count: u64,
     /// sha256 of the resolved encounter config.
@@ -233,7 +237,11 @@ pub fn write_results(
         "encounter_sets": plan.sets.iter().map(|s| serde_json::json!({
             "name": s.name,
             "source": s.source,
-            "model_files": s.model_files.iter().map(|(p, h)| serde_json::json!({"path": p, "sha256": h})).collect::<Vec<_>>(),
+            "model_files": s.model_files.iter().map(|(p, h)| serde_json::json!({
+                "path": p,
+                "sha256": h,
+                "embedded": s.embedded_models.contains(p),
+            })).collect::<Vec<_>>(),
             "count": s.count,
             "config_sha256": s.config_sha256,
         })).collect::<Vec<_>>(),

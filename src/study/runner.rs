@@ -109,6 +109,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
                 short: experiment.short(i).to_string(),
                 source: r.source.to_string(),
                 model_files: r.model_files.clone(),
+                embedded_models: r.embedded_models.clone(),
                 count: spec.count,
                 config_sha256: r.config_sha256.clone(),
             })

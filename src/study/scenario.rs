@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::StudyError;
-use super::experiment::{BUILTIN_AREA_SOURCE, Experiment, GeneratorKind, SetSpec};
+use super::experiment::{BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE, Experiment, GeneratorKind, SetSpec};
 use super::grid::Configuration;
 use crate::acquisition::{Draw, FieldOfView, HazardParams, ObserverConfig, PostAcquisition, Scan};
 use crate::daa::Config as DaaConfig;
@@ -184,6 +184,8 @@ pub struct ResolvedSet {
     pub source: &'static str,
     /// Model files (name, sha256); empty for synthetic sets.
     pub model_files: Vec<(String, String)>,
+    /// Names of the model files taken from the copies embedded in the binary (none on disk).
+    pub embedded_models: Vec<String>,
     /// sha256 of the resolved encounter config (JSON echo).
     pub config_sha256: String,
     /// Default [ownship, intruder] airframes (the set's keys or the class defaults).
@@ -241,7 +243,16 @@ pub fn resolve_set(spec: &SetSpec, exp_path: &Path, base: &Path) -> Result<Resol
         }
         GeneratorKind::MitLl => {
             if let Some(d) = &spec.model_dir {
-                model_paths.push(resolve_path(base, d));
+                let p = resolve_path(base, d);
+                if !p.exists() {
+                    return Err(StudyError::Setup(format!(
+                        "{}: encounter set `{}`: model_dir {}: no such directory or file (expected the em-model-manned-bayes model folder)",
+                        exp_path.display(),
+                        spec.name,
+                        p.display()
+                    )));
+                }
+                model_paths.push(p);
             }
         }
     }
@@ -254,12 +265,16 @@ pub fn resolve_set(spec: &SetSpec, exp_path: &Path, base: &Path) -> Result<Resol
         GeneratorKind::Synthetic => Vec::new(),
         GeneratorKind::MitLl => header.models.iter().map(|m| (m.file.clone(), m.sha256.clone())).collect(),
     };
+    let mut embedded_models: Vec<String> =
+        header.models.iter().filter(|m| m.embedded).map(|m| m.file.clone()).collect();
+    embedded_models.dedup();
     let own = spec.ownship.clone().unwrap_or_else(|| default_airframe(&cfg.ownship.class).to_string());
     let int = spec.intruder.clone().unwrap_or_else(|| default_airframe(&cfg.intruder.class).to_string());
     Ok(ResolvedSet {
         generator,
         source: if spec.generator == GeneratorKind::Synthetic { "synthetic" } else { "mit-ll" },
         model_files,
+        embedded_models,
         config_sha256: crate::io::sha256_hex(echo.as_bytes()),
         airframes: [own, int],
     })
@@ -273,23 +288,25 @@ pub struct AreaSources {
 }
 
 impl AreaSources {
-    /// Loads every source named by the grid.
+    /// Loads every source named by the grid: `seebeseen` (built in), a declared
+    /// `[[area_source]]`, or else `degas` (built in; parsed per airframe on first lookup).
     pub fn load(exp: &Experiment, configs: &[Configuration], base: &Path) -> Result<Self, StudyError> {
         let mut s = AreaSources::default();
         for c in configs {
             if s.libs.contains_key(&c.area_source) {
                 continue;
             }
+            let declared = exp.area_sources.iter().find(|a| a.name == c.area_source);
             let lib = if c.area_source == BUILTIN_AREA_SOURCE {
                 AirframeLibrary::builtin().map_err(|e| StudyError::Setup(format!("built-in area tables: {e}")))?
-            } else {
-                let spec = exp
-                    .area_sources
-                    .iter()
-                    .find(|a| a.name == c.area_source)
-                    .ok_or_else(|| StudyError::Setup(format!("area source `{}` is not declared", c.area_source)))?;
+            } else if let Some(spec) = declared {
                 AirframeLibrary::from_path(&resolve_path(base, &spec.path))
                     .map_err(|e| StudyError::Setup(format!("area source `{}`: {e}", spec.name)))?
+            } else if c.area_source == DEGAS_AREA_SOURCE {
+                AirframeLibrary::builtin_degas()
+                    .map_err(|e| StudyError::Setup(format!("built-in area source `degas`: {e}")))?
+            } else {
+                return Err(StudyError::Setup(format!("area source `{}` is not declared", c.area_source)));
             };
             s.libs.insert(c.area_source.clone(), lib);
         }

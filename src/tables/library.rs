@@ -4,9 +4,12 @@
 //! * a packed `areas.bin` ([`AirframeLibrary::from_pack_bytes`]; the built-in pack is
 //!   embedded in the binary, [`AirframeLibrary::builtin`]);
 //! * a directory of DEGAS-format CSV tables, one `<designator>.csv` per type
-//!   ([`AirframeLibrary::from_dir`], `--area-tables DIR`), e.g. the DEGAS `target_area/` folder.
+//!   ([`AirframeLibrary::from_dir`], `--area-tables DIR`), e.g. the DEGAS `target_area/` folder;
+//! * the DEGAS tables themselves, embedded in the binary from `area_tables/degas/`
+//!   ([`AirframeLibrary::builtin_degas`], area source `degas`). Their CSV texts are parsed on
+//!   the first lookup of each type, so a run pays only for the types it uses.
 //!
-//! Every table passes the V7 checks on load (`visual-acquisition.md` §5 V7: layout, az = 360
+//! Every table passes the V7 checks on load (for the embedded DEGAS tables: on first lookup) (`visual-acquisition.md` §5 V7: layout, az = 360
 //! equal to az = 0, finite positive values; enforced by [`AreaTable::new`]). The antipodal
 //! symmetry deviation is computed for each table and reported as a [`TableWarning`] above 1 %
 //! (the worst DEGAS table is 0.97 %); it never rejects a table.
@@ -14,9 +17,16 @@
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 use super::{AreaPack, AreaTable, TableError, degas_csv};
 use crate::io::Located;
+
+// `DEGAS_TABLES`: (designator, file name, CSV text) of `area_tables/degas/`, from build.rs.
+include!(concat!(env!("OUT_DIR"), "/degas_tables.rs"));
+
+/// Label of the embedded DEGAS tables (messages, manifests).
+pub const DEGAS_BUILTIN_LABEL: &str = "<embedded area_tables/degas>";
 
 /// Antipodal deviation above which a loaded table is reported (spec V7: 1 %).
 pub const ANTIPODAL_WARN_FRACTION: f64 = 0.01;
@@ -86,6 +96,11 @@ pub enum LibraryError {
         "this build has no built-in area tables (area_tables/areas.bin was missing at build time); pass --area-tables DIR (a directory of DEGAS-format CSVs)"
     )]
     NoBuiltin,
+    /// This build has no embedded DEGAS tables.
+    #[error(
+        "this build has no built-in DEGAS area tables (area_tables/degas/ was missing at build time); pass --area-tables DIR (the DEGAS target_area folder)"
+    )]
+    NoBuiltinDegas,
 }
 
 fn suggestion_text(s: &[String]) -> String {
@@ -96,20 +111,50 @@ fn suggestion_text(s: &[String]) -> String {
     }
 }
 
+/// One table of a library: in memory, or an embedded CSV text parsed on first use.
+#[derive(Debug, Clone)]
+enum Entry {
+    Loaded(AreaTable),
+    Embedded { file: &'static str, text: &'static str, parsed: OnceLock<AreaTable> },
+}
+
+impl Entry {
+    /// The table, if it is in memory (loaded, or embedded and already looked up).
+    fn table(&self) -> Option<&AreaTable> {
+        match self {
+            Entry::Loaded(t) => Some(t),
+            Entry::Embedded { parsed, .. } => parsed.get(),
+        }
+    }
+}
+
 /// Projected-area tables keyed by lower-case ICAO designator.
 #[derive(Debug, Clone)]
 pub struct AirframeLibrary {
     source_label: String,
-    tables: BTreeMap<String, AreaTable>,
-    warnings: Vec<TableWarning>,
+    tables: BTreeMap<String, Entry>,
 }
 
 impl AirframeLibrary {
     /// A library from tables already in memory (e.g. built by a test or a tool).
     pub fn from_tables(source_label: impl Into<String>, tables: BTreeMap<String, AreaTable>) -> Self {
-        let source_label = source_label.into();
-        let warnings = tables.iter().filter_map(|(k, t)| warning_for(k, t, &source_label)).collect();
-        Self { source_label, tables, warnings }
+        let tables = tables.into_iter().map(|(k, t)| (k, Entry::Loaded(t))).collect();
+        Self { source_label: source_label.into(), tables }
+    }
+
+    /// The DEGAS projected-area tables (MIT LL `degas-surveillance-jwandrews`, `target_area/`,
+    /// X11 licence), embedded byte for byte from `area_tables/degas/` (see `build.rs`): the
+    /// study paper's own area source, built-in area source `degas`. Nothing is parsed here;
+    /// each type's CSV is parsed and V7-checked on its first [`AirframeLibrary::get`].
+    pub fn builtin_degas() -> Result<Self, LibraryError> {
+        if DEGAS_TABLES.is_empty() {
+            return Err(LibraryError::NoBuiltinDegas);
+        }
+        let tables = DEGAS_TABLES
+            .iter()
+            .map(|&(icao, file, text)| (icao.to_string(), Entry::Embedded { file, text, parsed: OnceLock::new() }))
+            .collect();
+        Ok(Self { source_label: DEGAS_BUILTIN_LABEL.to_string(), tables })
     }
 
     /// The tables embedded in this build (`area_tables/areas.bin`, included at compile time
@@ -191,14 +236,26 @@ impl AirframeLibrary {
     }
 
     /// The table of a type; the designator is matched case-insensitively. Unknown types give
-    /// an error listing close matches.
+    /// an error listing close matches. An embedded DEGAS table is parsed on its first lookup;
+    /// a malformed one is an error naming `<embedded area_tables/degas/<file>>`, line and field.
     pub fn get(&self, icao: &str) -> Result<&AreaTable, LibraryError> {
         let key = icao.trim().to_ascii_lowercase();
-        self.tables.get(&key).ok_or_else(|| LibraryError::UnknownType {
+        let entry = self.tables.get(&key).ok_or_else(|| LibraryError::UnknownType {
             name: icao.to_string(),
             source_label: self.source_label.clone(),
             suggestions: self.close_matches(&key),
-        })
+        })?;
+        match entry {
+            Entry::Loaded(t) => Ok(t),
+            Entry::Embedded { file, text, parsed } => {
+                if let Some(t) = parsed.get() {
+                    return Ok(t);
+                }
+                let label = PathBuf::from(format!("<embedded area_tables/degas/{file}>"));
+                let table = degas_csv::parse(text, &label)?;
+                Ok(parsed.get_or_init(|| table))
+            }
+        }
     }
 
     /// Designators in the library, sorted.
@@ -221,9 +278,10 @@ impl AirframeLibrary {
         &self.source_label
     }
 
-    /// Tables whose antipodal deviation exceeds [`ANTIPODAL_WARN_FRACTION`].
-    pub fn warnings(&self) -> &[TableWarning] {
-        &self.warnings
+    /// Tables whose antipodal deviation exceeds [`ANTIPODAL_WARN_FRACTION`], by designator.
+    /// Embedded DEGAS tables count only once they have been looked up.
+    pub fn warnings(&self) -> Vec<TableWarning> {
+        self.tables.iter().filter_map(|(k, e)| e.table().and_then(|t| warning_for(k, t, &self.source_label))).collect()
     }
 
     /// Up to 5 designators within edit distance 2 of `key` or sharing its first 3 characters.
@@ -294,6 +352,25 @@ mod tests {
         let e = l.get("zzzzzz").unwrap_err().to_string();
         assert!(e.contains("no close match"), "{e}");
         assert_eq!(l.designators().collect::<Vec<_>>(), ["b738", "c152", "c172", "p28a"]);
+    }
+
+    #[test]
+    fn builtin_degas_tables_are_parsed_on_first_lookup() {
+        let l = AirframeLibrary::builtin_degas().unwrap();
+        assert_eq!(l.len(), 177);
+        assert_eq!(l.source_label(), DEGAS_BUILTIN_LABEL);
+        assert!(l.tables.values().all(|e| e.table().is_none()), "nothing parsed up front");
+        let c172 = l.get("C172").unwrap();
+        // DEGAS c172: front 110 ft², side 118 ft², top 430 ft² (the study's Table I).
+        let g = c172.grid();
+        assert_eq!((c172.at(0, 6), c172.at(6, 6), c172.at(0, 12)), (110.0, 118.0, 430.0));
+        assert_eq!(g.len(), 325);
+        let parsed: Vec<&String> = l.tables.iter().filter(|(_, e)| e.table().is_some()).map(|(k, _)| k).collect();
+        assert_eq!(parsed, ["c172"]);
+        assert!(std::ptr::eq(l.get("c172").unwrap(), c172), "parsed once");
+        let e = l.get("c17x").unwrap_err().to_string();
+        assert!(e.starts_with("unknown aircraft type \"c17x\" in <embedded area_tables/degas> (did you mean"), "{e}");
+        assert!(l.warnings().is_empty(), "{:?}", l.warnings());
     }
 
     #[test]

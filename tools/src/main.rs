@@ -149,7 +149,8 @@ struct CompareArgs {
     /// Our table file or directory.
     #[arg(long, default_value = "area_tables")]
     ours: PathBuf,
-    /// Their table file or directory (default: the reference DEGAS tables).
+    /// Their table file or directory (default: the committed DEGAS tables `area_tables/degas`,
+    /// else the reference `degas-target-area`).
     #[arg(long)]
     theirs: Option<PathBuf>,
 }
@@ -161,7 +162,8 @@ struct ValidateArgs {
     /// Our tables directory.
     #[arg(long, default_value = "area_tables")]
     tables: PathBuf,
-    /// The DEGAS table to show beside ours (default: reference degas-target-area/<type>.csv).
+    /// The DEGAS table to show beside ours (default: area_tables/degas/<type>.csv, else the
+    /// reference degas-target-area/<type>.csv).
     #[arg(long)]
     degas: Option<PathBuf>,
 }
@@ -171,6 +173,13 @@ fn reference_dir() -> PathBuf {
     std::env::var_os("SEEBESEEN_REFERENCE")
         .map(PathBuf::from)
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/reference"))
+}
+
+/// The DEGAS tables: the committed copy `area_tables/degas` (in the working directory), else
+/// the reference folder's `degas-target-area`.
+fn degas_dir() -> PathBuf {
+    let committed = PathBuf::from("area_tables/degas");
+    if committed.is_dir() { committed } else { reference_dir().join("degas-target-area") }
 }
 
 fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
@@ -268,7 +277,7 @@ fn run() -> anyhow::Result<()> {
         Command::Render(a) => run_render(&a)?,
         Command::Models(a) => models_cmd::run(&a)?,
         Command::Compare(a) => {
-            let theirs = a.theirs.unwrap_or_else(|| reference_dir().join("degas-target-area"));
+            let theirs = a.theirs.unwrap_or_else(degas_dir);
             print!("{}", compare::format_report(&compare::compare_paths(&a.ours, &theirs)?));
         }
         Command::Validate(a) => {
@@ -276,7 +285,7 @@ fn run() -> anyhow::Result<()> {
                 bail!("no published reference figures for {:?} (only c172)", a.r#type);
             }
             let ours = tables::read_csv(&a.tables.join("c172.csv"))?;
-            let degas_path = a.degas.unwrap_or_else(|| reference_dir().join("degas-target-area/c172.csv"));
+            let degas_path = a.degas.unwrap_or_else(|| degas_dir().join("c172.csv"));
             let degas = tables::read_csv(&degas_path).ok();
             let v = validate::validate_c172(&ours, degas.as_ref());
             print!("{}", validate::format_validation(&v));

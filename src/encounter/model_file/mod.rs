@@ -159,9 +159,15 @@ impl EncounterModel {
     pub fn read(path: &Path) -> Res<Self> {
         let bytes =
             std::fs::read(path).map_err(|e| Located::new(Location::file(path), ModelFileError::Io(e.to_string())))?;
-        let text = String::from_utf8_lossy(&bytes);
+        Self::from_bytes(&bytes, path)
+    }
+
+    /// Parses and validates the bytes of a model file (`path` labels errors only); `sha256`
+    /// is the hash of `bytes`. Used for the copies embedded in the binary.
+    pub fn from_bytes(bytes: &[u8], path: &Path) -> Res<Self> {
+        let text = String::from_utf8_lossy(bytes);
         let mut m = Self::parse(&text, path)?;
-        m.sha256 = crate::io::sha256_hex(&bytes);
+        m.sha256 = crate::io::sha256_hex(bytes);
         Ok(m)
     }
 

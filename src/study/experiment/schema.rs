@@ -9,6 +9,9 @@ pub const DEFAULT_RESAMPLES: usize = 1000;
 pub const DEFAULT_CHUNK: u64 = 1000;
 /// The built-in area-table source name (the tables embedded in the binary).
 pub const BUILTIN_AREA_SOURCE: &str = "seebeseen";
+/// The second built-in area source: the DEGAS tables (`area_tables/degas/`, embedded; the
+/// study paper's own). A declared `[[area_source]]` of this name replaces it.
+pub const DEGAS_AREA_SOURCE: &str = "degas";
 
 /// Scan names (`acquisition::Scan::from_name`): a pattern with an optional mode suffix.
 pub const SCANS: &[&str] = crate::acquisition::SCAN_NAMES;
@@ -68,7 +71,8 @@ pub struct SetSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AreaSourceSpec {
-    /// Name used by the `area_source` axis (not `seebeseen`, which is built in).
+    /// Name used by the `area_source` axis (not `seebeseen`, which is built in; `degas`
+    /// replaces the built-in DEGAS tables with the tables at `path`).
     pub name: String,
     /// Path (relative to the experiment file).
     pub path: String,
@@ -99,7 +103,8 @@ pub struct Fixed {
     /// Intruder airframe for every set.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub intruder: Option<String>,
-    /// Area-table source name. Default `seebeseen`.
+    /// Area-table source name: `seebeseen`, `degas` (both built in) or a declared
+    /// `[[area_source]]`. Default `seebeseen`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub area_source: Option<String>,
     /// Pilot model (`stochastic|deterministic`). Default stochastic.

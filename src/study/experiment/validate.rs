@@ -7,7 +7,7 @@ use std::path::Path;
 
 use super::Experiment;
 use super::keys::line_of;
-use super::schema::{BUILTIN_AREA_SOURCE, DRAWS, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES};
+use super::schema::{BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE, DRAWS, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES};
 use crate::io::Location;
 use crate::study::StudyError;
 
@@ -233,9 +233,13 @@ impl Experiment {
             }
             let check = |v: &str| -> Result<(), String> {
                 check_name(k, v)?;
-                if k == "area_source" && v != BUILTIN_AREA_SOURCE && !self.area_sources.iter().any(|s| s.name == v) {
+                if k == "area_source"
+                    && v != BUILTIN_AREA_SOURCE
+                    && v != DEGAS_AREA_SOURCE
+                    && !self.area_sources.iter().any(|s| s.name == v)
+                {
                     return Err(format!(
-                        "`{v}` is not a declared area source (expected `{BUILTIN_AREA_SOURCE}` or a [[area_source]] name)"
+                        "`{v}` is not a declared area source (expected `{BUILTIN_AREA_SOURCE}`, `{DEGAS_AREA_SOURCE}` or a [[area_source]] name)"
                     ));
                 }
                 Ok(())
