@@ -69,7 +69,7 @@ fn ratio_of(pairs: &[PairedOutcome], picks: &[usize]) -> Option<f64> {
 /// hit are Geometric(q) (drawn by inversion, ⌊ln U / ln(1 − q)⌋) and each hit is uniform over
 /// the k: the same distribution as n index draws at O(k) instead of O(n) cost (the study's sets
 /// have ~1 % NMAC encounters).
-struct Resampler {
+pub(super) struct Resampler {
     n: u64,
     events: Vec<usize>,
 }
@@ -82,7 +82,15 @@ impl Resampler {
         Resampler { n: n as u64, events }
     }
 
-    fn draw(&self, picks: &mut Vec<usize>, seed: u64, side: u64, b: usize) {
+    /// `k` event encounters among `n` (k ≤ n), drawn as their slots 0..k: [`Resampler::draw`]
+    /// then yields slot numbers, the same draws as for any k event indices.
+    pub(super) fn slots(n: usize, k: usize) -> Self {
+        Resampler { n: n as u64, events: (0..k.min(n)).collect() }
+    }
+
+    /// Replicate `b` of stream `(seed, side)`: the picks (with repetition) that land on event
+    /// encounters, in draw order.
+    pub(super) fn draw(&self, picks: &mut Vec<usize>, seed: u64, side: u64, b: usize) {
         picks.clear();
         let k = self.events.len();
         if k == 0 {

@@ -14,6 +14,9 @@
 //!   LoWC ratio.
 //! - [`ratio_difference`]: RR_a − RR_b with a bootstrap interval, resampled jointly for two
 //!   configurations on the same encounters or independently for two sets (Figures 6 and 7).
+//! - [`shared_replicates`] / [`replicate_interval`]: replicated ratios of many configurations of
+//!   one set from one shared resample, so any difference or mean of differences between them
+//!   is a paired bootstrap (the report's "Against the paper" section).
 //! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`]; its separation
 //!   part ([`SeparationTracker`]: CommonMetrics + well clear) can be snapshotted and restored.
 //! - [`AcquisitionTracker`] (issue 6 item 4): per observer, acquired, acquisition times, geometry
@@ -42,6 +45,7 @@ mod common;
 mod difference;
 mod events;
 mod normal;
+mod replicates;
 mod risk_ratio;
 mod run;
 mod safety;
@@ -55,6 +59,7 @@ pub use common::{
 pub use difference::{DIFFERENCE, DifferenceError, Pairing, RatioDifference, ratio_difference};
 pub use events::{AlertOutcome, AlertTracker, alert_outcome};
 pub use normal::{normal_cdf, normal_quantile};
+pub use replicates::{IndexedOutcome, replicate_interval, shared_replicates};
 pub use risk_ratio::{
     BOOTSTRAP, BootstrapConfig, ConfidenceInterval, PairedOutcome, RatioEstimate, RiskRatioError, RiskRatioReport,
     RiskRatioWarning, SplitIntervals, bootstrap_ci, bootstrap_split_ci, evaluate, risk_ratio,
