@@ -17,9 +17,11 @@ use crate::study::rows::{
 pub use crate::study::rows::{ConfigurationRow, EncounterRow};
 
 mod manifest;
+mod outcomes;
 mod table;
 
 pub use manifest::{AreaSourceInfo, EncounterSetInfo, Manifest, read_manifest};
+pub use outcomes::{NmacEvent, NmacOutcomes, read_nmac_outcomes};
 pub(crate) use table::Table;
 
 /// What was wrong in a results file.
