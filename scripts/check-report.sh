@@ -18,10 +18,14 @@ n_img=$(grep -o '<img ' <<<"$dom" | wc -l)
 [ "$n_img" -gt 0 ] || fail "no <img> in the rendered page"
 loaded=$(grep -o 'data-images="[^"]*"' <<<"$dom" | head -1)
 grep -q 'data-images-ok="yes"' <<<"$dom" || fail "not every figure loaded (${loaded:-script did not run})"
-for t in provenance-table encounter-sets configurations-table; do
+for t in provenance-table encounter-sets configurations-table paper-gap-combinations paper-gap-findings; do
   grep -q "<table id=\"$t\"" <<<"$dom" || fail "table $t missing"
 done
 grep -q 'id="safety-case"' <<<"$dom" || fail "safety-case section missing"
+grep -q 'id="against-the-paper"' <<<"$dom" || fail "section Against the paper missing"
+# The findings box opens the page: the first <div> of the body.
+first_div=$(grep -o '<div[^>]*>' <<<"$dom" | head -1)
+grep -q 'id="findings-box"' <<<"$first_div" || fail "the findings box is not the first box of the page (${first_div:-none})"
 timeout 180 "$chrome" "${flags[@]}" --window-size=1600,3000 --screenshot="$shot" "file://$html" >/dev/null 2>&1 \
   || fail "chromium --screenshot failed"
 [ -s "$shot" ] || fail "screenshot $shot is empty"

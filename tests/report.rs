@@ -6,6 +6,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
+mod paper_gap;
+
 use rand::{Rng, SeedableRng};
 use seebeseen::report::{self, ReportError};
 

@@ -7,6 +7,7 @@
 use std::fmt::Write as _;
 
 use super::figures::{FigureSet, ValueTable, num};
+use super::paper_gap::{self, PaperGap};
 use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
 
@@ -105,14 +106,22 @@ fn value_table(h: &mut String, id: &str, v: &ValueTable) {
 }
 
 /// Renders the report page. `pngs` are the figure PNG bytes in `figures` order.
-pub fn render(results: &ResultsDir, figures: &FigureSet, pngs: &[Vec<u8>], safety: &SafetyCaseSummary) -> String {
+pub fn render(
+    results: &ResultsDir,
+    figures: &FigureSet,
+    pngs: &[Vec<u8>],
+    safety: &SafetyCaseSummary,
+    gap: &PaperGap,
+) -> String {
     let m = &results.manifest;
     let mut h = String::new();
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>seebeseen study report</title>\n\
-         <style>{STYLE}</style>\n</head>\n<body>\n<h1>See and be seen: study report</h1>\n"
+         <style>{STYLE}{}</style>\n</head>\n<body>\n<h1>See and be seen: study report</h1>\n",
+        paper_gap::render::STYLE
     );
+    paper_gap::render::findings_box(&mut h, gap, results);
     if m.any_synthetic() {
         h.push_str(
             "<p class=\"banner\" id=\"synthetic-banner\">Synthetic encounters: at least one encounter set comes from \
@@ -133,6 +142,9 @@ pub fn render(results: &ResultsDir, figures: &FigureSet, pngs: &[Vec<u8>], safet
     kv("failed runs", m.failures.unwrap_or(results.failures.len() as u64).to_string());
     for a in &m.area_sources {
         kv("area tables", format!("{}: {}", a.name, a.label));
+    }
+    for (k, v) in paper_gap::tables::provenance(gap, results) {
+        kv(&k, v);
     }
     h.push_str("</table>\n<table id=\"encounter-sets\">\n<tr><th class=\"t\">encounter set</th><th class=\"t\">source</th>\
                 <th>encounters</th><th class=\"t\">model files (SHA-256)</th><th class=\"t\">config SHA-256</th></tr>\n");
@@ -157,6 +169,7 @@ pub fn render(results: &ResultsDir, figures: &FigureSet, pngs: &[Vec<u8>], safet
         let _ = writeln!(h, "<p>Timing (<code>timing.json</code>, not deterministic):</p><pre>{}</pre>", escape(t));
     }
     safety_section(&mut h, safety);
+    paper_gap::render::section(&mut h, gap, results);
     // Figures.
     h.push_str("<h2 id=\"figures\">Figures</h2>\n");
     for (f, png) in figures.figures.iter().zip(pngs) {

@@ -7,6 +7,8 @@
 //!   `failures.csv` with located errors (file, line, column).
 //! - [`figures`]: the study's Figures 2–7, P(acquisition) vs time to CPA, HMD/VMD scatter.
 //! - [`safety_case`]: P(MAC) = RR × P(MAC | NMAC) and the ASTM F3442 comparison at R = 3 nmi.
+//! - [`paper_gap`]: the findings box and the section "Against the paper" (the factors behind the
+//!   gap to the paper's RR range, with paired bootstrap intervals; combinations; findings).
 //! - [`html`] / [`summary`]: `report.html` (self-contained) and `summary.md`.
 //! - [`trace_plot`]: plan view and altitude of one encounter from `trace.csv` (contracts §4).
 //!
@@ -17,6 +19,7 @@ use std::path::{Path, PathBuf};
 
 pub mod figures;
 pub mod html;
+pub mod paper_gap;
 pub mod plot;
 pub mod results;
 pub mod safety_case;
@@ -71,12 +74,14 @@ pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
         pngs.push(std::fs::read(&f.png).map_err(|source| ReportError::Io { path: f.png.clone(), source })?);
     }
     let safety = safety_case(&results.configurations, SafetyConstants::default());
+    let gap = paper_gap::analyse(&results);
+    paper_gap::files::write(&gap, &results, &dir.join("figures"))?;
     let html_path = dir.join("report.html");
-    let page = html::render(&results, &figures, &pngs, &safety);
+    let page = html::render(&results, &figures, &pngs, &safety, &gap);
     crate::io::atomic_write(&html_path, page.as_bytes())
         .map_err(|source| ReportError::Io { path: html_path.clone(), source })?;
     let summary_path = dir.join("summary.md");
-    let md = summary::render(&results, &figures, &safety);
+    let md = summary::render(&results, &figures, &safety, &gap);
     crate::io::atomic_write(&summary_path, md.as_bytes())
         .map_err(|source| ReportError::Io { path: summary_path.clone(), source })?;
     Ok(ReportFiles { html: html_path, summary: summary_path, figures: figures.figures, notes: figures.notes })

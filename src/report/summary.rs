@@ -5,13 +5,15 @@ use std::fmt::Write as _;
 
 use super::figures::{FigureSet, num};
 use super::html::{ci, prob, ratio};
+use super::paper_gap::{self, PaperGap};
 use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
 
 /// Renders `summary.md`. Figure paths are relative to the results directory.
-pub fn render(results: &ResultsDir, figures: &FigureSet, safety: &SafetyCaseSummary) -> String {
+pub fn render(results: &ResultsDir, figures: &FigureSet, safety: &SafetyCaseSummary, gap: &PaperGap) -> String {
     let m = &results.manifest;
     let mut s = String::from("# seebeseen study summary\n\n");
+    paper_gap::markdown::findings_box(&mut s, gap, results);
     if m.any_synthetic() {
         s.push_str(
             "> **Synthetic encounters**: at least one encounter set comes from the built-in generator, not the \
@@ -25,6 +27,9 @@ pub fn render(results: &ResultsDir, figures: &FigureSet, safety: &SafetyCaseSumm
     }
     for a in &m.area_sources {
         let _ = writeln!(s, "- area tables `{}`: {}", a.name, a.label);
+    }
+    for (k, v) in paper_gap::tables::provenance(gap, results) {
+        let _ = writeln!(s, "- {k}: {v}");
     }
     let _ = writeln!(
         s,
@@ -69,6 +74,7 @@ pub fn render(results: &ResultsDir, figures: &FigureSet, safety: &SafetyCaseSumm
         }
         s.push('\n');
     }
+    paper_gap::markdown::section(&mut s, gap, results);
     s.push_str("## Risk ratios\n\n| configuration | nominal NMACs | mitigated NMACs | RR [95 % CI] | unresolved | induced |\n|---|---|---|---|---|---|\n");
     for r in &results.configurations {
         let _ = writeln!(
