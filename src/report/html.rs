@@ -126,7 +126,7 @@ pub fn render(
         h.push_str(
             "<p class=\"banner\" id=\"synthetic-banner\">Synthetic encounters: at least one encounter set comes from \
              the built-in generator, not from the MIT LL encounter model files. Numbers show the method, not \
-             study-grade results (rerun with <code>--model-dir</code>).</p>\n",
+             study-grade results (rerun without <code>--synthetic</code>, or with <code>generator = \"mit-ll\"</code>).</p>\n",
         );
     }
     // Provenance.
