@@ -422,3 +422,34 @@ fn built_in_degas_area_source_needs_no_declaration_and_a_declared_one_replaces_i
     }
     assert_eq!(ta.len(), tb.len());
 }
+
+/// The shipped `configs/paper-gap.toml` runs as it is (at 6 encounters per set here; the file's
+/// own count is the measured one, docs/study.md) on the MIT LL models built into the binary,
+/// and its report has the section "Against the paper" with every factor present: only the gaze
+/// reading, which the sweep does not cross, is listed as absent.
+#[test]
+fn the_paper_gap_experiment_runs_and_its_report_has_the_section() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/paper-gap.toml");
+    let mut exp = Experiment::read(&path).unwrap();
+    assert!(exp.encounter_sets.iter().all(|s| s.generator == GeneratorKind::MitLl && s.model_dir.is_none()));
+    for s in &mut exp.encounter_sets {
+        s.count = 6;
+    }
+    let p = prepare(&exp, &path).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    p.run(&out, None, &|_| {}).unwrap();
+    let results = seebeseen::report::ResultsDir::read(&out).unwrap();
+    assert_eq!(results.configurations.len(), 360);
+    let scans: std::collections::BTreeSet<&str> = results.configurations.iter().map(|c| c.scan.as_str()).collect();
+    assert!(scans.contains("weighted-max") && scans.contains("weighted-mean-preserving"));
+    let files = seebeseen::report::write_report(&out).unwrap();
+    let html = std::fs::read_to_string(&files.html).unwrap();
+    assert!(html.contains("id=\"against-the-paper\"") && html.contains("id=\"findings-box\""));
+    let absent =
+        html.split("id=\"paper-gap-absent\"").nth(1).map(|s| s.split("</ul>").next().unwrap_or("").to_string());
+    println!("absent: {absent:?}");
+    assert!(absent.as_deref().is_none_or(|a| a.contains("gaze") && a.matches("<li>").count() == 1), "{absent:?}");
+    let summary = std::fs::read_to_string(&files.summary).unwrap();
+    assert!(summary.contains("Against the paper"));
+}
