@@ -192,20 +192,27 @@ fn study_runs_the_64_configurations_with_built_in_inputs_only() {
     assert_eq!(r.status.code(), Some(2), "--synthetic and --model-dir conflict");
 }
 
+/// `seebeseen study --encounters-per-set 2 ARGS --out OUT` run in OUT's parent: the rows of
+/// its `configurations.csv`, split at commas.
+fn study_rows(args: &[&str], out: &Path) -> Vec<Vec<String>> {
+    let r = bin()
+        .args(["study", "--encounters-per-set", "2"])
+        .args(args)
+        .args(["--out", out.to_str().unwrap(), "--quiet", "--no-report"])
+        .current_dir(out.parent().unwrap())
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
+    conf.lines().skip(1).map(|l| l.split(',').map(String::from).collect()).collect()
+}
+
 /// `--area-source seebeseen,degas`: both built-in table sets side by side, no files needed.
 #[test]
 fn study_runs_the_built_in_degas_tables_beside_ours() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("areas");
-    let r = bin()
-        .args(["study", "--synthetic", "--encounters-per-set", "2", "--area-source", "seebeseen,degas"])
-        .args(["--out", out.to_str().unwrap(), "--quiet", "--no-report"])
-        .current_dir(tmp.path())
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
-    let rows: Vec<Vec<&str>> = conf.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let rows = study_rows(&["--synthetic", "--area-source", "seebeseen,degas"], &out);
     assert_eq!(rows.len(), 128);
     assert_eq!(rows.iter().filter(|f| f[2] == "degas").count(), 64);
     assert_eq!(rows[32][0], "fw-area-degas-r2-b4250-uniform");
@@ -220,14 +227,7 @@ fn area_source_sensitivity_runs_both_table_sets_side_by_side() {
     let Some(tables) = crate::util::reference::path("degas-target-area") else { return };
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("areas");
-    let r = bin()
-        .args(["study", "--encounters-per-set", "2", "--area-tables", tables.to_str().unwrap()])
-        .args(["--out", out.to_str().unwrap(), "--quiet", "--no-report"])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let conf = std::fs::read_to_string(out.join("configurations.csv")).unwrap();
-    let rows: Vec<Vec<&str>> = conf.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let rows = study_rows(&["--area-tables", tables.to_str().unwrap()], &out);
     assert_eq!(rows.len(), 128);
     assert_eq!(rows.iter().filter(|f| f[2] == "seebeseen").count(), 64);
     assert_eq!(rows.iter().filter(|f| f[2] == "degas").count(), 64);

@@ -267,7 +267,8 @@ fn safety_section(h: &mut String, s: &SafetyCaseSummary) {
 fn configurations_section(h: &mut String, results: &ResultsDir) {
     h.push_str(
         "<h2 id=\"configurations\">Risk ratios per configuration</h2>\n<table id=\"configurations-table\">\n<tr>\
-         <th class=\"t\">configuration</th><th class=\"t\">set</th><th class=\"t\">area tables</th><th class=\"t\">scan</th>\
+         <th class=\"t\">configuration</th><th class=\"t\">set</th><th class=\"t\">area tables</th><th class=\"t\">scan (reading)</th>\
+         <th class=\"t\">draw</th>\
          <th>R (nmi)</th><th>β (sr⁻¹ s⁻¹)</th><th>encounters</th><th>failed</th><th>nominal NMACs</th>\
          <th>mitigated NMACs</th><th>RR</th><th>RR 95 % CI</th><th>σ</th><th>unresolved</th><th>unresolved CI</th>\
          <th>induced</th><th>induced CI</th><th>LoWC ratio</th><th>P(acq) own</th><th>P(acq) intruder</th></tr>\n",
@@ -275,13 +276,15 @@ fn configurations_section(h: &mut String, results: &ResultsDir) {
     for c in &results.configurations {
         let _ = writeln!(
             h,
-            "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td><td>{}</td>\
+            "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td>\
+             <td class=\"t\">{}</td><td>{}</td>\
              <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
              <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escape(&c.config_id),
             escape(&c.encounter_set),
             escape(&c.area_source),
-            escape(&c.scan),
+            escape(&paper_gap::levels::scan_with_reading(&c.scan)),
+            escape(if c.acquisition_draw.is_empty() { "per-step" } else { &c.acquisition_draw }),
             num(c.visual_range_nmi),
             num(c.beta_per_sr_s),
             num(c.n_encounters),
