@@ -29,6 +29,9 @@ pub mod encounter {
     pub const FT_PER_NMI: f64 = 6076.115;
     /// ft/s per knot, as the encounter tools write it.
     pub const FTPS_PER_KT: f64 = 1.687_809_722_222_22;
+    /// Knots per ft/s of the pairing tool's speed filter, as it writes it (not the reciprocal of
+    /// [`FTPS_PER_KT`], which differs from the 8th digit on).
+    pub const KT_PER_FTPS: f64 = 0.592_483_801_295_896;
 }
 
 /// Conversion factors of DEGAS core (closed-loop simulation, DAIDALUS coupling).

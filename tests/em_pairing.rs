@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 use crate::util::reference;
 use seebeseen::dynamics::{PointMass, fly};
-use seebeseen::encounter::{Bins, EllipticArgument, EncounterConfig, KT_PER_FTPS, Shard, hmd_weight, vrelnorm_ftps};
+use seebeseen::encounter::{Bins, EllipticArgument, EncounterConfig, Shard, hmd_weight, vrelnorm_ftps};
+use seebeseen::units::encounter::KT_PER_FTPS;
 
 #[test]
 fn weight_test_vectors_of_spec_3_6() {

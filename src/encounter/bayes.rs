@@ -5,8 +5,8 @@
 
 use rand::Rng;
 
-use super::aircraft::{AircraftSample, SampleError, u01_open};
 use super::model_file::{CountTable, EncounterModel};
+use super::sample::{AircraftSample, SampleError, u01_open};
 use crate::math::Real;
 use crate::rng::Stream;
 use crate::units::{G_FTPS2, RAD_PER_DEG, S_PER_MIN, encounter::FTPS_PER_KT};

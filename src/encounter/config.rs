@@ -5,10 +5,11 @@ use std::path::{Path, PathBuf};
 
 use super::aircraft::AircraftModel;
 use super::bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy};
+use super::filter::{AircraftFilter, FilterMode};
 use super::format::ModelProvenance;
 use super::generate::Generator;
 use super::model_file::EncounterModel;
-use super::pairing::{AircraftFilter, FilterMode, PairingConfig, TcaCheck};
+use super::pairing::{PairingConfig, TcaCheck};
 use super::screen::VmdScreen;
 use super::synthetic::SyntheticModel;
 use super::weight::{Bins, EllipticArgument};

@@ -22,29 +22,32 @@ mod aircraft;
 mod bayes;
 mod config;
 mod fetch;
+mod filter;
 mod format;
 mod generate;
 mod model_file;
 mod pairing;
+mod sample;
 mod screen;
 mod shard;
 mod stats;
 mod synthetic;
 mod weight;
 
-pub use aircraft::{AircraftModel, AircraftSample, SampleError, u01_open};
+pub use aircraft::AircraftModel;
 pub use bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy, quantize_alt_500_ft};
 pub use config::{AircraftConfig, ConfigError, EncounterConfig, SYNTHETIC};
 pub use fetch::{
     FetchError, FetchStatus, MODEL_ASSETS, MODEL_COMMIT, MODEL_REPO, ModelAsset, default_base_url, fetch_models,
 };
+pub use filter::{AircraftFilter, FilterMode};
 pub use format::*;
 pub use generate::Generator;
 pub use model_file::{CountTable, EncounterModel, ModelFileError, Network};
 pub use pairing::{
-    AircraftFilter, FilterMode, KT_PER_FTPS, PURPOSE_INT, PURPOSE_OWN, PURPOSE_PAIR, PairingConfig, PairingError,
-    Rejections, TcaCheck, Workspace, generate_one,
+    PURPOSE_INT, PURPOSE_OWN, PURPOSE_PAIR, PairingConfig, PairingError, Rejections, TcaCheck, Workspace, generate_one,
 };
+pub use sample::{AircraftSample, SampleError, u01_open};
 pub use screen::{
     ScriptScreen, VMD_SCREEN_FACTOR, VMD_SCREEN_MIN_SPEED_FTPS, VMD_SCREEN_SLACK_FT, VmdScreen, screen_script,
     vmd_surely_outside,

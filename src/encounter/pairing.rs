@@ -5,8 +5,10 @@
 
 use rand::Rng;
 
-use super::aircraft::{AircraftModel, AircraftSample, SampleError, u01_open};
+use super::aircraft::AircraftModel;
+use super::filter::{AircraftFilter, FilterMode};
 use super::format::{AircraftRecord, EncounterRecord, Outcome};
+use super::sample::{AircraftSample, SampleError, u01_open};
 use super::screen::{VmdScreen, screen_script, vmd_surely_outside};
 use super::weight::{Bins, EllipticArgument, hmd_weight, vrelnorm_ftps};
 use crate::dynamics::{AircraftState, DT_S, PointMass, ScriptCursor, TrigMemo};
@@ -20,22 +22,6 @@ pub const PURPOSE_INT: Purpose = Purpose("encounter/intruder");
 /// Pairing draws (VMD acceptance, heading, HMD).
 pub const PURPOSE_PAIR: Purpose = Purpose("encounter/pairing");
 
-/// ft/s → kt factor of the pairing tool's speed filter.
-pub const KT_PER_FTPS: Real = 0.592_483_801_295_896;
-
-/// Where the altitude/speed filters apply (§3.7 item 4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FilterMode {
-    /// At every 10 Hz sample of both aircraft.
-    #[default]
-    WholeEncounter,
-    /// At the sample of the actual closest approach only.
-    AtCpa,
-    /// No filter.
-    Off,
-}
-
 /// Semantics of the "TCA too early" check (§3.7 item 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -45,23 +31,6 @@ pub enum TcaCheck {
     Seconds,
     /// The tool: reject if the 1-based 10 Hz index of the TCA < tCPA in seconds.
     IndexCompat,
-}
-
-/// Altitude and speed limits of one aircraft; `None` = no limit.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct AircraftFilter {
-    /// [min, max] height, ft AGL.
-    pub alt_ft: [Option<Real>; 2],
-    /// [min, max] speed along the flight path, kt.
-    pub speed_kt: [Option<Real>; 2],
-}
-
-impl AircraftFilter {
-    fn pass(&self, s: &AircraftState) -> bool {
-        let kt = s.v_ftps * KT_PER_FTPS;
-        let within = |x: Real, r: &[Option<Real>; 2]| r[0].is_none_or(|lo| x >= lo) && r[1].is_none_or(|hi| x <= hi);
-        within(s.h_ft, &self.alt_ft) && within(kt, &self.speed_kt)
-    }
 }
 
 /// Resolved pairing parameters.

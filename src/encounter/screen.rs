@@ -27,13 +27,14 @@
 //! accepted encounters and their trial counts are unchanged; only the counted rejection
 //! reason can differ (e.g. `filter` instead of `vmd` when both would fail).
 
-use super::aircraft::AircraftSample;
-use super::pairing::AircraftFilter;
+use super::filter::AircraftFilter;
+use super::sample::AircraftSample;
 use super::weight::Bins;
 #[cfg(doc)]
 use crate::dynamics::ScriptCursor;
 use crate::dynamics::{DT_S, PointMass};
 use crate::math::Real;
+use crate::units::encounter::KT_PER_FTPS;
 
 /// Safety factor on the summed lag budgets of the VMD screen.
 pub const VMD_SCREEN_FACTOR: Real = 3.0;
@@ -81,7 +82,7 @@ pub fn screen_script(
     let (v_min, v_max) = (limits.v_min_ftps, limits.v_max_ftps - 1e-6);
     let [lo, hi] = speed_filter.map_or([None, None], |f| f.speed_kt);
     let within = |v: Real| {
-        let kt = v * super::pairing::KT_PER_FTPS;
+        let kt = v * KT_PER_FTPS;
         lo.is_none_or(|l| kt >= l) && hi.is_none_or(|h| kt <= h)
     };
     let check_speed = lo.is_some() || hi.is_some();
@@ -177,7 +178,7 @@ mod tests {
             aircraft(110.0, vec![row(0.0, 0.0, 0.02, 0.37), row(13.0, 5.0, -0.03, -0.61), row(41.0, -8.0, 0.0, 1.13)]);
         let mut track = Vec::new();
         fly(&PointMass::em_core(), &ac.initial, &ac.script, 600, &mut track);
-        let kt: Vec<Real> = track.iter().map(|s| s.v_ftps * super::super::pairing::KT_PER_FTPS).collect();
+        let kt: Vec<Real> = track.iter().map(|s| s.v_ftps * KT_PER_FTPS).collect();
         let lo = kt.iter().cloned().fold(Real::INFINITY, Real::min);
         let hi = kt.iter().cloned().fold(Real::NEG_INFINITY, Real::max);
         let filter = |l: Real, h: Real| AircraftFilter { alt_ft: [None, None], speed_kt: [Some(l), Some(h)] };
@@ -227,7 +228,7 @@ mod tests {
             let ac = aircraft(v, rows);
             let mut track = Vec::new();
             fly(&PointMass::em_core(), &ac.initial, &ac.script, 2200, &mut track);
-            let kt: Vec<Real> = track.iter().map(|s| s.v_ftps * super::super::pairing::KT_PER_FTPS).collect();
+            let kt: Vec<Real> = track.iter().map(|s| s.v_ftps * KT_PER_FTPS).collect();
             let lo = kt.iter().cloned().fold(Real::INFINITY, Real::min);
             let hi = kt.iter().cloned().fold(Real::NEG_INFINITY, Real::max);
             let f = AircraftFilter { alt_ft: [None, None], speed_kt: [Some(lo), Some(hi)] };

@@ -4,8 +4,8 @@
 use std::fmt;
 
 use super::format::{EncounterRecord, FileHeader};
-use super::pairing::KT_PER_FTPS;
 use crate::math::Real;
+use crate::units::encounter::KT_PER_FTPS;
 
 /// A fixed-edge histogram with weighted and unweighted counts.
 #[derive(Debug, Clone, PartialEq)]

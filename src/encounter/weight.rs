@@ -4,7 +4,7 @@
 use crate::math::Real;
 use crate::rng::Stream;
 
-use super::aircraft::u01_open;
+use super::sample::u01_open;
 
 /// Complete elliptic integral of the second kind `E(m) = ∫₀^{π/2} √(1 − m·sin²θ) dθ` with
 /// **parameter** m ∈ [0, 1], by the arithmetic–geometric mean:
