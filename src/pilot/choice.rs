@@ -4,7 +4,7 @@
 use super::config::{GammaOffset, PilotConfig};
 use super::draws::{gamma, uniform};
 use super::guidance::{CODE_NEAR, Guidance};
-use super::model::OwnState;
+use super::own_state::OwnState;
 use crate::rng::Stream;
 use crate::units::DEG_PER_RAD;
 

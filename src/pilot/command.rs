@@ -2,7 +2,8 @@
 //! transition of §1 step 6.
 
 use super::config::PilotConfig;
-use super::model::{OwnState, PilotOutput};
+use super::model::PilotOutput;
+use super::own_state::OwnState;
 use crate::units::{RAD_PER_DEG, S_PER_MIN};
 use std::f64::consts::PI;
 

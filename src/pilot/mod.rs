@@ -50,13 +50,15 @@ mod config;
 mod draws;
 mod guidance;
 mod model;
+mod own_state;
 
 pub use choice::{AltitudeManeuver, TurnManeuver, choose_minimum};
 pub use command::{AircraftCommand, CommandFormatter, held_tick};
 pub use config::{DelayDist, DelayParams, GammaOffset, PilotConfig, PilotParams, PilotQuirks, Trigger};
 pub use draws::PilotKey;
 pub use guidance::{ALT_PAIRS, AltitudePair, CENTER_CELL, G_LEN, Guidance, GuidanceError, HEADING_CELLS};
-pub use model::{DrawnDelays, GivenGuidance, GuidanceSource, OwnState, PilotInput, PilotModel, PilotOutput};
+pub use model::{DrawnDelays, GivenGuidance, GuidanceSource, PilotInput, PilotModel, PilotOutput};
+pub use own_state::OwnState;
 
 #[cfg(test)]
 mod tests;

@@ -5,18 +5,8 @@ use super::choice::{AltitudeManeuver, TurnManeuver, TurnMemory, choose_turn, dec
 use super::config::{DelayDist, DelayParams, PilotConfig, Trigger};
 use super::draws::{self, PilotKey, gamma, per_tick_probability, uniform};
 use super::guidance::{CODE_NEAR, Guidance};
+use super::own_state::OwnState;
 use crate::rng::Stream;
-
-/// The own true state the pilot reads at a tick (§3.1).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct OwnState {
-    /// Heading, rad, clockwise from north, **unwrapped** (as integrated by the dynamics).
-    pub psi_rad: f64,
-    /// Altitude, ft.
-    pub h_ft: f64,
-    /// Vertical rate, ft/s (up positive).
-    pub dh_ftps: f64,
-}
 
 /// One 1 Hz pilot tick's inputs.
 #[derive(Debug, Clone, Copy)]
