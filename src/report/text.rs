@@ -13,7 +13,9 @@ use ab_glyph::{Font as _, FontRef, ScaleFont as _};
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind};
 
-use super::plot::FONT_TTF;
+/// The embedded font (DejaVu Sans 2.37, Bitstream Vera licence): drawn here and registered
+/// with plotters for its layout estimate ([`super::plot::ensure_font`]).
+pub static FONT_TTF: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 fn font() -> Option<&'static FontRef<'static>> {
     static FONT: OnceLock<Option<FontRef<'static>>> = OnceLock::new();

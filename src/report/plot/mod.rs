@@ -15,11 +15,12 @@ use std::sync::OnceLock;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::text::GlyphFixBackend;
+
 mod bars;
 mod xy;
 
-/// The embedded font (DejaVu Sans 2.37, Bitstream Vera licence).
-pub static FONT_TTF: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+pub use super::text::FONT_TTF;
 
 /// Font family name under which [`FONT_TTF`] is registered with plotters.
 pub const FONT_FAMILY: &str = "sans-serif";
@@ -255,7 +256,7 @@ pub fn png_bytes(figure: &Figure) -> Result<Vec<u8>, PlotError> {
     let (w, h) = figure.size_px;
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     {
-        let root = super::text::GlyphFixBackend(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
+        let root = GlyphFixBackend(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         draw_figure(&root, figure)?;
         root.present().map_err(draw_err(&figure_name(figure)))?;
     }
