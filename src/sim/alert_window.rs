@@ -21,7 +21,7 @@ use crate::daa::Config;
 use crate::daa::detector::Detector;
 use crate::daa::si;
 
-use super::daa_tick::Surveillance;
+use super::surveillance::Surveillance;
 
 /// Relative threshold widening.
 const REL_MARGIN: f64 = 1e-3;

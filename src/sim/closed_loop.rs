@@ -5,27 +5,21 @@
 
 use std::sync::Arc;
 
-use crate::acquisition::{AcquisitionEvent, AcquisitionProcess, ObserverStreams};
+use crate::acquisition::{AcquisitionProcess, ObserverStreams};
 use crate::daa::alert_filter::AlertFilter;
 use crate::dynamics::{AircraftState, Command, DT_S, PointMass, ScriptCursor, StateRates, TrigMemo, Vertical};
 use crate::look::batch::step_pair_looks;
 use crate::look::{AreaLookup, Kinematics, Look};
-use crate::math::Attitude;
 use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
 
 use super::SimError;
 use super::alert_window::AlertWindow;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
-use super::daa_tick::{DaaCache, GuidanceMemo, KeyedMemo, Surveillance, TickGuidance, raw_alert};
+use super::daa_tick::{DaaCache, GuidanceMemo, KeyedMemo, TickGuidance, raw_alert};
 use super::encounter::{SimEncounter, row_at};
+use super::flight::{RunSummary, STEPS_PER_TICK, StopLatch, check_finite, check_trigger, inside_stop_cylinder, pose};
+use super::surveillance::Surveillance;
 use super::track::NominalTrack;
-
-/// Steps per 1 Hz tick.
-pub const STEPS_PER_TICK: usize = 10;
-/// StopConditions range, ft (5 nmi, DEGAS units).
-pub const STOP_RANGE_FT: f64 = 5.0 * crate::units::degas::FT_PER_NMI;
-/// StopConditions altitude difference, ft.
-pub const STOP_DH_FT: f64 = 5000.0;
 
 /// Nominal (operator disabled, nobody maneuvers) or mitigated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -80,23 +74,6 @@ pub struct StepRecord {
     pub t_s: f64,
     /// [ownship, intruder].
     pub aircraft: [AircraftStep; 2],
-}
-
-/// Per-run facts not in the step records.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct RunSummary {
-    /// Steps recorded (n = 0 … steps − 1).
-    pub steps: usize,
-    /// Last recorded time, s.
-    pub t_end_s: f64,
-    /// StopConditions ended the run before `runTime_s`.
-    pub stopped_early: bool,
-    /// Acquisition events per observer.
-    pub acquisitions: [Vec<AcquisitionEvent>; 2],
-    /// Pilot decisions per aircraft.
-    pub decisions: [u32; 2],
-    /// First tick with a raw DAIDALUS alert > 0, per aircraft (s).
-    pub t_first_raw_alert_s: [Option<f64>; 2],
 }
 
 /// A step of a run on a nominal track whose states are still the track's (no pilot command
@@ -193,61 +170,6 @@ pub fn to_dynamics(c: &AircraftCommand) -> Command {
         dv_ftps2: if c.dv_flag { c.dv_ftps2 } else { 0.0 },
         dpsi_radps: if c.dpsi_flag { c.dpsi_radps } else { 0.0 },
     }
-}
-
-/// A non-finite state is an error naming the first non-finite field (checked every step, so
-/// the all-finite test is inline and the error is built out of line).
-#[inline]
-pub(super) fn check_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
-    let all = [s.v_ftps, s.n_ft, s.e_ft, s.h_ft, s.psi_rad, s.theta_rad, s.phi_rad].iter().all(|v| v.is_finite());
-    if all { Ok(()) } else { non_finite(id, t_s, i, s) }
-}
-
-#[cold]
-#[inline(never)]
-fn non_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimError> {
-    let f = [
-        ("v_ftps", s.v_ftps),
-        ("n_ft", s.n_ft),
-        ("e_ft", s.e_ft),
-        ("h_ft", s.h_ft),
-        ("psi_rad", s.psi_rad),
-        ("theta_rad", s.theta_rad),
-        ("phi_rad", s.phi_rad),
-    ];
-    match f.iter().find(|(_, v)| !v.is_finite()) {
-        None => Ok(()),
-        Some((field, value)) => Err(SimError::NonFinite { id, t_s, aircraft: i, field, value: *value }),
-    }
-}
-
-/// DEGAS StopConditions: the aircraft are inside the 5 nmi / 5000 ft cylinder.
-pub(super) fn inside_stop_cylinder(s0: &AircraftState, s1: &AircraftState) -> bool {
-    let (dn, de) = (s1.n_ft - s0.n_ft, s1.e_ft - s0.e_ft);
-    dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT && (s1.h_ft - s0.h_ft).abs() < STOP_DH_FT
-}
-
-/// The latched StopConditions rule: a run ends at the first step outside the cylinder after
-/// it has been inside once (shared by the general loop and the dedicated nominal loop).
-#[derive(Debug, Clone, Default)]
-pub(super) struct StopLatch {
-    latched: bool,
-}
-
-impl StopLatch {
-    /// Whether the run stops at a step whose cylinder flag is `inside`.
-    pub(super) fn stops_at(&mut self, inside: bool) -> bool {
-        let stop = self.latched && !inside;
-        self.latched |= inside;
-        stop
-    }
-}
-
-/// Aircraft `s` with rates `r` as a rotation-free look state (`None` when non-finite).
-#[inline]
-pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
-    let att = Attitude { psi_rad: s.psi_rad, theta_rad: s.theta_rad, phi_rad: s.phi_rad };
-    Kinematics::degas_enu(s.n_ft, s.e_ft, s.h_ft, r.n_dot_ftps, r.e_dot_ftps, r.h_dot_ftps, att).ok()
 }
 
 /// Flies `enc` once. `sink` receives every recorded 10 Hz step in order.
@@ -362,14 +284,6 @@ pub fn resume_nominal_on_track<S: StepSink + ?Sized>(
         )));
     }
     run_with(cfg, enc, RunMode::Nominal, Some(track), true, sink, Fork::Resume(Box::new(fork)))
-}
-
-/// Errors unless the sim trigger mode and the pilot trigger agree.
-pub(super) fn check_trigger(cfg: &SimConfig) -> Result<(), SimError> {
-    match (cfg.trigger, cfg.pilot.trigger) {
-        (TriggerMode::Visual, Trigger::Visual) | (TriggerMode::DaaAlert, Trigger::DaaAlert { .. }) => Ok(()),
-        _ => Err(SimError::Config("sim trigger mode and pilot trigger differ".into())),
-    }
 }
 
 /// The loop. `track`: reuse a nominal track while not diverged; `observers`: run the visual

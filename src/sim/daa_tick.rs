@@ -4,24 +4,14 @@
 use crate::daa::detector::Detector;
 use crate::daa::guidance::{degas_codes, process, to_units};
 use crate::daa::{Config, Evaluation, TrafficState, UserState, si};
-use crate::dynamics::{AircraftState, StateRates};
 use crate::pilot::{Guidance, GuidanceSource};
 use crate::units::degas::{FT_PER_NMI, FTPS_PER_KT};
 
 use super::alert_window::AlertWindow;
+use super::surveillance::Surveillance;
 use std::cell::OnceCell;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
-
-/// Surveillance of one aircraft at step n: position y(n) and the state-rate velocity
-/// f(y(n−1)) = (pos(n) − pos(n−1))/dt (§1 step 1).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Surveillance {
-    /// State at step n.
-    pub state: AircraftState,
-    /// State rates reported with it (velocity components used).
-    pub rates: StateRates,
-}
 
 /// DAIDALUS user states (nmi, ft, kt, fpm; x East, y North), ownship at the origin (§2.1).
 pub fn user_states(own: &Surveillance, intr: &Surveillance) -> (UserState, UserState) {
@@ -367,6 +357,7 @@ impl GuidanceSource for TickGuidance<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::{AircraftState, StateRates};
     use rand::{Rng, SeedableRng};
 
     fn surv(n: f64, e: f64, h: f64, vn: f64, ve: f64, vh: f64) -> Surveillance {

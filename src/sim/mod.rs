@@ -42,20 +42,23 @@ mod closed_loop;
 mod config;
 mod daa_tick;
 mod encounter;
+mod flight;
+mod surveillance;
 mod track;
 
 pub use alert_window::AlertWindow;
 pub use closed_loop::{
-    AircraftStep, ObserverStep, RunMode, RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT, StepRecord, StepSink,
-    TrackFork, TrackStep, resume_nominal_on_track, run, run_mitigated_on_track_forking, run_on_track,
-    run_on_track_with, to_dynamics,
+    AircraftStep, ObserverStep, RunMode, StepRecord, StepSink, TrackFork, TrackStep, resume_nominal_on_track, run,
+    run_mitigated_on_track_forking, run_on_track, run_on_track_with, to_dynamics,
 };
 pub use config::{DelayReference, RATE_TRANSITION_S, See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
 pub use daa_tick::{
-    StagedGuidance, Surveillance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert,
-    staged_guidance, user_states,
+    StagedGuidance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert, staged_guidance,
+    user_states,
 };
 pub use encounter::{SimAircraft, SimEncounter, row_at};
+pub use flight::{RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT};
+pub use surveillance::Surveillance;
 pub use track::NominalTrack;
 
 /// Why a run could not be completed.

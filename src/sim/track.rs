@@ -14,12 +14,11 @@ use crate::look::batch::step_pair_looks_by;
 
 use super::SimError;
 use super::alert_window::AlertWindow;
-use super::closed_loop::{
-    RunSummary, STEPS_PER_TICK, StopLatch, check_finite, check_trigger, inside_stop_cylinder, pose,
-};
 use super::config::SimConfig;
-use super::daa_tick::{DaaCache, GuidanceMemo, Surveillance, raw_alert};
+use super::daa_tick::{DaaCache, GuidanceMemo, raw_alert};
 use super::encounter::SimEncounter;
+use super::flight::{RunSummary, STEPS_PER_TICK, StopLatch, check_finite, check_trigger, inside_stop_cylinder, pose};
+use super::surveillance::Surveillance;
 
 /// See the module documentation. Built by [`NominalTrack::fly`], used by
 /// [`super::run_on_track`].
