@@ -6,38 +6,13 @@
 //! their top instead.
 
 use super::catalog::{EngineInstallation, EnginePlacement, Entry, TailType, WingPosition};
+use super::fixed_ctx::Ctx;
 use super::fuselage::Fuselage;
-use super::layout::{Family, Rules, family, propeller_diameter_ft, rules};
+use super::layout::{Family, family, propeller_diameter_ft, rules};
 use super::shapes::P3;
-use super::wing::{Planform, Trapezoid};
+use super::wing::Trapezoid;
 use super::{Airframe, GearState, Role, gear, nacelle, propeller, special, tail};
 use crate::mesh::Mesh;
-
-/// Everything the part builders need to know about a fixed-wing layout.
-pub(super) struct Ctx<'a> {
-    /// Catalogue entry.
-    pub e: &'a Entry,
-    /// Family.
-    pub fam: Family,
-    /// Proportion rules.
-    pub r: Rules,
-    /// Overall length, ft.
-    pub len: f64,
-    /// Wing span, ft.
-    pub span: f64,
-    /// Wing area, ft².
-    pub area: f64,
-    /// Fuselage (or flying-wing centre body).
-    pub fus: Fuselage,
-    /// Wing planform.
-    pub wing: Planform,
-    /// MAC quarter-point x, ft.
-    pub x_ac: f64,
-    /// Mean aerodynamic chord, ft.
-    pub mac: f64,
-    /// Ground line z, ft (set after the parts below the fuselage are known).
-    pub z_ground: f64,
-}
 
 fn fuselage_for(e: &Entry, fam: Family, len: f64, x_front: f64, nose_prop: bool) -> Fuselage {
     let w = e.fuselage_width_ft.value;

@@ -6,7 +6,7 @@
 //! transports get two wheels per leg.
 
 use super::catalog::{GearLayout, WingPosition};
-use super::fixed::Ctx;
+use super::fixed_ctx::Ctx;
 use super::layout::Family;
 use super::shapes::{P3, V3, beam, cylinder};
 use crate::mesh::Mesh;

@@ -31,6 +31,7 @@
 pub mod catalog;
 pub mod check;
 mod fixed;
+mod fixed_ctx;
 mod fuselage;
 mod gear;
 pub mod layout;

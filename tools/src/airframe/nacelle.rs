@@ -7,7 +7,7 @@
 //! ahead of the leading edge; jet nacelle size from [`super::layout::jet_nacelle_ft`].
 
 use super::catalog::{EngineInstallation, EnginePlacement, EngineType, WingPosition};
-use super::fixed::Ctx;
+use super::fixed_ctx::Ctx;
 use super::layout::{jet_nacelle_ft, propeller_diameter_ft};
 use super::shapes::{P3, V3, beam, cylinder, revolve};
 use super::{Airframe, Role, propeller};

@@ -1,6 +1,6 @@
 //! Outliers: the B-2 flying wing, the 747 upper deck and the V-22 tiltrotor.
 
-use super::fixed::Ctx;
+use super::fixed_ctx::Ctx;
 use super::fuselage::Fuselage;
 use super::propeller;
 use super::shapes::{P3, V3, loft, revolve, superellipse_ring};

@@ -5,7 +5,7 @@
 //! rules, root chord ≤ 0.3·length. Tailplane: span √(AR_h·S_h) (≤ 0.45 wing span).
 
 use super::catalog::{EngineType, TailType};
-use super::fixed::Ctx;
+use super::fixed_ctx::Ctx;
 use super::layout::Family;
 use super::shapes::{P3, Section, V3, panel};
 use super::wing::Trapezoid;
