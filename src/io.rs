@@ -3,6 +3,12 @@
 //! * [`Location`] names where bad input is: file, line (1-based) and field. Each format's
 //!   error enum is wrapped in [`Located`], which renders as
 //!   `area_tables/c172.csv: line 17: field a_ft: negative area -3.2 (expected ≥ 0 ft²)`.
+//!
+//! One rule for every error type of the crate: an error whose message embeds its cause (as
+//! `Located` embeds its kind, or `"{}: {error}"` an I/O error) does not also return that cause
+//! from [`std::error::Error::source`]. The command line prints the whole chain once
+//! (`seebeseen: {e:#}`), so a cause that was both would be printed twice. A variant that only
+//! forwards another error is `#[error(transparent)]`.
 //! * [`atomic_write`] and [`AtomicFile`] never leave a half-written output: data go to a
 //!   temporary file in the target's directory, are flushed and synced, then renamed over the
 //!   target. A crash leaves either the old file or the new one.
@@ -55,14 +61,14 @@ impl fmt::Display for Location {
     }
 }
 
-/// An error of kind `E` at a [`Location`].
+/// An error of kind `E` at a [`Location`]. The message embeds `kind`, so `kind` is not the
+/// [`source`](std::error::Error::source) (module documentation).
 #[derive(Debug, thiserror::Error)]
 #[error("{location}: {kind}")]
 pub struct Located<E: std::error::Error + 'static> {
     /// Where.
     pub location: Location,
     /// What.
-    #[source]
     pub kind: E,
 }
 
@@ -175,6 +181,14 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The kind is in the message, so it is not the source too (it would print twice).
+    #[test]
+    fn located_embeds_its_kind_and_has_no_source() {
+        let e = Located::new(Location::file("f.txt").at_line(3), io::Error::other("boom"));
+        assert_eq!(e.to_string(), "f.txt: line 3: boom");
+        assert!(std::error::Error::source(&e).is_none());
+    }
 
     #[test]
     fn location_renders_all_parts() {

@@ -1,4 +1,4 @@
-//! Bad-input catalogue (issue 8): one case per class of bad input for every entry point of the
+//! Bad-input catalogue (docs/hardening.md "Bad-input catalogue"): one case per class of bad input for every entry point of the
 //! root crate (area tables CSV / bin, model files, encounter configs and files, DAIDALUS
 //! `.conf` / `.daa`, CLI flags). Each case asserts the exact error text, which names the file
 //! and the line and/or field (or the flag). Meshes and the airframe catalogue are in
@@ -369,6 +369,12 @@ fn cases() -> Vec<Case> {
         Case { class: "encounter file without encounters", entry: "run --encounters",
             expected: "seebeseen: {d}/e.jsonl: no encounters",
             run: |d| { let e = write(d, "e.jsonl", format!("{HEADER}\n")); cli(d, &["run", "--encounters", e.to_str().unwrap(), "--daa-config", "x.conf", "--out", "out"]) } },
+        Case { class: "missing encounter file", entry: "run --encounters",
+            expected: "seebeseen: {d}/missing.jsonl: No such file or directory (os error 2)",
+            run: |d| cli(d, &["run", "--encounters", d.join("missing.jsonl").to_str().unwrap(), "--out", "out"]) },
+        Case { class: "header without a required key", entry: "run --encounters",
+            expected: "seebeseen: {d}/e.jsonl: line 1: invalid JSON: missing field `synthetic`",
+            run: |d| { let e = write(d, "e.jsonl", format!("{}\n", HEADER.replace("\"synthetic\":true,", ""))); cli(d, &["run", "--encounters", e.to_str().unwrap(), "--out", "out"]) } },
         Case { class: "unknown target type", entry: "acquire --target",
             expected: "seebeseen: unknown aircraft type \"zz99\" in <embedded areas.bin> (did you mean be99?)",
             run: |d| cli(d, &["acquire", "--target", "zz99", "--closing-kt", "200", "--tau-s", "12"]) },
@@ -406,6 +412,27 @@ fn every_bad_input_gives_the_catalogued_message() {
         std::fs::write(p, s + "\n").unwrap();
     }
     assert!(failures.is_empty(), "{} of {} cases differ:\n{}", failures.len(), rows.len(), failures.join("\n"));
+}
+
+/// The whole stderr of a failing `seebeseen` run (exit code 2).
+fn stderr_of_failure(d: &Path, args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_seebeseen")).current_dir(d).args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    String::from_utf8(out.stderr).unwrap()
+}
+
+/// Each cause is printed once: an error that embeds its cause in its message does not also
+/// return it as `source()` (src/io.rs), so the `seebeseen: {e:#}` chain does not repeat it.
+/// Before, the first message repeated "No such file or directory (os error 2)" three times and
+/// the second "invalid JSON: missing field `synthetic`" twice.
+#[test]
+fn cli_errors_print_each_cause_once() {
+    let d = tempfile::tempdir().unwrap();
+    let missing = stderr_of_failure(d.path(), &["run", "--encounters", "/nonexistent.jsonl", "--out", "out"]);
+    assert_eq!(missing, "seebeseen: /nonexistent.jsonl: No such file or directory (os error 2)\n");
+    let e = write(d.path(), "e.jsonl", format!("{}\n", HEADER.replace("\"synthetic\":true,", "")));
+    let bad_header = stderr_of_failure(d.path(), &["run", "--encounters", e.to_str().unwrap(), "--out", "out"]);
+    assert_eq!(bad_header, format!("seebeseen: {}: line 1: invalid JSON: missing field `synthetic`\n", e.display()));
 }
 
 #[test]

@@ -130,12 +130,12 @@ pub enum FetchError {
         limit: u64,
     },
     /// Reading or writing a local file failed.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Io {
         /// Local path.
         path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
+        /// Cause (in the message, not the `source()`).
+        error: std::io::Error,
     },
 }
 
@@ -147,7 +147,7 @@ pub fn fetch_models(
     base_url: &str,
     report: &mut dyn FnMut(&ModelAsset, FetchStatus),
 ) -> Result<Vec<(PathBuf, FetchStatus)>, FetchError> {
-    std::fs::create_dir_all(dir).map_err(|source| FetchError::Io { path: dir.to_path_buf(), source })?;
+    std::fs::create_dir_all(dir).map_err(|error| FetchError::Io { path: dir.to_path_buf(), error })?;
     let agent =
         ureq::AgentBuilder::new().timeout_connect(Duration::from_secs(30)).timeout(Duration::from_secs(300)).build();
     let base = base_url.trim_end_matches('/');
@@ -157,7 +157,7 @@ pub fn fetch_models(
         let existing = match std::fs::read(&path) {
             Ok(bytes) => Some(sha256_hex(&bytes)),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
-            Err(source) => return Err(FetchError::Io { path, source }),
+            Err(error) => return Err(FetchError::Io { path, error }),
         };
         if existing.as_deref() == Some(asset.sha256) {
             report(asset, FetchStatus::Present);
@@ -170,7 +170,7 @@ pub fn fetch_models(
         if actual != asset.sha256 {
             return Err(FetchError::Checksum { url, expected: asset.sha256, actual, bytes: body.len(), path });
         }
-        atomic_write(&path, &body).map_err(|source| FetchError::Io { path: path.clone(), source })?;
+        atomic_write(&path, &body).map_err(|error| FetchError::Io { path: path.clone(), error })?;
         let status = if existing.is_some() { FetchStatus::Replaced } else { FetchStatus::Downloaded };
         report(asset, status);
         done.push((path, status));

@@ -25,7 +25,7 @@ pub const FORMAT_VERSION: u32 = 2;
 #[derive(Debug, thiserror::Error)]
 pub enum FormatError {
     /// I/O failure.
-    #[error("{0}")]
+    #[error(transparent)]
     Io(#[from] std::io::Error),
     /// JSON that does not match the expected layout.
     #[error("invalid JSON: {0}")]
@@ -53,7 +53,13 @@ pub enum FormatError {
     AircraftCount(usize),
     /// A control script is invalid.
     #[error("updates: {0}")]
-    Script(#[from] ScriptError),
+    Script(ScriptError),
+}
+
+impl From<ScriptError> for FormatError {
+    fn from(e: ScriptError) -> Self {
+        Self::Script(e)
+    }
 }
 
 /// Header line of an encounter file.

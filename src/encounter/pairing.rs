@@ -104,12 +104,12 @@ impl Rejections {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PairingError {
     /// A model could not produce an aircraft.
-    #[error("encounter {id}: {source}")]
+    #[error("encounter {id}: {error}")]
     Sample {
         /// Encounter id.
         id: u64,
-        /// Cause.
-        source: SampleError,
+        /// Cause (in the message, not the `source()`).
+        error: SampleError,
     },
     /// No trial was accepted within the bound.
     #[error(
@@ -168,7 +168,7 @@ pub fn generate_one(
             }
         };
         let sample = |k: usize, rng: &mut Stream| {
-            models[k].sample_if(rng, cfg.duration_s, &ok(k)).map_err(|source| PairingError::Sample { id, source })
+            models[k].sample_if(rng, cfg.duration_s, &ok(k)).map_err(|error| PairingError::Sample { id, error })
         };
         // Pre-flight screens (screen.rs): exact speed track, conservative VMD bound.
         let (n_cpa, n_end) = (10 * cfg.t_cpa_s as usize, 10 * cfg.duration_s as usize);

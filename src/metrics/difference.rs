@@ -37,12 +37,12 @@ pub struct RatioDifference {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DifferenceError {
     /// One of the ratios is undefined.
-    #[error("{side}: {source}")]
+    #[error("{side}: {error}")]
     Ratio {
         /// `"first"` or `"second"`.
         side: &'static str,
-        /// Why.
-        source: RiskRatioError,
+        /// Why (in the message, not the `source()`).
+        error: RiskRatioError,
     },
     /// `SameEncounters` with inputs of different lengths.
     #[error("paired difference over {a} and {b} encounters: the same encounters are expected")]
@@ -115,8 +115,8 @@ pub fn ratio_difference(
     if pairing == Pairing::SameEncounters && a.len() != b.len() {
         return Err(DifferenceError::Unpaired { a: a.len(), b: b.len() });
     }
-    let ra = super::risk_ratio(a).map_err(|source| DifferenceError::Ratio { side: "first", source })?;
-    let rb = super::risk_ratio(b).map_err(|source| DifferenceError::Ratio { side: "second", source })?;
+    let ra = super::risk_ratio(a).map_err(|error| DifferenceError::Ratio { side: "first", error })?;
+    let rb = super::risk_ratio(b).map_err(|error| DifferenceError::Ratio { side: "second", error })?;
     let value = ra.ratio - rb.ratio;
     let (mut pa, mut pb) = (Vec::new(), Vec::new());
     let mut stats = Vec::with_capacity(cfg.resamples);

@@ -39,12 +39,12 @@ pub enum ReportError {
     #[error(transparent)]
     Plot(#[from] PlotError),
     /// Writing the report files failed.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Io {
         /// File.
         path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
+        /// Cause (in the message, not the `source()`).
+        error: std::io::Error,
     },
 }
 
@@ -68,16 +68,16 @@ pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
     let figures = figures::write_figures(&results, &dir.join("figures"))?;
     let mut pngs = Vec::with_capacity(figures.figures.len());
     for f in &figures.figures {
-        pngs.push(std::fs::read(&f.png).map_err(|source| ReportError::Io { path: f.png.clone(), source })?);
+        pngs.push(std::fs::read(&f.png).map_err(|error| ReportError::Io { path: f.png.clone(), error })?);
     }
     let safety = safety_case(&results.configurations, SafetyConstants::default());
     let html_path = dir.join("report.html");
     let page = html::render(&results, &figures, &pngs, &safety);
     crate::io::atomic_write(&html_path, page.as_bytes())
-        .map_err(|source| ReportError::Io { path: html_path.clone(), source })?;
+        .map_err(|error| ReportError::Io { path: html_path.clone(), error })?;
     let summary_path = dir.join("summary.md");
     let md = summary::render(&results, &figures, &safety);
     crate::io::atomic_write(&summary_path, md.as_bytes())
-        .map_err(|source| ReportError::Io { path: summary_path.clone(), source })?;
+        .map_err(|error| ReportError::Io { path: summary_path.clone(), error })?;
     Ok(ReportFiles { html: html_path, summary: summary_path, figures: figures.figures, notes: figures.notes })
 }

@@ -232,7 +232,7 @@ impl Writer<'_> {
         let csv = self.dir.join(format!("{id}.csv"));
         let table = ValueTable { series, rows, csv: csv.clone() };
         crate::io::atomic_write(&csv, table.to_csv().as_bytes())
-            .map_err(|source| PlotError::Io { path: csv.clone(), source })?;
+            .map_err(|error| PlotError::Io { path: csv.clone(), error })?;
         self.write(id, title, caption, figure)?;
         if let Some(f) = self.set.figures.last_mut() {
             f.values = Some(table);
@@ -251,7 +251,7 @@ fn draw_of(c: &ConfigurationRow) -> String {
 
 /// Writes every figure the results allow into `out_dir` (created if needed).
 pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, PlotError> {
-    std::fs::create_dir_all(out_dir).map_err(|source| PlotError::Io { path: out_dir.to_path_buf(), source })?;
+    std::fs::create_dir_all(out_dir).map_err(|error| PlotError::Io { path: out_dir.to_path_buf(), error })?;
     let mut w = Writer { dir: out_dir, set: FigureSet::default() };
     let configs = &results.configurations;
     let sets = distinct(configs.iter().map(|c| c.encounter_set.clone()));

@@ -55,12 +55,12 @@ pub enum PlotError {
         message: String,
     },
     /// Writing the file failed.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Io {
         /// Output file.
         path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
+        /// Cause (in the message, not the `source()`).
+        error: std::io::Error,
     },
 }
 
@@ -282,13 +282,13 @@ pub fn svg_string(figure: &Figure) -> Result<String, PlotError> {
 /// Writes `figure` as PNG to `path` (atomically).
 pub fn write_png(figure: &Figure, path: &Path) -> Result<(), PlotError> {
     let bytes = png_bytes(figure)?;
-    crate::io::atomic_write(path, &bytes).map_err(|source| PlotError::Io { path: path.to_path_buf(), source })
+    crate::io::atomic_write(path, &bytes).map_err(|error| PlotError::Io { path: path.to_path_buf(), error })
 }
 
 /// Writes `figure` as SVG to `path` (atomically).
 pub fn write_svg(figure: &Figure, path: &Path) -> Result<(), PlotError> {
     let text = svg_string(figure)?;
-    crate::io::atomic_write(path, text.as_bytes()).map_err(|source| PlotError::Io { path: path.to_path_buf(), source })
+    crate::io::atomic_write(path, text.as_bytes()).map_err(|error| PlotError::Io { path: path.to_path_buf(), error })
 }
 
 fn figure_name(figure: &Figure) -> String {

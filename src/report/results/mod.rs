@@ -27,7 +27,7 @@ pub(crate) use table::Table;
 pub enum ResultsErrorKind {
     /// The file could not be read.
     #[error("cannot read: {0}")]
-    Io(#[source] std::io::Error),
+    Io(std::io::Error),
     /// A required column is missing from the header.
     #[error("missing column (expected header with {0})")]
     MissingColumn(String),

@@ -27,12 +27,12 @@ pub enum BuildError {
     #[error(transparent)]
     Mesh(#[from] Located<MeshError>),
     /// A table could not be formed (e.g. a view with zero area, a bad designator).
-    #[error("{icao}: {source}")]
+    #[error("{icao}: {error}")]
     Table {
         /// Type designator.
         icao: String,
-        /// What.
-        source: TableError,
+        /// What (in the message, not the `source()`).
+        error: TableError,
     },
     /// Listing or writing files failed.
     #[error("{path}: {message}")]
@@ -145,7 +145,7 @@ pub fn build_tables(
                 }
             }
             let max_rel_bound = chunk.iter().map(|&(a, b)| b / a).fold(0.0, f64::max);
-            let table_err = |source| BuildError::Table { icao: job.icao.clone(), source };
+            let table_err = |error| BuildError::Table { icao: job.icao.clone(), error };
             let table = AreaTable::new(grid, a_ft2.clone()).map_err(table_err)?;
             let packed = PackedTable {
                 icao: job.icao.clone(),
@@ -197,7 +197,7 @@ pub fn write_outputs(
             seebeseen::io::atomic_write(&path, degas_csv::to_string(&b.table).as_bytes()).map_err(io(&path))?;
         }
         pack.tables.remove(&b.packed.icao);
-        pack.insert(b.packed.clone()).map_err(|source| BuildError::Table { icao: b.packed.icao.clone(), source })?;
+        pack.insert(b.packed.clone()).map_err(|error| BuildError::Table { icao: b.packed.icao.clone(), error })?;
     }
     seebeseen::io::atomic_write(&bin, &pack.to_bytes()).map_err(io(&bin))?;
     Ok(pack)

@@ -33,7 +33,7 @@ struct CatalogFile {
 pub enum CatalogError {
     /// The file could not be read.
     #[error("cannot read the catalogue: {0}")]
-    Io(#[from] std::io::Error),
+    Io(std::io::Error),
     /// TOML syntax or schema error (unknown key, missing key, wrong type).
     #[error("{entry}{message}")]
     Schema {
