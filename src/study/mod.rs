@@ -58,6 +58,9 @@ pub enum StudyError {
     /// An input (encounter config, model, tables, DAIDALUS file) could not be set up.
     #[error("{0}")]
     Setup(String),
+    /// A results file (manifest, plan, timings) could not be serialised to JSON.
+    #[error("{0}")]
+    Json(serde_json::Error),
     /// Writing results.
     #[error(transparent)]
     Io(#[from] std::io::Error),

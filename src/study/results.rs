@@ -244,7 +244,7 @@ pub fn write_results(
         "nominal_runs": nominal_runs,
         "failures": failures.len(),
     });
-    let text = serde_json::to_string_pretty(&manifest).map_err(|e| StudyError::Setup(e.to_string()))?;
+    let text = serde_json::to_string_pretty(&manifest).map_err(StudyError::Json)?;
     atomic_write(&out.join("manifest.json"), format!("{text}\n").as_bytes())?;
     Ok(failures.len())
 }

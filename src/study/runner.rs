@@ -170,7 +170,7 @@ pub fn claim_dir(dir: &Path, toml: &str, plan: &Plan) -> Result<(), StudyError> 
             std::fs::remove_file(e.path()).map_err(|err| with_path(err, &e.path()))?;
         }
     }
-    let plan_text = serde_json::to_string_pretty(plan).map_err(|e| StudyError::Setup(e.to_string()))?;
+    let plan_text = serde_json::to_string_pretty(plan).map_err(StudyError::Json)?;
     atomic_write(&dir.join("chunks/plan.json"), plan_text.as_bytes())?;
     Ok(())
 }
@@ -415,7 +415,7 @@ pub fn write_timing(dir: &Path, stats: &RunStats, threads: usize) -> Result<(), 
         "chunks_computed": stats.chunks_computed,
         "chunks_reused": stats.chunks_reused,
     });
-    let text = serde_json::to_string_pretty(&t).map_err(|e| StudyError::Setup(e.to_string()))?;
+    let text = serde_json::to_string_pretty(&t).map_err(StudyError::Json)?;
     atomic_write(&dir.join("timing.json"), format!("{text}\n").as_bytes())?;
     Ok(())
 }

@@ -60,12 +60,20 @@ pub enum LibraryError {
         suggestions: Vec<String>,
     },
     /// A directory or file could not be read.
-    #[error("{path}: {message}")]
+    #[error("{path}: {error}")]
     Io {
         /// The path.
         path: PathBuf,
-        /// The I/O error text.
-        message: String,
+        /// The I/O error (in the message, not the `source()`).
+        error: std::io::Error,
+    },
+    /// A file is neither an area pack nor a DEGAS-format table.
+    #[error("{path}: {reason}")]
+    NotATable {
+        /// The path.
+        path: PathBuf,
+        /// What it is not.
+        reason: &'static str,
     },
     /// A CSV table is malformed (located: file, line, field).
     #[error(transparent)]
@@ -139,7 +147,7 @@ impl AirframeLibrary {
     /// designator (1–8 letters or digits, e.g. `3ds_encmdl.csv`) are ignored; stems are
     /// lower-cased. Any malformed table is an error naming its file, line and field.
     pub fn from_dir(dir: &Path) -> Result<Self, LibraryError> {
-        let io_err = |e: std::io::Error| LibraryError::Io { path: dir.to_path_buf(), message: e.to_string() };
+        let io_err = |error: std::io::Error| LibraryError::Io { path: dir.to_path_buf(), error };
         let mut paths: Vec<(String, PathBuf)> = Vec::new();
         for entry in std::fs::read_dir(dir).map_err(io_err)? {
             let p = entry.map_err(io_err)?.path();
@@ -155,8 +163,7 @@ impl AirframeLibrary {
         paths.sort();
         let mut tables = BTreeMap::new();
         for (icao, p) in paths {
-            let text = std::fs::read_to_string(&p)
-                .map_err(|e| LibraryError::Io { path: p.clone(), message: e.to_string() })?;
+            let text = std::fs::read_to_string(&p).map_err(|error| LibraryError::Io { path: p.clone(), error })?;
             tables.insert(icao, degas_csv::parse(&text, &p)?);
         }
         Ok(Self::from_tables(dir.display().to_string(), tables))
@@ -168,7 +175,7 @@ impl AirframeLibrary {
         if path.is_dir() {
             return Self::from_dir(path);
         }
-        let io_err = |e: std::io::Error| LibraryError::Io { path: path.to_path_buf(), message: e.to_string() };
+        let io_err = |error: std::io::Error| LibraryError::Io { path: path.to_path_buf(), error };
         let bytes = std::fs::read(path).map_err(io_err)?;
         let is_bin = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("bin"));
         if bytes.starts_with(&super::PACK_MAGIC) || is_bin {
@@ -177,14 +184,14 @@ impl AirframeLibrary {
         }
         let stem = path.file_stem().map(|s| s.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
         if !is_designator(&stem) {
-            return Err(LibraryError::Io {
+            return Err(LibraryError::NotATable {
                 path: path.to_path_buf(),
-                message: "not a directory, an area pack or a <designator>.csv table".into(),
+                reason: "not a directory, an area pack or a <designator>.csv table",
             });
         }
-        let text = String::from_utf8(bytes).map_err(|_| LibraryError::Io {
+        let text = String::from_utf8(bytes).map_err(|_| LibraryError::NotATable {
             path: path.to_path_buf(),
-            message: "not UTF-8 text (expected a DEGAS-format CSV table)".into(),
+            reason: "not UTF-8 text (expected a DEGAS-format CSV table)",
         })?;
         let table = degas_csv::parse(&text, path)?;
         Ok(Self::from_tables(path.display().to_string(), BTreeMap::from([(stem, table)])))

@@ -49,7 +49,7 @@ pub enum ResultsErrorKind {
     },
     /// CSV syntax error.
     #[error("CSV: {0}")]
-    Csv(String),
+    Csv(csv::Error),
     /// A value does not parse (the message names the value and what was expected).
     #[error("{0}")]
     Invalid(String),

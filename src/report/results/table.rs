@@ -18,12 +18,12 @@ pub(crate) fn read_records(path: &Path) -> Result<(csv::StringRecord, Vec<(usize
     let text = std::fs::read_to_string(path).map_err(|e| err(path, None, None, ResultsErrorKind::Io(e)))?;
     let mut rdr =
         csv::ReaderBuilder::new().has_headers(true).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
-    let header = rdr.headers().map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e.to_string())))?.clone();
+    let header = rdr.headers().map_err(|e| err(path, Some(1), None, ResultsErrorKind::Csv(e)))?.clone();
     let mut rows = Vec::new();
     for rec in rdr.records() {
         let rec = rec.map_err(|e| {
             let line = e.position().map(|p| p.line() as usize);
-            err(path, line, None, ResultsErrorKind::Csv(e.to_string()))
+            err(path, line, None, ResultsErrorKind::Csv(e))
         })?;
         let line = rec.position().map_or(0, |p| p.line() as usize);
         if rec.len() < header.len() {

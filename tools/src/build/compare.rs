@@ -90,7 +90,7 @@ pub fn compare_tables(icao: &str, ours: &AreaTable, theirs: &AreaTable) -> Resul
 pub fn compare_paths(ours: &Path, theirs: &Path) -> Result<Vec<Comparison>, BuildError> {
     let names: Vec<(String, std::path::PathBuf, std::path::PathBuf)> = if ours.is_dir() {
         let mut v = Vec::new();
-        let rd = std::fs::read_dir(ours).map_err(|e| BuildError::Io { path: ours.into(), message: e.to_string() })?;
+        let rd = std::fs::read_dir(ours).map_err(|error| BuildError::Io { path: ours.into(), error })?;
         for e in rd.flatten() {
             let p = e.path();
             if p.extension().is_some_and(|x| x == "csv")
@@ -116,7 +116,7 @@ pub fn compare_paths(ours: &Path, theirs: &Path) -> Result<Vec<Comparison>, Buil
         .iter()
         .map(|(icao, o, t)| {
             let (o, t) = (read_csv(o)?, read_csv(t)?);
-            compare_tables(icao, &o, &t).map_err(|m| BuildError::Io { path: o_path(icao), message: m })
+            compare_tables(icao, &o, &t).map_err(|message| BuildError::Incomparable { path: o_path(icao), message })
         })
         .collect()
 }

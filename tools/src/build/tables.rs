@@ -34,12 +34,20 @@ pub enum BuildError {
         /// What (in the message, not the `source()`).
         error: TableError,
     },
-    /// Listing or writing files failed.
-    #[error("{path}: {message}")]
+    /// Listing, reading or writing files failed.
+    #[error("{path}: {error}")]
     Io {
         /// File or directory.
         path: PathBuf,
-        /// What.
+        /// The I/O error (in the message, not the `source()`).
+        error: std::io::Error,
+    },
+    /// Two tables cannot be compared (`areagen compare`).
+    #[error("{path}: {message}")]
+    Incomparable {
+        /// Our table.
+        path: PathBuf,
+        /// Why (e.g. grid steps that do not divide).
         message: String,
     },
     /// A DEGAS-format table is malformed.
@@ -52,7 +60,7 @@ pub enum BuildError {
 
 /// Jobs for every `*.obj` / `*.stl` in `dir`, sorted by designator.
 pub fn jobs_in_dir(dir: &Path) -> Result<Vec<MeshJob>, BuildError> {
-    let io = |e: std::io::Error| BuildError::Io { path: dir.to_path_buf(), message: e.to_string() };
+    let io = |error: std::io::Error| BuildError::Io { path: dir.to_path_buf(), error };
     let mut jobs = Vec::new();
     for entry in std::fs::read_dir(dir).map_err(io)? {
         let path = entry.map_err(io)?.path();
@@ -178,7 +186,7 @@ pub fn write_outputs(
 ) -> Result<AreaPack, BuildError> {
     let io = |path: &Path| {
         let path = path.to_path_buf();
-        move |e: std::io::Error| BuildError::Io { path, message: e.to_string() }
+        move |error: std::io::Error| BuildError::Io { path, error }
     };
     std::fs::create_dir_all(out).map_err(io(out))?;
     let bin = out.join("areas.bin");
@@ -205,8 +213,7 @@ pub fn write_outputs(
 
 /// Reads a DEGAS-format table, locating errors.
 pub fn read_csv(path: &Path) -> Result<AreaTable, BuildError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| BuildError::Io { path: path.to_path_buf(), message: e.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|error| BuildError::Io { path: path.to_path_buf(), error })?;
     Ok(degas_csv::parse(&text, path)?)
 }
 
