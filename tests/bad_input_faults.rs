@@ -1,6 +1,6 @@
-//! Fault tolerance of outputs (issue 8 §3): a full disk, a read-only file system and a
-//! permission-denied directory give one clear `seebeseen: …` error naming the output path,
-//! exit code 2, leave the previous output byte-identical and leave no temporary files behind.
+//! Fault tolerance of outputs (docs/hardening.md, "Fault tolerance"): a full disk, a read-only file
+//! system and a permission-denied directory give one clear `seebeseen: …` error naming the output
+//! path, exit code 2, leave the previous output byte-identical and leave no temporary files behind.
 //! Uses a tiny tmpfs (`mount -t tmpfs -o size=…`) and `setpriv` to drop to `nobody`; where the
 //! sandbox does not allow that (not root, no mount), the test prints why and returns.
 

@@ -1,6 +1,5 @@
-//! `seebeseen daa eval|alerting` end to end: output field names of the reference result
-//! object, and located errors for bad `.conf`, input lines and `.daa` files (issue 5 "Bad
-//! input").
+//! `seebeseen daa eval|alerting` end to end: output field names of the reference result object, and
+//! located errors for bad `.conf`, input lines and `.daa` files.
 
 use std::process::Command;
 

@@ -1,7 +1,7 @@
 //! DaidalusAlerting scenario outputs (`reference/daidalus-v2.0.1/scenarios/*_DO_365A_no_SUM.csv`,
-//! issue 5 item 7): one stateful run per scenario (hysteresis, persistence, 2-of-4 M-of-N).
-//! Every row must be identical as printed (6 decimals), except the one named rounding case
-//! below, which must stay exactly as listed (docs/daa.md, "Scenario alerting").
+//! avoidance.md §7.1): one stateful run per scenario (hysteresis, persistence, 2-of-4 M-of-N).
+//! Every row must be identical as printed (6 decimals), except the one named rounding case below,
+//! which must stay exactly as listed (docs/daa.md, "Scenario alerting").
 
 use seebeseen::daa::{alerting, conf_file, daa_file};
 

@@ -1,6 +1,6 @@
-//! DAIDALUS v2.0.1 reference vectors (`reference/daidalus-v2.0.1/vectors.jsonl`, issue 5 item
-//! 7): alert levels, band families, DEGAS codes, level conflicts and the stand-alone
-//! WCV_TAUMOD detector, for both shipped configurations. Prints match rates per field.
+//! DAIDALUS v2.0.1 reference vectors (`reference/daidalus-v2.0.1/vectors.jsonl`, avoidance.md
+//! §7.1): alert levels, band families, DEGAS codes, level conflicts and the stand-alone WCV_TAUMOD
+//! detector, for both shipped configurations. Prints match rates per field.
 
 use std::collections::BTreeMap;
 
@@ -209,7 +209,7 @@ fn daidalus_v201_vectors_match() {
     w.print("wcv_taumod");
     let cell_rate = cells.0 as f64 / cells.1 as f64;
     println!("degas heading cells {}/{} = {:.5} %", cells.0, cells.1, 100.0 * cell_rate);
-    // Issue 5 item 7 thresholds.
+    // The match-rate thresholds (docs/daa.md, "Validation").
     assert!(a.rate("alert_level") >= 0.999 && b.rate("alert_level") >= 0.999);
     assert!(a.rate("degas_heading_codes") >= 0.99 && cell_rate >= 0.999);
     assert!(a.rate("degas_alt_pairs") >= 0.99);

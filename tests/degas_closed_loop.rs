@@ -1,7 +1,7 @@
-//! The DEGAS closed-loop integration run (avoidance.md §2.5, §7.3 step 4; issue 6 scope 3):
-//! our dynamics + DAIDALUS (noncoop configuration) + alert filter + deterministic pilot +
-//! formatter, perfect surveillance, `daa-alert` trigger, ownship equipped, intruder
-//! unequipped, against `degas-oracles/integration-test/`.
+//! The DEGAS closed-loop integration run (avoidance.md §2.5, §7.3 step 4): our dynamics + DAIDALUS
+//! (noncoop configuration) + alert filter + deterministic pilot + formatter, perfect surveillance,
+//! `daa-alert` trigger, ownship equipped, intruder unequipped, against
+//! `degas-oracles/integration-test/`.
 
 use std::sync::Arc;
 

@@ -58,7 +58,7 @@ fn common_metrics_reproduce_outcome_json() {
         let m = common_metrics(&track(&t, "own"), &track(&t, "int"));
         check_common(&m, &outcome[run], run);
     }
-    // The headline numbers of issue 6.
+    // The headline numbers (docs/pilot-and-metrics.md, "Oracle results").
     let t = Table::read(&dir.join("mitigated_trajectories.csv"));
     let m = common_metrics(&track(&t, "own"), &track(&t, "int"));
     assert_eq!(format!("{:.4} {:.4} {:.1}", m.hmd_ft, m.vmd_ft, m.tca_s), "3571.3988 11.2056 142.4");

@@ -1,5 +1,5 @@
-//! Encounter files, configs and the `encounters` CLI: round trips, located errors, bounded
-//! failure on impossible configurations (issue 4 "Bad input").
+//! Encounter files, configs and the `encounters` CLI: round trips, located errors, bounded failure
+//! on impossible configurations.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

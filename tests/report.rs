@@ -1,7 +1,7 @@
-//! `seebeseen::report` end to end on a synthetic results directory (contracts §2) written by
-//! this test: every figure exists and decodes to its size, report.html embeds every figure and
-//! the tables, summary.md and the safety-case numbers come from the written values, bad input is
-//! named by file, line and column, missing axes skip figures with a note.
+//! `seebeseen::report` end to end on a synthetic results directory (docs/study.md, "Results
+//! directory") written by this test: every figure exists and decodes to its size, report.html
+//! embeds every figure and the tables, summary.md and the safety-case numbers come from the written
+//! values, bad input is named by file, line and column, missing axes skip figures with a note.
 
 use std::fmt::Write as _;
 use std::path::Path;

@@ -1,9 +1,9 @@
-//! Nominal sharing (contracts.md §1): `run_mitigated` / `nominal_result` on one shared
-//! `NominalRun` equal the runs flown from scratch, field by field (`RunResult` derives
-//! `PartialEq`: outcome, both acquisition outcomes, summary with the acquisition events), over
-//! 60 built-in synthetic encounters × 8 configurations that vary R, β, scan, FOV, delay,
-//! `see`, pilot mode, trigger and the target area. One nominal run per encounter serves them
-//! all. Needs no reference data.
+//! Nominal sharing (docs/simulation.md, "Nominal sharing"): `run_mitigated` / `nominal_result` on
+//! one shared `NominalRun` equal the runs flown from scratch, field by field (`RunResult` derives
+//! `PartialEq`: outcome, both acquisition outcomes, summary with the acquisition events), over 60
+//! built-in synthetic encounters × 8 configurations that vary R, β, scan, FOV, delay, `see`, pilot
+//! mode, trigger and the target area. One nominal run per encounter serves them all. Needs no
+//! reference data.
 
 use std::path::Path;
 use std::sync::Arc;

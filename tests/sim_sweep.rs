@@ -1,8 +1,8 @@
-//! Closed-loop sweeps (issue 6 scope 1, 5, 7): a see-nothing run equals the nominal run
-//! exactly, results do not depend on the thread count, failures are recorded with id and
-//! reason, and the visual trigger respects the response delay. Inputs: the 100 DEGAS
-//! unit-test encounters, a synthetic 150 ft² area table, the study's pilot (stochastic,
-//! `visual` trigger), both aircraft seeing.
+//! Closed-loop sweeps (docs/simulation.md, "Sweeps"): a see-nothing run equals the nominal run
+//! exactly, results do not depend on the thread count, failures are recorded with id and reason,
+//! and the visual trigger respects the response delay. Inputs: the 100 DEGAS unit-test encounters,
+//! a synthetic 150 ft² area table, the study's pilot (stochastic, `visual` trigger), both aircraft
+//! seeing.
 
 use std::sync::Arc;
 

@@ -1,8 +1,8 @@
-//! Study sweeps (issue 7 items 1, 2, 7): bad experiment files are rejected before any work with
-//! exact messages; merged shards equal an unsharded run byte for byte; a run resumes after
-//! chunks are lost, recomputing only those; results do not depend on the thread count; the
-//! qualitative trends hold (RR falls as R or β grows). Inputs: built-in synthetic encounter
-//! sets, built-in area tables, `DEGAS_noncoop.conf` from the reference folder.
+//! Study sweeps (docs/study.md, "Tests"): bad experiment files are rejected before any work with
+//! exact messages; merged shards equal an unsharded run byte for byte; a run resumes after chunks
+//! are lost, recomputing only those; results do not depend on the thread count; the qualitative
+//! trends hold (RR falls as R or β grows). Inputs: built-in synthetic encounter sets, built-in area
+//! tables, `DEGAS_noncoop.conf` from the reference folder.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

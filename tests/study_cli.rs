@@ -1,5 +1,5 @@
-//! `seebeseen sweep` / `merge` / `study` from the command line (issue 7 item 2, contracts §3):
-//! a real SIGKILL mid-run followed by a rerun gives the files of an uninterrupted run; shard
+//! `seebeseen sweep` / `merge` / `study` from the command line (docs/cluster.md, "The contract"): a
+//! real SIGKILL mid-run followed by a rerun gives the files of an uninterrupted run; shard
 //! arguments and bad experiments fail with exit code 2 and one clear message.
 
 use std::path::Path;

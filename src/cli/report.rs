@@ -1,5 +1,5 @@
 //! `seebeseen report DIR`: report.html, summary.md and figures/ for a study results directory
-//! (contracts §2; `seebeseen::report::write_report`).
+//! (docs/study.md, "Results directory"; `seebeseen::report::write_report`).
 
 use std::path::PathBuf;
 

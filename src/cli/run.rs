@@ -1,7 +1,8 @@
 //! `seebeseen run`: nominal and mitigated closed-loop runs of every encounter in a file
-//! (issue 6 scope 6). Writes `encounters.csv` (one row per encounter, nominal `nom_*` and
-//! mitigated `mit_*` side by side), `failures.csv` and `summary.json` into `--out`, all or
-//! nothing ([`write_outputs`]): a failed run never leaves a mix of old and new files.
+//! (docs/simulation.md, "CLI: `seebeseen run`"). Writes `encounters.csv` (one row per encounter,
+//! nominal `nom_*` and mitigated `mit_*` side by side), `failures.csv` and `summary.json` into
+//! `--out`, all or nothing ([`write_outputs`]): a failed run never leaves a mix of old and new
+//! files.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

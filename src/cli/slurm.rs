@@ -1,6 +1,6 @@
 //! `seebeseen slurm submit`: a sweep as a Slurm job array plus a dependent merge job
 //! (docs/cluster.md). Array task `I` of `N` runs `seebeseen sweep EXPERIMENT --out DIR --shard
-//! $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --no-report` (0-based, contracts §3); the merge
+//! $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --no-report` (0-based); the merge
 //! job (`--dependency=afterok:<array id>`) runs `seebeseen merge DIR`, which checks that all N
 //! shards are present and writes the report. `--dry-run` prints both scripts and submits
 //! nothing; otherwise both are written to `DIR/slurm/` and submitted with `sbatch --parsable`.

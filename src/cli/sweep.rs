@@ -1,5 +1,6 @@
 //! `seebeseen sweep EXPERIMENT.toml --out DIR [--shard I/N] [--threads T] [--no-report] [--quiet]`:
-//! runs (or resumes) an experiment into a results directory (docs/study.md, contracts §2–3).
+//! runs (or resumes) an experiment into a results directory (docs/study.md, "Results directory";
+//! sharding: docs/cluster.md, "The contract").
 
 use std::path::{Path, PathBuf};
 

@@ -1,5 +1,5 @@
 //! `seebeseen trace`: the 10 Hz trajectories of one encounter, nominal and mitigated, with the
-//! acquisition and maneuver state of both aircraft (issue 6 scope 6; contracts.md §4).
+//! acquisition and maneuver state of both aircraft (docs/simulation.md, "CLI: `seebeseen trace`").
 //! Writes `DIR/trace.csv` and `DIR/trace.png` (plan view and altitude vs time) atomically.
 
 use std::fmt::Write as _;
@@ -26,7 +26,7 @@ pub struct Args {
     out: PathBuf,
 }
 
-/// Columns of `trace.csv` (contracts.md §4).
+/// Columns of `trace.csv` (docs/simulation.md, "CLI: `seebeseen trace`").
 pub const TRACE_COLUMNS: &str = "run,t_s,own_n_ft,own_e_ft,own_h_ft,own_psi_deg,int_n_ft,int_e_ft,int_h_ft,int_psi_deg,\
 range_ft,own_in_view,int_in_view,own_acquired,int_acquired,own_maneuvering,int_maneuvering";
 

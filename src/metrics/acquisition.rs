@@ -1,7 +1,7 @@
-//! Per-aircraft see-and-avoid outcome fields (issue 6 scope item 4): whether and when the pilot
-//! acquired the other aircraft, the geometry at first acquisition, the time spent inside RLIM and
-//! in view before it, and the first maneuver. Inputs are plain per-step facts supplied by the
-//! closed loop (the acquisition model itself lives elsewhere).
+//! Per-aircraft see-and-avoid outcome fields: whether and when the pilot acquired the other
+//! aircraft, the geometry at first acquisition, the time spent inside RLIM and in view before it,
+//! and the first maneuver. Inputs are plain per-step facts supplied by the closed loop (the
+//! acquisition model itself lives elsewhere).
 
 /// What the closed loop knows about one observer at one 10 Hz step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -16,8 +16,8 @@
 //!   configurations on the same encounters or independently for two sets (Figures 6 and 7).
 //! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`]; its separation
 //!   part ([`SeparationTracker`]: CommonMetrics + well clear) can be snapshotted and restored.
-//! - [`AcquisitionTracker`] (issue 6 item 4): per observer, acquired, acquisition times, geometry
-//!   at the first acquisition, time inside RLIM / in view before it, first maneuver.
+//! - [`AcquisitionTracker`]: per observer, acquired, acquisition times, geometry at the first
+//!   acquisition, time inside RLIM / in view before it, first maneuver.
 //! - [`SafetyCase`] (§5.5): P(MAC) = P(NMAC) × RR × P(MAC|NMAC) (0.025), ASTM F3442 RR ≤ 0.30.
 //!
 //! Inputs are plain samples ([`TrackSample`]: t s, N/E/h ft, velocities ft/s) so the trackers can

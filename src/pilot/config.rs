@@ -159,7 +159,7 @@ impl PilotQuirks {
     }
 }
 
-/// What starts the pilot's response (issue 6 "Two triggers").
+/// What starts the pilot's response (docs/pilot-and-metrics.md, "Modes, triggers and streams").
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Trigger {
     /// DEGAS reference: trigger = (L ≥ `trigger_level`) with L = filtered DAIDALUS level + 1

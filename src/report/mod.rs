@@ -1,5 +1,5 @@
-//! Figures and the self-contained study report (issue 7 items 3–4), from a results directory
-//! written by the study runner (contracts §2).
+//! Figures and the self-contained study report (docs/report.md), from a results directory written
+//! by the study runner (docs/study.md, "Results directory").
 //!
 //! - [`plot`]: chart helpers (grouped bars with CI whiskers, lines, scatter), one style, PNG and
 //!   SVG from the same drawing code, the embedded DejaVu Sans font (no system fonts).
@@ -8,7 +8,8 @@
 //! - [`figures`]: the study's Figures 2–7, P(acquisition) vs time to CPA, HMD/VMD scatter.
 //! - [`safety_case`]: P(MAC) = RR × P(MAC | NMAC) and the ASTM F3442 comparison at R = 3 nmi.
 //! - [`html`] / [`summary`]: `report.html` (self-contained) and `summary.md`.
-//! - [`trace_plot`]: plan view and altitude of one encounter from `trace.csv` (contracts §4).
+//! - [`trace_plot`]: plan view and altitude of one encounter from `trace.csv` (docs/simulation.md,
+//!   "CLI: `seebeseen trace`").
 //!
 //! [`write_report`] does all of it: `DIR/report.html`, `DIR/summary.md`, `DIR/figures/*.png|svg`,
 //! every file written atomically.

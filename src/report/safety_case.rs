@@ -1,11 +1,11 @@
-//! The study's safety-case arithmetic (issue 7 item 4; avoidance.md §5.5), computed from the
-//! configurations of a results directory, never typed in:
+//! The study's safety-case arithmetic (avoidance.md §5.5), computed from the configurations of a
+//! results directory, never typed in:
 //!
 //! - crewed–crewed: P(MAC | nominal NMAC) = RR × P(MAC | NMAC), with P(MAC | NMAC) = 0.025
 //!   ([`P_MAC_GIVEN_NMAC`], stated by the study, §5.5); its 95 % CI is the RR CI × 0.025;
 //! - drone–crewed: the ASTM F3442 risk-ratio requirement 0.30 ([`ASTM_F3442_MAX_RISK_RATIO`], §5.5)
-//!   times the drone–crewed factors [0.001, 0.0006] ([`DRONE_CREWED_FACTORS`], stated by the
-//!   study as quoted in issue 7 item 4) gives the P(MAC) bounds 0.30 × [0.001, 0.0006];
+//!   times the drone–crewed factors [0.001, 0.0006] ([`DRONE_CREWED_FACTORS`], stated by the study
+//!   for its drone–crewed comparison) gives the P(MAC) bounds 0.30 × [0.001, 0.0006];
 //! - the comparison at the VFR visibility minimum R = 3 nmi ([`VFR_MIN_VISUAL_RANGE_NMI`], the
 //!   study's value), per configuration: does see-and-avoid meet RR ≤ 0.30 (upper CI bound), and is
 //!   its P(MAC) at or below each drone bound; plus the RR span over all configurations with
@@ -14,12 +14,13 @@
 use super::results::ConfigurationRow;
 pub use crate::metrics::{ASTM_F3442_MAX_RISK_RATIO, P_MAC_GIVEN_NMAC};
 
-/// Drone–crewed factors multiplying the ASTM F3442 requirement (issue 7 item 4: "0.30 × [0.001,
-/// 0.0006]"). They play the role of P(MAC | NMAC) for a small drone meeting a crewed aircraft;
-/// avoidance.md §5.5 does not list them, so they are quoted from the issue.
+/// Drone–crewed factors multiplying the ASTM F3442 requirement ("0.30 × [0.001, 0.0006]", the
+/// study's drone–crewed comparison). They play the role of P(MAC | NMAC) for a small drone meeting
+/// a crewed aircraft; avoidance.md §5.5 does not list them (docs/report.md, "What the report
+/// contains").
 pub const DRONE_CREWED_FACTORS: [f64; 2] = [0.001, 0.0006];
 
-/// VFR visibility minimum used by the study for the comparison, nmi (issue 7 item 4).
+/// VFR visibility minimum used by the study for the comparison, nmi (avoidance.md §5.5).
 pub const VFR_MIN_VISUAL_RANGE_NMI: f64 = 3.0;
 
 /// The constants of the arithmetic (defaults = the study's).

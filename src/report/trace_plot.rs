@@ -1,8 +1,8 @@
-//! One encounter's trace (`trace.csv`, contracts §4, 10 Hz, nominal rows then mitigated rows)
-//! as a two-panel PNG: plan view (east ft → x, north ft → y, equal scale) with both tracks, and
-//! altitude (ft) vs time (s). Nominal runs dashed, mitigated solid; ownship blue, intruder
-//! vermillion; markers at each pilot's first acquisition, each aircraft's first maneuver
-//! (mitigated run) and the closest point of approach of each run.
+//! One encounter's trace (`trace.csv`, docs/simulation.md "CLI: `seebeseen trace`", 10 Hz, nominal
+//! rows then mitigated rows) as a two-panel PNG: plan view (east ft → x, north ft → y, equal scale)
+//! with both tracks, and altitude (ft) vs time (s). Nominal runs dashed, mitigated solid; ownship
+//! blue, intruder vermillion; markers at each pilot's first acquisition, each aircraft's first
+//! maneuver (mitigated run) and the closest point of approach of each run.
 
 use std::path::Path;
 

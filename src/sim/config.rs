@@ -1,4 +1,4 @@
-//! Closed-loop configuration (avoidance.md §1, issue 6 scope 1–2).
+//! Closed-loop configuration (avoidance.md §1).
 
 use std::sync::Arc;
 
@@ -42,7 +42,7 @@ impl See {
     }
 }
 
-/// What starts a pilot's avoidance (issue 6 scope 2).
+/// What starts a pilot's avoidance (avoidance.md §5.5, "Maneuver start").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum TriggerMode {

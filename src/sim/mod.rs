@@ -1,4 +1,4 @@
-//! The closed-loop encounter simulation (avoidance.md §1; issue 6 scope 1–2).
+//! The closed-loop encounter simulation (avoidance.md §1; docs/simulation.md).
 //!
 //! Both aircraft are integrated with the shared point-mass model ([`crate::dynamics`]) at
 //! dt = 0.1 s. At every 1 Hz tick t = k s each responding aircraft runs, on perfect

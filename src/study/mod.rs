@@ -1,6 +1,6 @@
-//! Study sweeps (issue 7): an experiment file → a grid of configurations → paired nominal /
-//! mitigated runs over deterministic encounter sets → the results directory of
-//! `contracts.md` §2 (`configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`,
+//! Study sweeps (docs/study.md): an experiment file → a grid of configurations → paired nominal /
+//! mitigated runs over deterministic encounter sets → the results directory of docs/study.md
+//! "Results directory" (`configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`,
 //! `manifest.json`, `experiment.toml`, `timing.json`).
 //!
 //! - [`experiment`]: the TOML schema (unit-suffixed keys, unknown keys rejected with a

@@ -1,7 +1,8 @@
-//! The results directory (contracts §2): per-encounter rows, per-configuration ratios
-//! recomputed from them, `configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`,
-//! `manifest.json`. Numbers are Rust `{}` of f64 (shortest round-trip form), `NaN` when undefined;
-//! booleans 0/1. Everything here is deterministic.
+//! The results directory (docs/study.md, "Results directory"): per-encounter rows,
+//! per-configuration ratios recomputed from them, `configurations.csv`,
+//! `encounters/<config_id>.csv`, `failures.csv`, `manifest.json`. Numbers are Rust `{}` of f64
+//! (shortest round-trip form), `NaN` when undefined; booleans 0/1. Everything here is
+//! deterministic.
 
 use std::fmt::Write as _;
 use std::path::Path;

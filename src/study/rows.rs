@@ -1,8 +1,9 @@
-//! The results-row schema (contracts §2): ONE definition of the `configurations.csv` and
-//! `encounters/<config_id>.csv` columns, used by the study writer (`study::results`) and the
-//! report reader (`report::results`). The column names are the serde field names of
-//! [`ConfigurationRow`] and [`EncounterRow`] (checked against [`CONFIGURATION_COLUMNS`] /
-//! [`ENCOUNTER_COLUMNS`] by a unit test), so renaming a field renames the column on both sides.
+//! The results-row schema (docs/study.md, "Results directory"): ONE definition of the
+//! `configurations.csv` and `encounters/<config_id>.csv` columns, used by the study writer
+//! (`study::results`) and the report reader (`report::results`). The column names are the serde
+//! field names of [`ConfigurationRow`] and [`EncounterRow`] (checked against
+//! [`CONFIGURATION_COLUMNS`] / [`ENCOUNTER_COLUMNS`] by a unit test), so renaming a field renames
+//! the column on both sides.
 //!
 //! Text form: numbers are Rust `{}` of f64 (shortest round-trip form, `NaN` when undefined,
 //! `inf`/`-inf` allowed); booleans `0`/`1` (`true`/`false` also read); ids non-negative integers.

@@ -90,8 +90,8 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
                 .map_err(|e| StudyError::Setup(format!("configuration {}: {e}", c.id)))?,
         );
     }
-    // The nominal run does not depend on the configuration (contracts §1): fly it once per
-    // encounter with the shared dynamics and DAIDALUS configuration.
+    // The nominal run does not depend on the configuration (docs/simulation.md, "Nominal sharing"):
+    // fly it once per encounter with the shared dynamics and DAIDALUS configuration.
     let mut nominal = SimConfig::degas_integration_test(daa);
     nominal.seed = experiment.seed;
     let plan = Plan {

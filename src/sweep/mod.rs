@@ -1,8 +1,8 @@
-//! Paired nominal / mitigated runs over an encounter set (issue 6 scope 5, avoidance.md §5):
-//! each encounter is flown twice with [`crate::sim::run`] ([`RunMode::Nominal`] and
-//! [`RunMode::Mitigated`]), the 10 Hz records are reduced on the fly by
-//! [`crate::metrics::RunTracker`] (ownship flags) and one [`AcquisitionTracker`] per observer,
-//! and the paired indicators feed [`crate::metrics::evaluate`] (risk ratio, LoWC ratio).
+//! Paired nominal / mitigated runs over an encounter set (avoidance.md §5): each encounter is flown
+//! twice with [`crate::sim::run`] ([`RunMode::Nominal`] and [`RunMode::Mitigated`]), the 10 Hz
+//! records are reduced on the fly by [`crate::metrics::RunTracker`] (ownship flags) and one
+//! [`AcquisitionTracker`] per observer, and the paired indicators feed [`crate::metrics::evaluate`]
+//! (risk ratio, LoWC ratio).
 //!
 //! Encounters run in parallel with rayon; every random stream is keyed by (seed, encounter id,
 //! aircraft, purpose), so the results do not depend on the thread count. An encounter that fails
@@ -262,12 +262,12 @@ pub fn run_metrics(
     Ok(red.finish(summary).0)
 }
 
-/// The configuration-independent nominal run of one encounter (contracts.md §1): the nominal
-/// track ([`NominalTrack`]: states, observer geometry, raw alerts of both aircraft) and its
-/// observer-free outcome. It depends only on the encounter, the dynamics, the DAIDALUS
-/// configuration, StopConditions and the well-clear thresholds — not on R, β, scan, FOV,
-/// delay, pilot, `see` or airframe areas — so one nominal run serves every configuration of a
-/// study that shares those.
+/// The configuration-independent nominal run of one encounter (docs/simulation.md, "Nominal
+/// sharing"): the nominal track ([`NominalTrack`]: states, observer geometry, raw alerts of both
+/// aircraft) and its observer-free outcome. It depends only on the encounter, the dynamics, the
+/// DAIDALUS configuration, StopConditions and the well-clear thresholds — not on R, β, scan, FOV,
+/// delay, pilot, `see` or airframe areas — so one nominal run serves every configuration of a study
+/// that shares those.
 #[derive(Debug, Clone)]
 pub struct NominalRun {
     track: NominalTrack,
@@ -291,9 +291,9 @@ impl NominalRun {
     }
 }
 
-/// Flies the nominal run of `enc` once (contracts.md §1). `cfg` supplies the dynamics, the
-/// DAIDALUS configuration, `daa_prefilter` and `stop_conditions`; its visual, pilot and
-/// response settings are not used.
+/// Flies the nominal run of `enc` once (docs/simulation.md, "Nominal sharing"). `cfg` supplies the
+/// dynamics, the DAIDALUS configuration, `daa_prefilter` and `stop_conditions`; its visual, pilot
+/// and response settings are not used.
 pub fn run_nominal(
     cfg: &SimConfig,
     enc: &SimEncounter,
@@ -336,7 +336,7 @@ pub fn nominal_result(
     run_on(cfg, enc, RunMode::Nominal, nominal, thresholds).map(|r| r.0)
 }
 
-/// The mitigated run of `cfg` (contracts.md §1): equals
+/// The mitigated run of `cfg` (docs/simulation.md, "Nominal sharing"): equals
 /// `run_metrics(cfg, enc, RunMode::Mitigated, thresholds)` (and so the mitigated result of
 /// [`run_encounter`]) exactly. Until the first step flown with a pilot command the stored
 /// nominal states, observer geometry and raw alerts are reused, so only the observers, alert

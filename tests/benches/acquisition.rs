@@ -1,4 +1,4 @@
-//! Acquisition steps per second (issue 3 target: ≥ 10 M/s/core).
+//! Acquisition steps per second (target ≥ 10 M/s/core; docs/acquisition.md, "Speed").
 //!
 //! `cargo bench -p seebeseen --bench acquisition`
 

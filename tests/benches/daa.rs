@@ -1,4 +1,4 @@
-//! DAIDALUS-compatible evaluation speed (issue 5 "Performance"): fresh evaluation per state,
+//! DAIDALUS-compatible evaluation speed (docs/daa.md, "Performance"): fresh evaluation per state,
 //! one core. `cargo bench --bench daa`.
 //!
 //! States follow the sampling of the reference vectors (60 % random geometry within 8 nmi,

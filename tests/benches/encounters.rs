@@ -1,5 +1,5 @@
-//! Encounter-generation throughput (issue 4): accepted encounters per second for the
-//! fixed-wing set from the real fwse model file, plus the 10 Hz dynamics step.
+//! Encounter-generation throughput (docs/encounters.md, "Performance"): accepted encounters per
+//! second for the fixed-wing set from the real fwse model file, plus the 10 Hz dynamics step.
 //!
 //! Run: `cargo bench --bench encounters` (needs the reference model folder: `SEEBESEEN_REFERENCE`
 //! or `../shared/reference`). Uses rayon's global pool (all cores).

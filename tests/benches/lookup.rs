@@ -1,4 +1,5 @@
-//! Area lookups per second, including the attitude transform (issue 3 target: ≥ 20 M/s/core).
+//! Area lookups per second, including the attitude transform (target ≥ 20 M/s/core;
+//! docs/acquisition.md, "Speed").
 //!
 //! `cargo bench -p seebeseen --bench lookup`
 //!

@@ -1,5 +1,5 @@
-//! Per-encounter cost of the pilot model and the metrics (issue 6 performance breakdown).
-//! Run: `cargo bench --bench pilot_metrics`.
+//! Per-encounter cost of the pilot model and the metrics (docs/pilot-and-metrics.md, "Speed"). Run:
+//! `cargo bench --bench pilot_metrics`.
 
 use seebeseen::metrics::{
     BootstrapConfig, PairedOutcome, RunTracker, TrackSample, WellClearThresholds, bootstrap_ci, risk_ratio,

@@ -1,4 +1,4 @@
-//! Closed-loop speed (issue 6 "Performance"): `cargo bench --bench sim`.
+//! Closed-loop speed (docs/simulation.md, "Speed"): `cargo bench --bench sim`.
 //!
 //! Inputs (no files needed): the built-in synthetic fixed-wing set (`EncounterConfig::
 //! builtin_synthetic`, seed 1, 220 s encounters), the built-in noncoop DAIDALUS configuration,

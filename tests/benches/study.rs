@@ -1,4 +1,4 @@
-//! Study sweep speed (issue 7 "Performance"): `cargo bench --bench study`.
+//! Study sweep speed (docs/study.md, "Measured speed"): `cargo bench --bench study`.
 //!
 //! The embedded 64-configuration study grid (`configs/study.toml`, built-in synthetic sets,
 //! tables and DAIDALUS configuration) with 20 encounters per set, run into a fresh directory

@@ -1,7 +1,7 @@
-//! Bad-input catalogue for the tools crate (issue 8): meshes (OBJ, STL, sidecar) and the
-//! airframe catalogue. Each case asserts the exact error text naming the file and line/field.
-//! Also replays every fuzz corpus and regression file of the tools targets (fuzz/corpus/{obj,
-//! stl,catalog}, fuzz/regressions/...) through the parsers: no input may panic.
+//! Bad-input catalogue for the tools crate (docs/hardening.md, "Bad-input catalogue"): meshes (OBJ,
+//! STL, sidecar) and the airframe catalogue. Each case asserts the exact error text naming the file
+//! and line/field. Also replays every fuzz corpus and regression file of the tools targets
+//! (fuzz/corpus/{obj, stl,catalog}, fuzz/regressions/...) through the parsers: no input may panic.
 
 use std::fmt::Display;
 use std::path::{Path, PathBuf};

@@ -1,4 +1,4 @@
-//! Integration checks of the committed meshes and tables (issue 2 item 10):
+//! Integration checks of the committed meshes and tables (docs/area-tables.md, "Tests"):
 //! * regenerating `area_tables/` from `models/` reproduces every file byte for byte;
 //! * the production raster tables are within 0.3 % of the exact reference on every cell of
 //!   every table (`tools/tests/data/exact15/areas.bin`, made by

@@ -1,4 +1,4 @@
-//! P(acquisition) vs time to nominal CPA and the HMD/VMD scatter of NMACs (issue 7 item 3).
+//! P(acquisition) vs time to nominal CPA and the HMD/VMD scatter of NMACs.
 
 use super::{ConfigurationRow, EncounterRow, Grid, ResultsDir, Writer, find, num, slug};
 use crate::metrics::{NMAC_HORIZONTAL_FT, NMAC_VERTICAL_FT};

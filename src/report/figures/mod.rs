@@ -1,4 +1,5 @@
-//! The study's figures (issue 7 item 3) from a results directory, as PNG and SVG:
+//! The study's figures (docs/report.md, "What the report contains") from a results directory, as
+//! PNG and SVG:
 //!
 //! - Figures 2–5: per encounter set × scan (× area source when several), grouped bars of the
 //!   unresolved, induced and total risk ratio for every (R, β), with 95 % CI whiskers;

@@ -1,4 +1,5 @@
-//! `manifest.json` (contracts §2): unknown keys ignored, missing optional keys default.
+//! `manifest.json` (docs/study.md, "Results directory"): unknown keys ignored, missing optional
+//! keys default.
 
 use std::path::Path;
 

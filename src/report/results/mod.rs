@@ -1,5 +1,6 @@
-//! Reader of a study results directory (contracts §2): `manifest.json`, `configurations.csv`,
-//! `encounters/<config_id>.csv`, `failures.csv`, `experiment.toml`, `timing.json`.
+//! Reader of a study results directory (docs/study.md, "Results directory"): `manifest.json`,
+//! `configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`, `experiment.toml`,
+//! `timing.json`.
 //!
 //! The row types and column names are the study writer's ([`crate::study::rows`]): one schema,
 //! so a renamed column fails here instead of silently breaking the report. Columns are found by
@@ -100,8 +101,8 @@ pub struct ResultsDir {
 }
 
 impl ResultsDir {
-    /// Reads `dir` (contracts §2). `manifest.json` and `configurations.csv` are required;
-    /// `experiment.toml`, `timing.json` and `failures.csv` are optional.
+    /// Reads `dir` (docs/study.md, "Results directory"). `manifest.json` and `configurations.csv`
+    /// are required; `experiment.toml`, `timing.json` and `failures.csv` are optional.
     pub fn read(dir: &Path) -> Result<Self, ResultsError> {
         let manifest = read_manifest(&dir.join("manifest.json"))?;
         let configurations = read_configurations(&dir.join("configurations.csv"))?;

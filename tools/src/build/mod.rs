@@ -1,5 +1,4 @@
-//! Grid × meshes → projected-area tables, and the checks around them (issue 2 items 5, 6,
-//! 8, 9).
+//! Grid × meshes → projected-area tables, and the checks around them (docs/area-tables.md).
 //!
 //! * [`tables`]: load meshes (`models/<icao>.obj`, or any user mesh), compute every view of
 //!   an [`seebeseen::tables::AzElGrid`] in parallel (rayon over meshes × views), quantize with

@@ -1,5 +1,5 @@
-//! The Cessna 172 validation (issue 2 item 9): our table against the study's Table I, the
-//! DEGAS c172 table and the planform expected from published geometry.
+//! The Cessna 172 validation (docs/area-tables.md, "Cessna 172 validation"): our table against the
+//! study's Table I, the DEGAS c172 table and the planform expected from published geometry.
 
 use std::fmt::Write as _;
 

@@ -1,5 +1,5 @@
-//! Orthographic silhouette area of a mesh seen from a view direction (spec
-//! `visual-acquisition.md` §3.2; issue 2 item 3).
+//! Orthographic silhouette area of a mesh seen from a view direction (spec `visual-acquisition.md`
+//! §3.2).
 //!
 //! * [`view_direction_body`]: (az_deg, el_deg) → unit vector **from the target toward the
 //!   viewer** in the target body frame (x nose, y right wing, z down):
