@@ -7,13 +7,14 @@
 //!   `b = R1(φ)·R2(θ)·R3(ψ)·v_ned`.
 //! * DEGAS states are ENU-like `(n_ft, e_ft, h_ft)` with h up: NED = (n, e, −h).
 //!
-//! [`fast_trig`] holds the branch-free `sin_cos`/`atan2` of the per-step geometry, [`lanes`] their
-//! bit-identical lane (batched) versions, [`dispatch`] the run-time choice of their instruction set
-//! (portable, AVX2, AVX-512; the only module with `unsafe`).
+//! [`fast_trig`] holds the branch-free `sin_cos`/`atan2` of the per-step geometry, `lanes`
+//! (crate-internal) the bit-identical lane (batched) sin/cos and rotation of the closed loop's
+//! looks, [`dispatch`] the run-time choice of their instruction set (portable, AVX2, AVX-512;
+//! the only module with `unsafe`).
 
 pub mod dispatch;
 pub mod fast_trig;
-pub mod lanes;
+pub(crate) mod lanes;
 
 /// Scalar type of the whole simulator.
 pub type Real = f64;

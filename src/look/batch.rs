@@ -1,72 +1,55 @@
-//! Batched looks: many independent look geometries computed together, bit-identical to the
-//! scalar [`Look::pair`], [`super::angles::az_el_deg`] and [`AreaLookup::area_ft2`] (spec
-//! `visual-acquisition.md` §1.3, §3.2).
+//! Batched looks: the closed loop's look geometries computed many at a time, bit-identical to
+//! the scalar [`Look::pair`] (spec `visual-acquisition.md` §1.3, §3.2).
 //!
 //! One look is a single ~300-cycle dependency chain (sin/cos → rotation → √ → division →
-//! atan2 polynomial → bilinear) whose iterations are too long for the out-of-order core to
-//! overlap. Here the looks go in chunks of up to [`CHUNK`]; each stage runs over the whole
-//! chunk before the next ([`crate::math::lanes`]: all sines/cosines of the chunk in one loop,
-//! then all rotations, then all atan2), so the compiler packs the lanes into vector registers
-//! and the core overlaps the independent chains. Each public function runs its whole loop nest
-//! at the level [`crate::math::dispatch`] selects: two lanes (SSE2, portable), four (AVX2) or
-//! eight (AVX-512), with the same bits (`SEEBESEEN_SIMD=off` forces the portable code).
+//! atan2 polynomial) whose iterations are too long for the out-of-order core to overlap. Here
+//! the looks go in chunks of up to [`CHUNK`]; each stage runs over the whole chunk before the
+//! next (`math::lanes`: all sines/cosines of the chunk in one loop, then all
+//! rotations, then all atan2), so the compiler packs the lanes into vector registers and the
+//! core overlaps the independent chains. Each public function runs its whole loop nest at the
+//! level [`crate::math::dispatch`] selects: two lanes (SSE2, portable), four (AVX2) or eight
+//! (AVX-512), with the same bits (`SEEBESEEN_SIMD=off` forces the portable code).
 //!
-//! * [`view_areas`] — target attitudes and lines of sight ℓ = p_obs − p_tgt (NED ft) → view
-//!   (az, el) in the target's body frame and the table area (the issue-3 "lookup including
-//!   the attitude transform").
-//! * [`step_pair_looks`] — the closed loop's looks: both observers at every step's midpoint
-//!   poses, from the step states, equal to `Look::pair(&Pose::midpoint_of(..), ..)` per step.
+//! [`step_pair_looks`] gives both observers' looks at every step's midpoint poses, from the
+//! step states, equal to `Look::pair(&Pose::midpoint_of(..), ..)` per step.
 
 use super::angles::az_of_bearing;
-use super::{AreaLookup, Kinematics, Look, Pose};
+use super::{Kinematics, Look, Pose};
 use crate::math::dispatch::{self, Kernel, Simd};
-use crate::math::{Attitude, Real, Vec3, fast_trig, lanes};
+use crate::math::{Attitude, Real, fast_trig, lanes};
 use crate::units::DEG_PER_RAD;
 
 /// Looks per chunk (measured on SSE2: 16–64 about equal, 4 and 8 slower; on AVX-512 64 is
 /// 10 % faster than 32; docs/acquisition.md).
 pub const CHUNK: usize = 64;
-/// Largest chunk [`view_areas_chunked`] accepts.
-pub const MAX_CHUNK: usize = 64;
-
-/// A target's view direction (target body frame) and its projected area.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ViewArea {
-    /// Azimuth of the viewer in the target's body frame, deg in [0, 360) (as [`Look::view_az_deg`]).
-    pub view_az_deg: Real,
-    /// Elevation of the viewer in the target's body frame, deg in [−90, 90].
-    pub view_el_deg: Real,
-    /// Projected area of the target seen from there, ft² ([`AreaLookup::area_ft2`]).
-    pub a_ft2: Real,
-}
 
 /// Scratch arrays of one chunk (structure of arrays, on the stack).
 struct Scratch {
     /// Angles [ψ…, θ…, φ…] of up to two aircraft per look, rad.
-    ang: [Real; 6 * MAX_CHUNK],
-    sin: [Real; 6 * MAX_CHUNK],
-    cos: [Real; 6 * MAX_CHUNK],
+    ang: [Real; 6 * CHUNK],
+    sin: [Real; 6 * CHUNK],
+    cos: [Real; 6 * CHUNK],
     /// NED vectors, component-major.
-    ned: [[Real; MAX_CHUNK]; 3],
+    ned: [[Real; CHUNK]; 3],
     /// Body-frame vectors of up to two observers per look, component-major.
-    body: [[Real; 2 * MAX_CHUNK]; 3],
+    body: [[Real; 2 * CHUNK]; 3],
     /// atan2 arguments and results: [bearings…, elevations…].
-    ys: [Real; 4 * MAX_CHUNK],
-    xs: [Real; 4 * MAX_CHUNK],
-    at: [Real; 4 * MAX_CHUNK],
+    ys: [Real; 4 * CHUNK],
+    xs: [Real; 4 * CHUNK],
+    at: [Real; 4 * CHUNK],
 }
 
 impl Scratch {
     fn new() -> Self {
         Self {
-            ang: [0.0; 6 * MAX_CHUNK],
-            sin: [0.0; 6 * MAX_CHUNK],
-            cos: [0.0; 6 * MAX_CHUNK],
-            ned: [[0.0; MAX_CHUNK]; 3],
-            body: [[0.0; 2 * MAX_CHUNK]; 3],
-            ys: [0.0; 4 * MAX_CHUNK],
-            xs: [0.0; 4 * MAX_CHUNK],
-            at: [0.0; 4 * MAX_CHUNK],
+            ang: [0.0; 6 * CHUNK],
+            sin: [0.0; 6 * CHUNK],
+            cos: [0.0; 6 * CHUNK],
+            ned: [[0.0; CHUNK]; 3],
+            body: [[0.0; 2 * CHUNK]; 3],
+            ys: [0.0; 4 * CHUNK],
+            xs: [0.0; 4 * CHUNK],
+            at: [0.0; 4 * CHUNK],
         }
     }
 
@@ -118,90 +101,6 @@ impl Scratch {
     }
 }
 
-/// Views and areas of many targets: `att[k]` the target's attitude (rad), `los_ned_ft[k]` the
-/// line of sight ℓ = p_obs − p_tgt (NED ft, any length) → `out[k]`, bit-identical to
-/// `lookup.area_ft2_body(&att[k].trig().ned_to_body(&los_ned_ft[k]))` and its (az, el).
-///
-/// # Panics
-/// When the three slices differ in length (a caller's bug, as `copy_from_slice`).
-pub fn view_areas(lookup: &AreaLookup, att: &[Attitude], los_ned_ft: &[Vec3], out: &mut [ViewArea]) {
-    view_areas_chunked(lookup, att, los_ned_ft, out, CHUNK);
-}
-
-/// [`view_areas`] in chunks of `chunk` looks (1 ≤ chunk ≤ [`MAX_CHUNK`]; the benchmarks
-/// compare chunk sizes).
-///
-/// # Panics
-/// When the slices differ in length or `chunk` is out of range.
-pub fn view_areas_chunked(
-    lookup: &AreaLookup,
-    att: &[Attitude],
-    los_ned_ft: &[Vec3],
-    out: &mut [ViewArea],
-    chunk: usize,
-) {
-    view_areas_with(dispatch::selected(), lookup, att, los_ned_ft, out, chunk);
-}
-
-/// [`view_areas_chunked`] at instruction-set level `simd` (portably when the CPU lacks it),
-/// for benchmarks and comparisons; every level gives the same bits.
-///
-/// # Panics
-/// As [`view_areas_chunked`].
-pub fn view_areas_with(
-    simd: Simd,
-    lookup: &AreaLookup,
-    att: &[Attitude],
-    los_ned_ft: &[Vec3],
-    out: &mut [ViewArea],
-    chunk: usize,
-) {
-    dispatch::run_with(simd, ViewAreas { lookup, att, los_ned_ft, out, chunk });
-}
-
-/// [`view_areas_with`] as a dispatchable kernel.
-struct ViewAreas<'a> {
-    lookup: &'a AreaLookup,
-    att: &'a [Attitude],
-    los_ned_ft: &'a [Vec3],
-    out: &'a mut [ViewArea],
-    chunk: usize,
-}
-
-impl Kernel for ViewAreas<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        let ViewAreas { lookup, att, los_ned_ft, out, chunk } = self;
-        view_areas_inline(lookup, att, los_ned_ft, out, chunk);
-    }
-}
-
-#[inline(always)]
-fn view_areas_inline(lookup: &AreaLookup, att: &[Attitude], los_ned_ft: &[Vec3], out: &mut [ViewArea], chunk: usize) {
-    assert!(att.len() == los_ned_ft.len() && att.len() == out.len(), "view_areas: slice lengths differ");
-    assert!((1..=MAX_CHUNK).contains(&chunk), "view_areas: chunk {chunk} not in 1..={MAX_CHUNK}");
-    let mut s = Scratch::new();
-    for ((a, l), o) in att.chunks(chunk).zip(los_ned_ft.chunks(chunk)).zip(out.chunks_mut(chunk)) {
-        let n = a.len();
-        s.put_angles(0, a.iter().copied(), n);
-        s.sin_cos(3 * n);
-        for (k, l) in l.iter().enumerate() {
-            (s.ned[0][k], s.ned[1][k], s.ned[2][k]) = (l.x, l.y, l.z);
-        }
-        s.rotate(0, n);
-        s.bearing_el(n);
-        let (mut az, mut a) = ([0.0; MAX_CHUNK], [0.0; MAX_CHUNK]);
-        for (az, b) in az[..n].iter_mut().zip(&s.at[..n]) {
-            *az = az_of_bearing(*b);
-        }
-        lookup.areas_ft2_inline(&az[..n], &s.at[n..2 * n], &mut a[..n]);
-        for (k, o) in o.iter_mut().enumerate() {
-            *o = ViewArea { view_az_deg: az[k], view_el_deg: s.at[n + k], a_ft2: a[k] };
-        }
-    }
-}
-
 /// [`Look::pair`] of each pose pair given as rotation-free states (`a[k]` watching `b[k]` and
 /// back) into `out[k]`, bit-identical to `Look::pair(&a[k].pose(), &b[k].pose())`.
 #[inline(always)]
@@ -210,8 +109,8 @@ fn pair_chunk(s: &mut Scratch, a: &[Kinematics], b: &[Kinematics], out: &mut Vec
     s.put_angles(0, a.iter().map(|k| k.attitude()), n);
     s.put_angles(1, b.iter().map(|k| k.attitude()), n);
     s.sin_cos(6 * n);
-    let mut range_ft = [0.0; MAX_CHUNK];
-    let mut closure_ftps = [0.0; MAX_CHUNK];
+    let mut range_ft = [0.0; CHUNK];
+    let mut closure_ftps = [0.0; CHUNK];
     for (k, (a, b)) in a.iter().zip(b).enumerate() {
         let d = b.pos_ned_ft() - a.pos_ned_ft(); // a → b
         (s.ned[0][k], s.ned[1][k], s.ned[2][k]) = (d.x, d.y, d.z);
@@ -379,9 +278,8 @@ fn step_pair_looks_inline(
 
 #[cfg(test)]
 mod tests {
-    use super::super::angles;
     use super::*;
-    use crate::tables::{AreaTable, AzElGrid};
+    use crate::math::Vec3;
     use proptest::prelude::*;
 
     fn same(a: f64, b: f64) -> bool {
@@ -401,61 +299,8 @@ mod tests {
         .all(|&(x, y)| same(x, y))
     }
 
-    fn lookup() -> AreaLookup {
-        let g = AzElGrid::default();
-        let t =
-            AreaTable::new(g, g.cells().map(|(az, el)| 100.0 + (((az % 360.0) * 7.0 + el * 13.0) % 97.0)).collect())
-                .unwrap();
-        AreaLookup::new(&t, PoleRows::RowMean)
-    }
-    use super::super::PoleRows;
-
     fn kin(p: (f64, f64, f64), v: (f64, f64, f64), a: (f64, f64, f64)) -> Kinematics {
         Kinematics::ned(Vec3::new(p.0, p.1, p.2), Vec3::new(v.0, v.1, v.2), Attitude::new(a.0, a.1, a.2)).unwrap()
-    }
-
-    #[test]
-    fn spec_3_2_vector_and_edges() {
-        // ℓ = (3000, 3000, −2000) ft, target ψ 45°, θ 5°, φ −20° → az 7.187°, el 18.970° (§3.2);
-        // straight above / below (el = ±90), dead astern (az wrap), zero line of sight.
-        let l = lookup();
-        let d = f64::to_radians;
-        let att = vec![
-            Attitude::new(d(45.0), d(5.0), d(-20.0)),
-            Attitude::default(),
-            Attitude::default(),
-            Attitude::new(d(90.0), 0.0, 0.0),
-            Attitude::default(),
-        ];
-        let los = vec![
-            Vec3::new(3000.0, 3000.0, -2000.0),
-            Vec3::new(0.0, 0.0, -500.0),
-            Vec3::new(0.0, 0.0, 500.0),
-            Vec3::new(6076.0, -1e-13, -1000.0),
-            Vec3::zeros(),
-        ];
-        for simd in Simd::available() {
-            let mut out = vec![ViewArea::default(); 5];
-            view_areas_with(simd, &l, &att, &los, &mut out, CHUNK);
-            for k in 0..5 {
-                let b = att[k].trig().ned_to_body(&los[k]);
-                let (az, el) = angles::az_el_deg(&b);
-                assert!(same(out[k].view_az_deg, az) && same(out[k].view_el_deg, el), "{simd:?} {k}");
-                assert!(same(out[k].a_ft2, l.area_ft2_body(&b)), "{simd:?} {k}");
-            }
-        }
-        let mut out = vec![ViewArea::default(); 5];
-        view_areas(&l, &att, &los, &mut out);
-        assert!((out[0].view_az_deg - 7.187).abs() < 5e-4 && (out[0].view_el_deg - 18.970).abs() < 5e-4);
-        assert_eq!((out[1].view_el_deg, out[2].view_el_deg), (90.0, -90.0));
-        assert!((out[3].view_az_deg - 270.0).abs() < 1e-9);
-        assert_eq!((out[4].view_az_deg, out[4].view_el_deg), (0.0, 0.0));
-        for k in 0..5 {
-            let b = att[k].trig().ned_to_body(&los[k]);
-            let (az, el) = angles::az_el_deg(&b);
-            assert!(same(out[k].view_az_deg, az) && same(out[k].view_el_deg, el));
-            assert!(same(out[k].a_ft2, l.area_ft2_body(&b)), "{k}");
-        }
     }
 
     #[test]
@@ -500,29 +345,6 @@ mod tests {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(500))]
-
-        /// Batched views and areas equal the scalar path bit for bit (lanes and remainder).
-        #[test]
-        fn view_areas_equal_scalar(t in prop::collection::vec((arb_kin(), arb_kin()), 0..80)) {
-            let l = lookup();
-            let att: Vec<Attitude> = t.iter().map(|(_, k)| k.attitude()).collect();
-            let los: Vec<Vec3> = t.iter().map(|(o, k)| o.pos_ned_ft() - k.pos_ned_ft()).collect();
-            // Every instantiation this CPU runs (portable, AVX2, AVX-512), then the dispatched call.
-            for simd in Simd::available().map(Some).chain([None]) {
-                for chunk in [CHUNK, 1, 3, MAX_CHUNK] {
-                    let mut out = vec![ViewArea::default(); t.len()];
-                    match simd {
-                        Some(simd) => view_areas_with(simd, &l, &att, &los, &mut out, chunk),
-                        None => view_areas_chunked(&l, &att, &los, &mut out, chunk),
-                    }
-                    for k in 0..t.len() {
-                        let b = att[k].trig().ned_to_body(&los[k]);
-                        let (az, el) = angles::az_el_deg(&b);
-                        prop_assert!(same(out[k].view_az_deg, az) && same(out[k].view_el_deg, el) && same(out[k].a_ft2, l.area_ft2(az, el)), "{:?}", simd);
-                    }
-                }
-            }
-        }
 
         /// Track looks equal per-step `Look::pair` of the midpoint poses, with random gaps
         /// (non-finite states), repeated states (zero range) and heading/bank wraps.

@@ -1,35 +1,8 @@
 //! Bilinear area lookup on an az/el table: periodic azimuth, clamped elevation, pole rows
 //! (spec `visual-acquisition.md` §3.2 "Interpolation (Reference)").
 
-use crate::math::dispatch::{self, Kernel};
 use crate::math::{Real, Vec3};
 use crate::tables::AreaTable;
-
-/// 2^52: x + 2^52 − 2^52 rounds x ∈ [0, 2^52) to the nearest integer exactly.
-const TWO_52: Real = 4_503_599_627_370_496.0;
-
-/// ⌊x⌋ for x ∈ [0, 2^52) (equal to `x as usize` there), branch free.
-#[inline(always)]
-fn floor_small(x: Real) -> Real {
-    let t = (x + TWO_52) - TWO_52;
-    t - Real::from(u8::from(t > x))
-}
-
-/// [`AreaLookup::areas_ft2`] as a dispatchable kernel.
-struct Areas<'a> {
-    lookup: &'a AreaLookup,
-    az_deg: &'a [Real],
-    el_deg: &'a [Real],
-    out: &'a mut [Real],
-}
-
-impl Kernel for Areas<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        self.lookup.areas_ft2_inline(self.az_deg, self.el_deg, self.out);
-    }
-}
 
 /// How the degenerate el = ±90° rows are used.
 ///
@@ -123,70 +96,6 @@ impl AreaLookup {
         a_lo + fv * (a_hi - a_lo)
     }
 
-    /// [`AreaLookup::area_ft2`] of every (az, el) pair (deg) into `out`, ft², bit-identical
-    /// (the batched looks' last stage, [`super::batch`]). The cell indices and weights of all
-    /// pairs are computed in one branch-free loop (floor by the 2^52 rounding trick, exact for
-    /// the in-range u, v); azimuths outside [0, 360) and NaN take the scalar path.
-    ///
-    /// Runs at the instruction-set level of [`crate::math::dispatch`] (AVX2/AVX-512 when
-    /// detected; `SEEBESEEN_SIMD=off` forces the baseline), with identical results.
-    ///
-    /// # Panics
-    /// When the slices differ in length.
-    pub fn areas_ft2(&self, az_deg: &[Real], el_deg: &[Real], out: &mut [Real]) {
-        dispatch::run(Areas { lookup: self, az_deg, el_deg, out });
-    }
-
-    /// The body of [`Self::areas_ft2`], inlined into the caller (whose dispatch sets the
-    /// instruction set, as in [`super::batch`]).
-    #[inline(always)]
-    pub(crate) fn areas_ft2_inline(&self, az_deg: &[Real], el_deg: &[Real], out: &mut [Real]) {
-        assert!(az_deg.len() == out.len() && el_deg.len() == out.len(), "areas_ft2: slice lengths differ");
-        const M: usize = 64;
-        for ((az, el), out) in az_deg.chunks(M).zip(el_deg.chunks(M)).zip(out.chunks_mut(M)) {
-            let n = out.len();
-            let (mut cell, mut fu, mut fv) = ([0.0; M], [0.0; M], [0.0; M]);
-            if !self.cell_weights(az, el, &mut cell[..n], &mut fu[..n], &mut fv[..n]) {
-                for ((a, az), el) in out.iter_mut().zip(az).zip(el) {
-                    *a = self.area_ft2(*az, *el);
-                }
-                continue;
-            }
-            let mut c = [[0.0; 4]; M];
-            for (c, k) in c.iter_mut().zip(&cell[..n]) {
-                // The index is an exact small integer in the low mantissa bits of k + 2^52.
-                let i = ((k + TWO_52).to_bits() & 0xFFFF_FFFF) as usize;
-                *c = self.cells.get(i).copied().unwrap_or([Real::NAN; 4]);
-            }
-            for k in 0..n {
-                let a_lo = c[k][0] + fu[k] * (c[k][1] - c[k][0]);
-                let a_hi = c[k][2] + fu[k] * (c[k][3] - c[k][2]);
-                out[k] = a_lo + fv[k] * (a_hi - a_lo);
-            }
-        }
-    }
-
-    /// Cell index (as an exact float) and bilinear weights of each pair, as [`Self::area_ft2`]
-    /// computes them; false when a pair needs the scalar path (az outside [0, 360), NaN).
-    #[inline(always)]
-    fn cell_weights(&self, az: &[Real], el: &[Real], cell: &mut [Real], fu: &mut [Real], fv: &mut [Real]) -> bool {
-        let n = cell.len();
-        let (az, el, fu, fv) = (&az[..n], &el[..n], &mut fu[..n], &mut fv[..n]);
-        let (n_az, last_i) = (self.n_az_real, self.n_az_real - 1.0);
-        let (last_v, last_j) = (self.last_v, self.last_v - 1.0);
-        let mut ok = true;
-        for k in 0..n {
-            let u = az[k] * self.inv_step_per_deg;
-            ok &= (0.0..n_az).contains(&u) & !el[k].is_nan();
-            let i = floor_small(u).min(last_i);
-            let v = ((el[k] + 90.0) * self.inv_step_per_deg).clamp(0.0, last_v);
-            let j = floor_small(v).min(last_j);
-            (fu[k], fv[k]) = (u - i, v - j);
-            cell[k] = j * n_az + i;
-        }
-        ok
-    }
-
     /// Area seen along `los_body`, the direction from the target to the viewer in the
     /// target's body frame (any length), ft².
     #[inline]
@@ -204,7 +113,6 @@ impl AreaLookup {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::dispatch::Simd;
     use crate::tables::AzElGrid;
     use proptest::prelude::*;
 
@@ -278,27 +186,6 @@ mod tests {
             let t = rough();
             let l = AreaLookup::new(&t, PoleRows::AsTabulated);
             prop_assert_eq!(l.area_ft2(az, el), flat_reference(&t, az, el));
-        }
-
-        /// The slice lookup equals the scalar one bit for bit (wrap, clamp, poles, NaN).
-        #[test]
-        fn slice_lookup_equals_scalar(v in prop::collection::vec((-1000.0f64..1000.0, -120.0f64..120.0), 0..150)) {
-            let l = AreaLookup::new(&rough(), PoleRows::RowMean);
-            let (mut az, mut el): (Vec<f64>, Vec<f64>) = v.into_iter().unzip();
-            az.extend([0.0, 360.0, -0.0, 359.999_999_999_999_94, -1e-300, f64::NAN, 15.0]);
-            el.extend([90.0, -90.0, 89.999_999_999, -90.0, 0.0, 0.0, f64::NAN]);
-            // Every instantiation this CPU runs, then the dispatched call.
-            for simd in Simd::available().map(Some).chain([None]) {
-                let mut out = vec![0.0; az.len()];
-                match simd {
-                    Some(simd) => dispatch::run_with(simd, Areas { lookup: &l, az_deg: &az, el_deg: &el, out: &mut out }),
-                    None => l.areas_ft2(&az, &el, &mut out),
-                }
-                for k in 0..az.len() {
-                    let want = l.area_ft2(az[k], el[k]);
-                    prop_assert!(out[k].to_bits() == want.to_bits() || (out[k].is_nan() && want.is_nan()), "{:?}", simd);
-                }
-            }
         }
 
         #[test]

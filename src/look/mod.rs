@@ -15,10 +15,9 @@
 //!   line of sight.
 //! * [`angles`] — az/el and bearing/elevation forms with the branch-free atan2 of
 //!   [`crate::math::fast_trig`] (≤ 2 ulp from libm).
-//! * [`batch`] — the same geometry and lookup for [`batch::CHUNK`] looks at a time, bit-identical
-//!   to the scalar path: [`batch::view_areas`] (attitudes + lines of sight → view and area) and
-//!   [`batch::step_pair_looks`] (a track's looks at every step midpoint), at the instruction-set
-//!   level of [`crate::math::dispatch`] (AVX2/AVX-512 when detected).
+//! * [`batch`] — the same geometry for [`batch::CHUNK`] looks at a time, bit-identical to the
+//!   scalar path: [`batch::step_pair_looks`] (a track's looks at every step midpoint), at the
+//!   instruction-set level of [`crate::math::dispatch`] (AVX2/AVX-512 when detected).
 //!
 //! Departure from DEGAS (§2.2–2.3, Q4/Q5/Q8/Q9): DEGAS looks the area up at the compass
 //! bearing ownship → intruder in local-level axes, nearest-neighbour without azimuth wrap,

@@ -1,5 +1,5 @@
-//! Run-time choice of the instruction set for the batched kernels ([`super::lanes`],
-//! `look::batch`, `AreaLookup::areas_ft2`): the **only** module allowed to use `unsafe`.
+//! Run-time choice of the instruction set for the batched kernels (the closed loop's batched
+//! looks, `look::batch`, over `math::lanes`): the **only** module allowed to use `unsafe`.
 //!
 //! A kernel is written once as a [`Kernel`] whose `run` is `#[inline(always)]` (and whose
 //! callees are `#[inline(always)]`), then instantiated by [`run_with`] twice or three times:

@@ -6,45 +6,24 @@
 //! (docs/acquisition.md, "Batched lookups").
 //!
 //! Every lane function is **bit-identical** to its scalar counterpart: the loop bodies *are*
-//! the scalar kernels ([`super::fast_trig::atan2`], the polynomial path of
-//! [`super::fast_trig::sin_cos`], the plane rotations of
-//! [`AttitudeTrig::ned_to_body`](super::AttitudeTrig::ned_to_body)); Rust never contracts to
-//! FMA and vectorised IEEE operations round as scalar ones. The tests below check it.
+//! the scalar kernels (the polynomial path of [`super::fast_trig::sin_cos`], the plane
+//! rotations of [`AttitudeTrig::ned_to_body`](super::AttitudeTrig::ned_to_body)); Rust never
+//! contracts to FMA and vectorised IEEE operations round as scalar ones. The tests below check
+//! it at every instruction-set level.
 //!
-//! The public functions run at the instruction-set level chosen by [`super::dispatch`] (AVX2
-//! or AVX-512 when the CPU has them, `SEEBESEEN_SIMD=off` forces the baseline); the
-//! `*_inline` bodies are for kernels that are themselves dispatched (`look::batch`).
+//! The functions are always inlined into a kernel that is itself dispatched by
+//! [`super::dispatch`] (the closed loop's batched looks, `look::batch`), which sets the
+//! instruction set they are compiled for.
 
 use super::Real;
-use super::dispatch::{self, Kernel};
 use super::fast_trig::{self, fast_range, sin_cos_poly};
 
 /// (sin x, cos x) of every element of `x` into `sin`, `cos` (same lengths), bit-identical to
 /// [`super::fast_trig::sin_cos`] element by element (libm for |x| > 1e5 rad or non-finite x,
-/// as the scalar path).
+/// as the scalar path). Inlined into the caller, whose dispatch sets the instruction set.
 ///
 /// # Panics
 /// When the slices differ in length.
-pub fn sin_cos(x: &[Real], sin: &mut [Real], cos: &mut [Real]) {
-    dispatch::run(SinCos { x, sin, cos });
-}
-
-/// [`sin_cos`] as a dispatchable kernel.
-struct SinCos<'a> {
-    x: &'a [Real],
-    sin: &'a mut [Real],
-    cos: &'a mut [Real],
-}
-
-impl Kernel for SinCos<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        sin_cos_inline(self.x, self.sin, self.cos);
-    }
-}
-
-/// The body of [`sin_cos`], inlined into the caller (whose dispatch sets the instruction set).
 #[inline(always)]
 pub(crate) fn sin_cos_inline(x: &[Real], sin: &mut [Real], cos: &mut [Real]) {
     let n = x.len();
@@ -69,69 +48,14 @@ fn libm_lanes(x: &[Real], sin: &mut [Real], cos: &mut [Real]) {
     }
 }
 
-/// atan2(y, x) of every element pair in rad, (−π, π], into `out`, bit-identical to
-/// [`super::fast_trig::atan2`].
-///
-/// # Panics
-/// When the slices differ in length.
-pub fn atan2(y: &[Real], x: &[Real], out: &mut [Real]) {
-    dispatch::run(Atan2 { y, x, out });
-}
-
-/// [`atan2`] as a dispatchable kernel.
-struct Atan2<'a> {
-    y: &'a [Real],
-    x: &'a [Real],
-    out: &'a mut [Real],
-}
-
-impl Kernel for Atan2<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        atan2_inline(self.y, self.x, self.out);
-    }
-}
-
-/// The body of [`atan2`], inlined into the caller (whose dispatch sets the instruction set).
-#[inline(always)]
-pub(crate) fn atan2_inline(y: &[Real], x: &[Real], out: &mut [Real]) {
-    let n = out.len();
-    assert!(y.len() == n && x.len() == n, "lanes::atan2: slice lengths differ");
-    let (y, x) = (&y[..n], &x[..n]);
-    for i in 0..n {
-        out[i] = fast_trig::atan2(y[i], x[i]);
-    }
-}
-
 /// `R1(φ)·R2(θ)·R3(ψ)·v` per element (NED → body), bit-identical to
 /// [`AttitudeTrig::ned_to_body`](super::AttitudeTrig::ned_to_body): `sin`, `cos` hold the sines
-/// and cosines of `[ψ_0 … ψ_n−1, θ_0 … θ_n−1, φ_0 … φ_n−1]` (3n each, as [`sin_cos`] gives
-/// them), `v` and `out` the n vectors as component slices `[x, y, z]`.
+/// and cosines of `[ψ_0 … ψ_n−1, θ_0 … θ_n−1, φ_0 … φ_n−1]` (3n each, as [`sin_cos_inline`]
+/// gives them), `v` and `out` the n vectors as component slices `[x, y, z]`. Inlined into the
+/// caller, whose dispatch sets the instruction set.
 ///
 /// # Panics
 /// When the slices do not have these lengths.
-pub fn ned_to_body(sin: &[Real], cos: &[Real], v: [&[Real]; 3], out: [&mut [Real]; 3]) {
-    dispatch::run(NedToBody { sin, cos, v, out });
-}
-
-/// [`ned_to_body`] as a dispatchable kernel.
-struct NedToBody<'a> {
-    sin: &'a [Real],
-    cos: &'a [Real],
-    v: [&'a [Real]; 3],
-    out: [&'a mut [Real]; 3],
-}
-
-impl Kernel for NedToBody<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        ned_to_body_inline(self.sin, self.cos, self.v, self.out);
-    }
-}
-
-/// The body of [`ned_to_body`], inlined into the caller (whose dispatch sets the instruction set).
 #[inline(always)]
 pub(crate) fn ned_to_body_inline(sin: &[Real], cos: &[Real], v: [&[Real]; 3], out: [&mut [Real]; 3]) {
     let [ox, oy, oz] = out;
@@ -157,7 +81,7 @@ pub(crate) fn ned_to_body_inline(sin: &[Real], cos: &[Real], v: [&[Real]; 3], ou
 
 #[cfg(test)]
 mod tests {
-    use super::super::dispatch::Simd;
+    use super::super::dispatch::{self, Kernel, Simd};
     use super::super::{Attitude, Vec3};
     use super::*;
     use proptest::prelude::*;
@@ -167,18 +91,41 @@ mod tests {
         a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
     }
 
-    /// Every instantiation this CPU runs (portable first), and the dispatched public function.
-    fn levels() -> impl Iterator<Item = Option<Simd>> {
-        Simd::available().map(Some).chain([None])
+    /// [`sin_cos_inline`] as a kernel, so the tests run it at every instruction-set level.
+    struct SinCos<'a> {
+        x: &'a [Real],
+        sin: &'a mut [Real],
+        cos: &'a mut [Real],
+    }
+
+    impl Kernel for SinCos<'_> {
+        type Output = ();
+        #[inline(always)]
+        fn run(self) {
+            sin_cos_inline(self.x, self.sin, self.cos);
+        }
+    }
+
+    /// [`ned_to_body_inline`] as a kernel.
+    struct NedToBody<'a> {
+        sin: &'a [Real],
+        cos: &'a [Real],
+        v: [&'a [Real]; 3],
+        out: [&'a mut [Real]; 3],
+    }
+
+    impl Kernel for NedToBody<'_> {
+        type Output = ();
+        #[inline(always)]
+        fn run(self) {
+            ned_to_body_inline(self.sin, self.cos, self.v, self.out);
+        }
     }
 
     fn check_sin_cos(x: &[f64]) -> Result<(), TestCaseError> {
-        for simd in levels() {
+        for simd in Simd::available() {
             let (mut s, mut c) = (vec![0.0; x.len()], vec![0.0; x.len()]);
-            match simd {
-                Some(simd) => dispatch::run_with(simd, SinCos { x, sin: &mut s, cos: &mut c }),
-                None => sin_cos(x, &mut s, &mut c),
-            }
+            dispatch::run_with(simd, SinCos { x, sin: &mut s, cos: &mut c });
             for i in 0..x.len() {
                 let (s0, c0) = fast_trig::sin_cos(x[i]);
                 prop_assert!(
@@ -190,21 +137,6 @@ mod tests {
                     s0,
                     c0
                 );
-            }
-        }
-        Ok(())
-    }
-
-    fn check_atan2(y: &[f64], x: &[f64]) -> Result<(), TestCaseError> {
-        for simd in levels() {
-            let mut a = vec![0.0; x.len()];
-            match simd {
-                Some(simd) => dispatch::run_with(simd, Atan2 { y, x, out: &mut a }),
-                None => atan2(y, x, &mut a),
-            }
-            for i in 0..x.len() {
-                let a0 = fast_trig::atan2(y[i], x[i]);
-                prop_assert!(same(a[i], a0), "{simd:?} atan2({:e}, {:e}) = {:e} vs {:e}", y[i], x[i], a[i], a0);
             }
         }
         Ok(())
@@ -230,10 +162,6 @@ mod tests {
             check_sin_cos(&e[..n]).unwrap();
             check_sin_cos(&e[e.len() - n..]).unwrap();
         }
-        for &y in &e {
-            check_atan2(&vec![y; e.len()], &e).unwrap();
-            check_atan2(&e, &vec![y; e.len()]).unwrap();
-        }
     }
 
     proptest! {
@@ -246,31 +174,16 @@ mod tests {
         }
 
         #[test]
-        fn atan2_lanes_equal_scalar(v in prop::collection::vec((-1e6f64..1e6, -1e6f64..1e6, -300i32..300), 0..40)) {
-            let (y, x): (Vec<f64>, Vec<f64>) = v.iter().map(|&(y, x, _)| (y, x)).unzip();
-            check_atan2(&y, &x)?;
-            // Extreme ratios and exact diagonals.
-            let big: Vec<f64> = v.iter().map(|&(y, _, e)| y * 10f64.powi(e)).collect();
-            check_atan2(&big, &x)?;
-            check_atan2(&x, &big)?;
-            check_atan2(&x, &x)?;
-            check_atan2(&x.iter().map(|v| -v).collect::<Vec<_>>(), &x)?;
-        }
-
-        #[test]
         fn rotation_lanes_equal_scalar(av in prop::collection::vec(((-7.0f64..7.0, -1.6f64..1.6, -3.5f64..3.5), (-3e4f64..3e4, -3e4f64..3e4, -3e3f64..3e3)), 0..20)) {
             let n = av.len();
             let ang: Vec<f64> = [0, 1, 2].iter().flat_map(|&c| av.iter().map(move |(a, _)| [a.0, a.1, a.2][c])).collect();
             let (mut sn, mut cs) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
-            sin_cos(&ang, &mut sn, &mut cs);
+            sin_cos_inline(&ang, &mut sn, &mut cs);
             let v: Vec<Vec<f64>> = (0..3).map(|c| av.iter().map(|(_, v)| [v.0, v.1, v.2][c]).collect()).collect();
-            for simd in levels() {
+            for simd in Simd::available() {
                 let (mut bx, mut by, mut bz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
                 let (v, out) = ([&v[0][..], &v[1], &v[2]], [&mut bx[..], &mut by, &mut bz]);
-                match simd {
-                    Some(simd) => dispatch::run_with(simd, NedToBody { sin: &sn, cos: &cs, v, out }),
-                    None => ned_to_body(&sn, &cs, v, out),
-                }
+                dispatch::run_with(simd, NedToBody { sin: &sn, cos: &cs, v, out });
                 for (i, (a, v)) in av.iter().enumerate() {
                     let want = Attitude::new(a.0, a.1, a.2).trig().ned_to_body(&Vec3::new(v.0, v.1, v.2));
                     prop_assert!(same(bx[i], want.x) && same(by[i], want.y) && same(bz[i], want.z), "{simd:?}");

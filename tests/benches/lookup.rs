@@ -3,16 +3,12 @@
 //!
 //! `cargo bench -p seebeseen --bench lookup`
 //!
-//! The batched benches run at the instruction-set level `math::dispatch::selected()` picks
-//! (AVX-512 or AVX2 when detected; `SEEBESEEN_SIMD=off` forces the baseline);
-//! `batched_level_*` run one level each on the same inputs (a level the CPU lacks runs the
-//! portable code).
+//! The batched looks the closed loop runs (`look::batch::step_pair_looks`) are measured in the
+//! `acquisition` bench.
 
 use divan::counter::ItemsCount;
 use rand::{Rng, SeedableRng};
-use seebeseen::look::batch::{CHUNK, ViewArea, view_areas, view_areas_chunked, view_areas_with};
 use seebeseen::look::{AreaLookup, Look, PoleRows, Pose};
-use seebeseen::math::dispatch::Simd;
 use seebeseen::math::{Attitude, Vec3};
 use seebeseen::tables::{AreaTable, AzElGrid};
 
@@ -61,7 +57,7 @@ fn pose_look_and_lookup(b: divan::Bencher) {
 }
 
 /// The target-frame transform (DCM from attitude: 3 sin/cos; rotation; az/el) and the
-/// bilinear lookup: the issue's "lookup including the attitude transform".
+/// bilinear lookup: the "lookup including the attitude transform" of the speed target.
 #[divan::bench]
 fn attitude_transform_and_lookup(b: divan::Bencher) {
     let lookup = table();
@@ -88,56 +84,6 @@ fn attitude_rotation_and_lookup(b: divan::Bencher) {
         }
         divan::black_box(acc)
     });
-}
-
-/// Times `f(lookup, attitudes, lines of sight, out)` on the inputs of
-/// `attitude_rotation_and_lookup` (N looks per iteration).
-fn bench_batched(b: divan::Bencher, f: impl Fn(&AreaLookup, &[Attitude], &[Vec3], &mut [ViewArea])) {
-    let lookup = table();
-    let s = states();
-    let att: Vec<Attitude> = s.iter().map(|(_, _, a)| *a).collect();
-    let los: Vec<Vec3> = s.iter().map(|(o, t, _)| o - t).collect();
-    let mut out = vec![ViewArea::default(); N];
-    b.counter(ItemsCount::new(N)).bench_local(|| {
-        f(&lookup, &att, &los, &mut out);
-        divan::black_box(&out);
-    });
-}
-
-/// The same work as `attitude_rotation_and_lookup` on the same inputs, batched
-/// (`look::batch::view_areas`, chunks of `CHUNK` = 64; bit-identical results): the issue-3 figure.
-#[divan::bench]
-fn batched_attitude_transform_and_lookup(b: divan::Bencher) {
-    bench_batched(b, view_areas);
-}
-
-/// `batched_attitude_transform_and_lookup` at one instruction-set level (`view_areas_with`).
-fn batched_level(b: divan::Bencher, simd: Simd) {
-    bench_batched(b, |l, a, v, o| view_areas_with(simd, l, a, v, o, CHUNK));
-}
-
-/// `batched_attitude_transform_and_lookup` forced to the baseline code (SSE2 on x86-64).
-#[divan::bench]
-fn batched_level_portable(b: divan::Bencher) {
-    batched_level(b, Simd::Portable);
-}
-
-/// `batched_attitude_transform_and_lookup` compiled for AVX2 (four f64 lanes).
-#[divan::bench]
-fn batched_level_avx2(b: divan::Bencher) {
-    batched_level(b, Simd::Avx2);
-}
-
-/// `batched_attitude_transform_and_lookup` compiled for AVX-512F (eight f64 lanes).
-#[divan::bench]
-fn batched_level_avx512(b: divan::Bencher) {
-    batched_level(b, Simd::Avx512);
-}
-
-/// `batched_attitude_transform_and_lookup` with chunks of `C` looks (`view_areas_chunked`).
-#[divan::bench(consts = [4, 8, 16, 32, 64])]
-fn batched_chunk<const C: usize>(b: divan::Bencher) {
-    bench_batched(b, |l, a, v, o| view_areas_chunked(l, a, v, o, C));
 }
 
 /// Bilinear lookup alone on precomputed angles.
