@@ -19,8 +19,8 @@
 //!   is a paired bootstrap (the report's "Against the paper" section).
 //! - [`RunTracker`]: the three trackers above stepped together → [`RunOutcome`]; its separation
 //!   part ([`SeparationTracker`]: CommonMetrics + well clear) can be snapshotted and restored.
-//! - [`AcquisitionTracker`] (issue 6 item 4): per observer, acquired, acquisition times, geometry
-//!   at the first acquisition, time inside RLIM / in view before it, first maneuver.
+//! - [`AcquisitionTracker`]: per observer, acquired, acquisition times, geometry at the first
+//!   acquisition, time inside RLIM / in view before it, first maneuver.
 //! - [`SafetyCase`] (§5.5): P(MAC) = P(NMAC) × RR × P(MAC|NMAC) (0.025), ASTM F3442 RR ≤ 0.30.
 //!
 //! Inputs are plain samples ([`TrackSample`]: t s, N/E/h ft, velocities ft/s) so the trackers can

@@ -1,5 +1,5 @@
-//! Figures and the self-contained study report (issue 7 items 3–4), from a results directory
-//! written by the study runner (contracts §2).
+//! Figures and the self-contained study report (docs/report.md), from a results directory written
+//! by the study runner (docs/study.md, "Results directory").
 //!
 //! - [`plot`]: chart helpers (grouped bars with CI whiskers, lines, scatter), one style, PNG and
 //!   SVG from the same drawing code, the embedded DejaVu Sans font (no system fonts).
@@ -10,7 +10,8 @@
 //! - [`paper_gap`]: the findings box and the section "Against the paper" (the factors behind the
 //!   gap to the paper's RR range, with paired bootstrap intervals; combinations; findings).
 //! - [`html`] / [`summary`]: `report.html` (self-contained) and `summary.md`.
-//! - [`trace_plot`]: plan view and altitude of one encounter from `trace.csv` (contracts §4).
+//! - [`trace_plot`]: plan view and altitude of one encounter from `trace.csv` (docs/simulation.md,
+//!   "CLI: `seebeseen trace`").
 //!
 //! [`write_report`] does all of it: `DIR/report.html`, `DIR/summary.md`, `DIR/figures/*.png|svg`,
 //! every file written atomically.
@@ -42,12 +43,12 @@ pub enum ReportError {
     #[error(transparent)]
     Plot(#[from] PlotError),
     /// Writing the report files failed.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Io {
         /// File.
         path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
+        /// Cause (in the message, not the `source()`).
+        error: std::io::Error,
     },
 }
 
@@ -71,7 +72,7 @@ pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
     let figures = figures::write_figures(&results, &dir.join("figures"))?;
     let mut pngs = Vec::with_capacity(figures.figures.len());
     for f in &figures.figures {
-        pngs.push(std::fs::read(&f.png).map_err(|source| ReportError::Io { path: f.png.clone(), source })?);
+        pngs.push(std::fs::read(&f.png).map_err(|error| ReportError::Io { path: f.png.clone(), error })?);
     }
     let safety = safety_case(&results.configurations, SafetyConstants::default());
     let gap = paper_gap::analyse(&results);
@@ -79,10 +80,10 @@ pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
     let html_path = dir.join("report.html");
     let page = html::render(&results, &figures, &pngs, &safety, &gap);
     crate::io::atomic_write(&html_path, page.as_bytes())
-        .map_err(|source| ReportError::Io { path: html_path.clone(), source })?;
+        .map_err(|error| ReportError::Io { path: html_path.clone(), error })?;
     let summary_path = dir.join("summary.md");
     let md = summary::render(&results, &figures, &safety, &gap);
     crate::io::atomic_write(&summary_path, md.as_bytes())
-        .map_err(|source| ReportError::Io { path: summary_path.clone(), source })?;
+        .map_err(|error| ReportError::Io { path: summary_path.clone(), error })?;
     Ok(ReportFiles { html: html_path, summary: summary_path, figures: figures.figures, notes: figures.notes })
 }

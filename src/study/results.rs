@@ -1,7 +1,8 @@
-//! The results directory (contracts §2): per-encounter rows, per-configuration ratios
-//! recomputed from them, `configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`,
-//! `manifest.json`. Numbers are Rust `{}` of f64 (shortest round-trip form), `NaN` when undefined;
-//! booleans 0/1. Everything here is deterministic.
+//! The results directory (docs/study.md, "Results directory"): per-encounter rows,
+//! per-configuration ratios recomputed from them, `configurations.csv`,
+//! `encounters/<config_id>.csv`, `failures.csv`, `manifest.json`. Numbers are Rust `{}` of f64
+//! (shortest round-trip form), `NaN` when undefined; booleans 0/1. Everything here is
+//! deterministic.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -252,7 +253,7 @@ pub fn write_results(
         "nominal_runs": nominal_runs,
         "failures": failures.len(),
     });
-    let text = serde_json::to_string_pretty(&manifest).map_err(|e| StudyError::Setup(e.to_string()))?;
+    let text = serde_json::to_string_pretty(&manifest).map_err(StudyError::Json)?;
     atomic_write(&out.join("manifest.json"), format!("{text}\n").as_bytes())?;
     Ok(failures.len())
 }

@@ -90,8 +90,8 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
                 .map_err(|e| StudyError::Setup(format!("configuration {}: {e}", c.id)))?,
         );
     }
-    // The nominal run does not depend on the configuration (contracts §1): fly it once per
-    // encounter with the shared dynamics and DAIDALUS configuration.
+    // The nominal run does not depend on the configuration (docs/simulation.md, "Nominal sharing"):
+    // fly it once per encounter with the shared dynamics and DAIDALUS configuration.
     let mut nominal = SimConfig::degas_integration_test(daa);
     nominal.seed = experiment.seed;
     let plan = Plan {
@@ -171,7 +171,7 @@ pub fn claim_dir(dir: &Path, toml: &str, plan: &Plan) -> Result<(), StudyError> 
             std::fs::remove_file(e.path()).map_err(|err| with_path(err, &e.path()))?;
         }
     }
-    let plan_text = serde_json::to_string_pretty(plan).map_err(|e| StudyError::Setup(e.to_string()))?;
+    let plan_text = serde_json::to_string_pretty(plan).map_err(StudyError::Json)?;
     atomic_write(&dir.join("chunks/plan.json"), plan_text.as_bytes())?;
     Ok(())
 }
@@ -416,7 +416,7 @@ pub fn write_timing(dir: &Path, stats: &RunStats, threads: usize) -> Result<(), 
         "chunks_computed": stats.chunks_computed,
         "chunks_reused": stats.chunks_reused,
     });
-    let text = serde_json::to_string_pretty(&t).map_err(|e| StudyError::Setup(e.to_string()))?;
+    let text = serde_json::to_string_pretty(&t).map_err(StudyError::Json)?;
     atomic_write(&dir.join("timing.json"), format!("{text}\n").as_bytes())?;
     Ok(())
 }

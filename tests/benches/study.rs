@@ -1,4 +1,4 @@
-//! Study sweep speed (issue 7 "Performance"): `cargo bench --bench study`.
+//! Study sweep speed (docs/study.md, "Measured speed"): `cargo bench --bench study`.
 //!
 //! The embedded 64-configuration study grid (`configs/study.toml`, built-in tables and DAIDALUS
 //! configuration) with the sets switched to the built-in synthetic generator, as in the earlier

@@ -155,7 +155,7 @@ pub fn write(gap: &PaperGap, results: &ResultsDir, dir: &Path) -> Result<Vec<Pat
     {
         let path = dir.join(name);
         crate::io::atomic_write(&path, &text(&rows))
-            .map_err(|source| ReportError::Io { path: path.clone(), source })?;
+            .map_err(|error| ReportError::Io { path: path.clone(), error })?;
         out.push(path);
     }
     Ok(out)

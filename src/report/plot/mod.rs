@@ -15,11 +15,12 @@ use std::sync::OnceLock;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::text::GlyphFixBackend;
+
 mod bars;
 mod xy;
 
-/// The embedded font (DejaVu Sans 2.37, Bitstream Vera licence).
-pub static FONT_TTF: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+pub use super::text::FONT_TTF;
 
 /// Font family name under which [`FONT_TTF`] is registered with plotters.
 pub const FONT_FAMILY: &str = "sans-serif";
@@ -54,12 +55,12 @@ pub enum PlotError {
         message: String,
     },
     /// Writing the file failed.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Io {
         /// Output file.
         path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
+        /// Cause (in the message, not the `source()`).
+        error: std::io::Error,
     },
 }
 
@@ -255,7 +256,7 @@ pub fn png_bytes(figure: &Figure) -> Result<Vec<u8>, PlotError> {
     let (w, h) = figure.size_px;
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     {
-        let root = super::text::GlyphFixBackend(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
+        let root = GlyphFixBackend(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         draw_figure(&root, figure)?;
         root.present().map_err(draw_err(&figure_name(figure)))?;
     }
@@ -281,13 +282,13 @@ pub fn svg_string(figure: &Figure) -> Result<String, PlotError> {
 /// Writes `figure` as PNG to `path` (atomically).
 pub fn write_png(figure: &Figure, path: &Path) -> Result<(), PlotError> {
     let bytes = png_bytes(figure)?;
-    crate::io::atomic_write(path, &bytes).map_err(|source| PlotError::Io { path: path.to_path_buf(), source })
+    crate::io::atomic_write(path, &bytes).map_err(|error| PlotError::Io { path: path.to_path_buf(), error })
 }
 
 /// Writes `figure` as SVG to `path` (atomically).
 pub fn write_svg(figure: &Figure, path: &Path) -> Result<(), PlotError> {
     let text = svg_string(figure)?;
-    crate::io::atomic_write(path, text.as_bytes()).map_err(|source| PlotError::Io { path: path.to_path_buf(), source })
+    crate::io::atomic_write(path, text.as_bytes()).map_err(|error| PlotError::Io { path: path.to_path_buf(), error })
 }
 
 fn figure_name(figure: &Figure) -> String {

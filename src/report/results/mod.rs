@@ -1,5 +1,6 @@
-//! Reader of a study results directory (contracts §2): `manifest.json`, `configurations.csv`,
-//! `encounters/<config_id>.csv`, `failures.csv`, `experiment.toml`, `timing.json`.
+//! Reader of a study results directory (docs/study.md, "Results directory"): `manifest.json`,
+//! `configurations.csv`, `encounters/<config_id>.csv`, `failures.csv`, `experiment.toml`,
+//! `timing.json`.
 //!
 //! The row types and column names are the study writer's ([`crate::study::rows`]): one schema,
 //! so a renamed column fails here instead of silently breaking the report. Columns are found by
@@ -29,7 +30,7 @@ pub(crate) use table::Table;
 pub enum ResultsErrorKind {
     /// The file could not be read.
     #[error("cannot read: {0}")]
-    Io(#[source] std::io::Error),
+    Io(std::io::Error),
     /// A required column is missing from the header.
     #[error("missing column (expected header with {0})")]
     MissingColumn(String),
@@ -51,7 +52,7 @@ pub enum ResultsErrorKind {
     },
     /// CSV syntax error.
     #[error("CSV: {0}")]
-    Csv(String),
+    Csv(csv::Error),
     /// A value does not parse (the message names the value and what was expected).
     #[error("{0}")]
     Invalid(String),
@@ -102,8 +103,8 @@ pub struct ResultsDir {
 }
 
 impl ResultsDir {
-    /// Reads `dir` (contracts §2). `manifest.json` and `configurations.csv` are required;
-    /// `experiment.toml`, `timing.json` and `failures.csv` are optional.
+    /// Reads `dir` (docs/study.md, "Results directory"). `manifest.json` and `configurations.csv`
+    /// are required; `experiment.toml`, `timing.json` and `failures.csv` are optional.
     pub fn read(dir: &Path) -> Result<Self, ResultsError> {
         let manifest = read_manifest(&dir.join("manifest.json"))?;
         let configurations = read_configurations(&dir.join("configurations.csv"))?;
