@@ -154,8 +154,7 @@ pub fn write(gap: &PaperGap, results: &ResultsDir, dir: &Path) -> Result<Vec<Pat
         [("paper-gap-effects.csv", effects), ("paper-gap-factors.csv", factors), ("paper-gap-combinations.csv", combos)]
     {
         let path = dir.join(name);
-        crate::io::atomic_write(&path, &text(&rows))
-            .map_err(|error| ReportError::Io { path: path.clone(), error })?;
+        crate::io::atomic_write(&path, &text(&rows)).map_err(|error| ReportError::Io { path: path.clone(), error })?;
         out.push(path);
     }
     Ok(out)
