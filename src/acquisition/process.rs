@@ -420,6 +420,13 @@ mod tests {
         AcquisitionProcess::new(cfg, 0.0, ObserverStreams::keyed(5, 6, 0)).unwrap()
     }
 
+    /// ∫λ dt of one first step at 4000 ft, bearing `bearing`, 110 ft², β = 1.
+    fn integral(scan: Scan, crew: Crew, bearing: Real) -> Real {
+        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
+        let mut p = process(&ObserverConfig { hazard, crew, scan, ..ObserverConfig::default() });
+        p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
+    }
+
     fn sure() -> HazardParams {
         HazardParams { beta_per_sr_s: 1e12, ..HazardParams::default() }
     }
@@ -507,11 +514,7 @@ mod tests {
 
     #[test]
     fn crew_intensities_scale_the_rate() {
-        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
-        let integral = |crew: Crew, bearing: Real| {
-            let mut p = process(&ObserverConfig { hazard, crew, ..ObserverConfig::default() });
-            p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
-        };
+        let integral = |crew: Crew, bearing: Real| integral(Scan::None, crew, bearing);
         let one = integral(Crew::default(), 0.0);
         let want = 110.0 / 4000f64.powi(2) * (-2.996f64 * 4000.0 / (20.0 * 6076.115486)).exp() * 0.1;
         assert!((one - want).abs() < 1e-15);
@@ -548,11 +551,6 @@ mod tests {
 
     #[test]
     fn mean_preserving_scan_keeps_the_fov_average() {
-        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
-        let integral = |scan: Scan, crew: Crew, bearing: Real| {
-            let mut p = process(&ObserverConfig { hazard, crew, scan, ..ObserverConfig::default() });
-            p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
-        };
         let none = integral(Scan::None, Crew::default(), 10.0);
         let mp = |pattern: ScanPattern| Scan::Pattern(pattern, ScanMode::MeanPreserving);
         // Uniform weights: no change anywhere in the FOV.
@@ -667,11 +665,6 @@ mod tests {
     /// the side sectors get 3.5/5.75 of it; the uniform pattern in this mode is `none`.
     #[test]
     fn max_normalised_scan_keeps_the_centre_rate() {
-        let hazard = HazardParams { beta_per_sr_s: 1.0, ..HazardParams::default() };
-        let integral = |scan: Scan, crew: Crew, bearing: Real| {
-            let mut p = process(&ObserverConfig { hazard, crew, scan, ..ObserverConfig::default() });
-            p.step(&at(4000.0, bearing), 110.0).unwrap().hazard_integral
-        };
         let none = integral(Scan::None, Crew::default(), 10.0);
         let max = |pattern: ScanPattern| Scan::Pattern(pattern, ScanMode::MaxNormalised);
         for b in [-110.0, -30.0, 30.0, 75.0] {

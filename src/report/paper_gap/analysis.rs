@@ -2,12 +2,12 @@
 //! findings box, from a results directory.
 
 use super::super::results::ResultsDir;
-use super::combos::{Combination, Inside, combinations};
+use super::combos::{Combination, Inside, combinations, rr_at_paper_r};
 use super::comparisons;
 use super::effects::{Effect, effect};
 use super::levels::{self, DEFAULT_AREA, DEFAULT_DRAW, DEFAULT_SCAN, Space};
 use super::replicates;
-use super::{MODEL_FACTORS, PAPER_MIN_R_NMI};
+use super::{MODEL_FACTORS, PAPER_MIN_R_NMI, min_max};
 
 /// The numbers of the findings box.
 #[derive(Debug, Clone, PartialEq)]
@@ -88,16 +88,8 @@ pub fn analyse(results: &ResultsDir) -> PaperGap {
         .collect();
     let default_sets =
         super::super::figures::distinct(default_members.iter().map(|&i| space.rows[i].encounter_set.clone()));
-    let r3: Vec<f64> = default_members
-        .iter()
-        .map(|&i| space.rows[i])
-        .filter(|c| c.visual_range_nmi >= PAPER_MIN_R_NMI && c.rr.is_finite())
-        .map(|c| c.rr)
-        .collect();
-    let default_range = (!r3.is_empty()).then(|| {
-        let (lo, hi) = r3.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &r| (l.min(r), h.max(r)));
-        (lo, hi, r3.iter().sum::<f64>() / r3.len() as f64)
-    });
+    let r3 = rr_at_paper_r(&space, &default_members);
+    let default_range = min_max(r3.iter().copied()).map(|(lo, hi)| (lo, hi, r3.iter().sum::<f64>() / r3.len() as f64));
     let closest = (0..combinations.len()).filter(|&k| combinations[k].distance.is_finite()).min_by(|&x, &y| {
         let (a, b) = (&combinations[x], &combinations[y]);
         a.distance.total_cmp(&b.distance).then(b.cells_r3.1.cmp(&a.cells_r3.1)).then(x.cmp(&y))

@@ -17,7 +17,7 @@ use super::comparisons::ROTOR_VS_FIXED;
 use super::effects::{Cell, Effect, mean_of};
 use super::levels::{ACQUISITION_DRAW, AREA_SOURCE, BETA, ENCOUNTER_SET, SCAN, Space, VISUAL_RANGE, role_of};
 use super::replicates::Replicates;
-use super::{PAPER_MIN_R_NMI, PAPER_RR};
+use super::{PAPER_MIN_R_NMI, PAPER_RR, min_max};
 
 /// Outcome of a finding under one combination.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -114,6 +114,17 @@ pub fn distance_to_paper(rr: f64) -> f64 {
     (PAPER_RR.0 - rr).max(rr - PAPER_RR.1).max(0.0)
 }
 
+/// The finite RR of the configurations `members` at R ≥ [`PAPER_MIN_R_NMI`], the cells the
+/// paper's range speaks of.
+pub fn rr_at_paper_r(space: &Space<'_>, members: &[usize]) -> Vec<f64> {
+    members
+        .iter()
+        .map(|&i| space.rows[i])
+        .filter(|c| c.visual_range_nmi >= PAPER_MIN_R_NMI && c.rr.is_finite())
+        .map(|c| c.rr)
+        .collect()
+}
+
 /// The combinations of the results in order of first appearance, with their findings.
 pub fn combinations(space: &Space<'_>, effects: &[Effect], reps: &Replicates) -> Vec<Combination> {
     let skip = [space.col(VISUAL_RANGE), space.col(BETA)];
@@ -132,15 +143,9 @@ pub fn combinations(space: &Space<'_>, effects: &[Effect], reps: &Replicates) ->
             let i0 = members[0];
             let v = |name: &str| space.value(i0, space.col(name)).to_string();
             let row = space.rows[i0];
-            let r3: Vec<f64> = members
-                .iter()
-                .map(|&i| space.rows[i])
-                .filter(|c| c.visual_range_nmi >= PAPER_MIN_R_NMI && c.rr.is_finite())
-                .map(|c| c.rr)
-                .collect();
+            let r3 = rr_at_paper_r(space, &members);
             let inside = r3.iter().filter(|&&r| distance_to_paper(r) == 0.0).count();
-            let range_r3 = (!r3.is_empty())
-                .then(|| r3.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &r| (l.min(r), h.max(r))));
+            let range_r3 = min_max(r3.iter().copied());
             let distance = if r3.is_empty() {
                 f64::INFINITY
             } else {

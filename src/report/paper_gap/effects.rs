@@ -5,10 +5,10 @@
 //! cells whose interval excludes 0. Point values are the `rr` column of `configurations.csv`;
 //! intervals come from the per-encounter files ([`super::replicates`]).
 
-use super::PAPER_MIN_R_NMI;
 use super::comparisons::Comparison;
 use super::levels::Space;
 use super::replicates::{Replicates, bootstrap};
+use super::{PAPER_MIN_R_NMI, min_max};
 use crate::metrics::replicate_interval;
 
 /// One cell of a comparison.
@@ -92,9 +92,7 @@ pub fn effect(space: &Space<'_>, comparison: Comparison, reps: &Replicates) -> E
         .filter(|c| space.rows[c.from].visual_range_nmi >= PAPER_MIN_R_NMI && c.delta.is_finite())
         .collect();
     let mean_r3 = mean_of(&at_r3, reps);
-    let span_r3 = (!at_r3.is_empty()).then(|| {
-        at_r3.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| (lo.min(c.delta), hi.max(c.delta)))
-    });
+    let span_r3 = min_max(at_r3.iter().map(|c| c.delta));
     let excluding_zero_r3 = at_r3.iter().filter(|c| c.ci.is_some_and(|(lo, hi)| lo > 0.0 || hi < 0.0)).count();
     Effect { comparison, cells, mean_r3, span_r3, excluding_zero_r3 }
 }

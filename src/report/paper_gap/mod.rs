@@ -42,3 +42,8 @@ pub const PAPER_GAP_SWEEP: &str = "seebeseen sweep configs/paper-gap.toml --out 
 pub const MODEL_FACTORS: [&str; 3] = ["acquisition_draw", "area_source", "pairing"];
 /// Citation of the paper.
 pub const PAPER: &str = "Underhill, Maki, Gill, Weinert, arXiv:2307.05502";
+
+/// (min, max) of `xs`; `None` when there are none.
+fn min_max(xs: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
+    xs.into_iter().fold(None, |acc, x| Some(acc.map_or((x, x), |(lo, hi): (f64, f64)| (lo.min(x), hi.max(x)))))
+}
