@@ -9,8 +9,9 @@
 //!   ([`AirframeLibrary::builtin_degas`], area source `degas`). Their CSV texts are parsed on
 //!   the first lookup of each type, so a run pays only for the types it uses.
 //!
-//! Every table passes the V7 checks on load (for the embedded DEGAS tables: on first lookup) (`visual-acquisition.md` §5 V7: layout, az = 360
-//! equal to az = 0, finite positive values; enforced by [`AreaTable::new`]). The antipodal
+//! Every table passes the V7 checks when it is loaded, an embedded DEGAS table on its first
+//! lookup (`visual-acquisition.md` §5 V7: layout, az = 360 equal to az = 0, finite positive
+//! values; enforced by [`AreaTable::new`]). The antipodal
 //! symmetry deviation is computed for each table and reported as a [`TableWarning`] above 1 %
 //! (the worst DEGAS table is 0.97 %); it never rejects a table.
 
