@@ -15,8 +15,7 @@ use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::WellClearThresholds;
 use seebeseen::pilot::{PilotConfig, PilotParams, Trigger};
 use seebeseen::sim::{
-    RunMode, See, SimConfig, SimEncounter, StepRecord, TrackLoss, TriggerMode, VisualSetup, resume_nominal_on_track,
-    run_mitigated_on_track_forking, run_on_track,
+    RunMode, RunPlan, See, SimConfig, SimEncounter, StepRecord, TrackLoss, TriggerMode, VisualSetup, run_planned,
 };
 use seebeseen::sweep::{
     WeightedEncounter, nominal_result, run_encounter, run_encounter_unshared, run_metrics, run_mitigated, run_nominal,
@@ -124,37 +123,8 @@ fn run_mitigated_on_a_shared_nominal_equals_flying_from_scratch() {
         cfgs.len()
     );
     assert!(maneuvering > 50 && quiet > 50, "both paths must be exercised: {maneuvering} / {quiet}");
-    // The nominal run resumed where the mitigated run left the track gives the nominal run's
-    // records after that step and its summary.
-    let mut forks = 0;
-    for e in &encs {
-        let nom = run_nominal(&cfgs[0], e, th).unwrap();
-        for (c, cfg) in cfgs.iter().enumerate() {
-            let mut mitigated = Vec::new();
-            let (_, fork) =
-                run_mitigated_on_track_forking(cfg, e, nom.track(), &mut |r: &StepRecord| mitigated.push(*r)).unwrap();
-            let Some(f) = fork else { continue };
-            forks += 1;
-            let mut want = Vec::new();
-            let want_summary = run_on_track(cfg, e, RunMode::Nominal, nom.track(), |r| want.push(*r)).unwrap();
-            // Up to the fork both runs share states and observer facts (not the alert flags).
-            for (m, w) in mitigated[..=f.n()].iter().zip(&want) {
-                for i in 0..2 {
-                    let (a, b) = (&m.aircraft[i], &w.aircraft[i]);
-                    assert_eq!((a.state, a.rates, a.observer), (b.state, b.rates, b.observer), "step {}", m.n);
-                }
-            }
-            let mut got = Vec::new();
-            let summary =
-                resume_nominal_on_track(cfg, e, nom.track(), f.clone(), &mut |r: &StepRecord| got.push(*r)).unwrap();
-            assert_eq!(summary, want_summary, "encounter {} config {c}", e.id);
-            assert_eq!(got[..], want[f.n() + 1..], "encounter {} config {c}", e.id);
-        }
-    }
-    println!("{forks} runs left the track and were resumed");
-    assert!(forks > 50, "the fork path must be exercised: {forks}");
-    // run_encounter (shared track, nominal derived when nobody maneuvers, else resumed from
-    // the fork) equals the unshared reference.
+    // run_encounter (shared track, nominal derived when nobody maneuvers, else replayed on
+    // the track) equals the unshared reference.
     for e in &encs {
         let w = WeightedEncounter { encounter: e.clone(), weight: 2.5 };
         for (c, cfg) in cfgs.iter().enumerate() {
@@ -205,7 +175,7 @@ fn run_on_track_gives_the_same_10hz_records() {
         for mode in [RunMode::Nominal, RunMode::Mitigated] {
             let (mut want, mut got) = (Vec::new(), Vec::new());
             let sw = seebeseen::sim::run(&cfg, e, mode, |r| want.push(*r)).unwrap();
-            let sg = seebeseen::sim::run_on_track(&cfg, e, mode, &track, |r| got.push(*r)).unwrap();
+            let sg = run_planned(&cfg, e, mode, RunPlan::OnTrack(&track), &mut |r: &StepRecord| got.push(*r)).unwrap();
             assert_eq!(sw, sg, "encounter {} {mode:?}", e.id);
             assert_eq!(want, got, "encounter {} {mode:?}", e.id);
         }

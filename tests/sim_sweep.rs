@@ -101,22 +101,3 @@ fn non_finite_encounters_are_recorded_failures() {
     assert_eq!(r.failures[0].id, 99);
     assert!(r.failures[0].reason.contains("non-finite v_ftps"), "{}", r.failures[0].reason);
 }
-
-#[test]
-fn daa_prefilter_changes_nothing() {
-    let Some(dir) = reference::dir() else { return };
-    let mut cfg = visual_config(&dir, See::Both);
-    let encs = unit_test_encounters(&dir, 40);
-    let th = WellClearThresholds::DEFAULT;
-    let on = run_all(&cfg, &encs, th, || {});
-    cfg.daa_prefilter = false;
-    let off = run_all(&cfg, &encs, th, || {});
-    assert_eq!(on, off);
-    // The DEGAS reference setting as well (daa-alert, deterministic pilot, ownship only).
-    let mut cfg = SimConfig::degas_integration_test(cfg.daa.clone());
-    let a = run_all(&cfg, &encs, th, || {});
-    cfg.daa_prefilter = false;
-    let b = run_all(&cfg, &encs, th, || {});
-    assert_eq!(a, b);
-    assert!(a.outcomes.iter().any(|o| o.mitigated.outcome.alerts.maneuver));
-}

@@ -142,10 +142,6 @@ pub struct SimConfig {
     pub alerted_search: bool,
     /// DEGAS StopConditions (range 5 nmi, |Δh| 5000 ft, latched) — default on.
     pub stop_conditions: bool,
-    /// Skip the DAIDALUS alerting call when the linear relative track cannot violate any
-    /// level's volume within its alerting time (exact time-window bound, `sim::AlertWindow`).
-    /// Default on.
-    pub daa_prefilter: bool,
     /// Run seed (pilot and acquisition streams are keyed by (seed, encounter id, aircraft)).
     pub seed: u64,
 }
@@ -167,7 +163,6 @@ impl SimConfig {
             visual: [None, None],
             alerted_search: false,
             stop_conditions: true,
-            daa_prefilter: true,
             seed: 0,
         }
     }

@@ -1,7 +1,5 @@
-//! What every flight of an encounter shares, on the closed loop ([`super::closed_loop`]) and
-//! on the dedicated nominal loop of the track ([`super::track`]): the tick rate, the DEGAS
-//! StopConditions cylinder and its latch (spec `avoidance.md` §1), the finiteness and trigger
-//! checks, the observers' look pose and the per-run summary.
+//! What the closed loop ([`super::driver`]) needs besides its steps: the tick rate, the
+//! finiteness and trigger checks, the observers' look pose and the per-run summary.
 
 use crate::acquisition::AcquisitionEvent;
 use crate::dynamics::{AircraftState, StateRates};
@@ -14,10 +12,6 @@ use super::config::{SimConfig, TriggerMode};
 
 /// Steps per 1 Hz tick.
 pub const STEPS_PER_TICK: usize = 10;
-/// StopConditions range, ft (5 nmi, DEGAS units).
-pub const STOP_RANGE_FT: f64 = 5.0 * crate::units::degas::FT_PER_NMI;
-/// StopConditions altitude difference, ft.
-pub const STOP_DH_FT: f64 = 5000.0;
 
 /// Per-run facts not in the step records.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -62,30 +56,6 @@ fn non_finite(id: u64, t_s: f64, i: usize, s: &AircraftState) -> Result<(), SimE
     }
 }
 
-/// DEGAS StopConditions: the aircraft are inside the 5 nmi / 5000 ft cylinder.
-#[inline]
-pub(super) fn inside_stop_cylinder(s0: &AircraftState, s1: &AircraftState) -> bool {
-    let (dn, de) = (s1.n_ft - s0.n_ft, s1.e_ft - s0.e_ft);
-    dn * dn + de * de < STOP_RANGE_FT * STOP_RANGE_FT && (s1.h_ft - s0.h_ft).abs() < STOP_DH_FT
-}
-
-/// The latched StopConditions rule: a run ends at the first step outside the cylinder after
-/// it has been inside once (shared by the general loop and the dedicated nominal loop).
-#[derive(Debug, Clone, Default)]
-pub(super) struct StopLatch {
-    latched: bool,
-}
-
-impl StopLatch {
-    /// Whether the run stops at a step whose cylinder flag is `inside`.
-    #[inline]
-    pub(super) fn stops_at(&mut self, inside: bool) -> bool {
-        let stop = self.latched && !inside;
-        self.latched |= inside;
-        stop
-    }
-}
-
 /// Aircraft `s` with rates `r` as a rotation-free look state (`None` when non-finite).
 #[inline]
 pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
@@ -97,6 +67,6 @@ pub(super) fn pose(s: &AircraftState, r: &StateRates) -> Option<Kinematics> {
 pub(super) fn check_trigger(cfg: &SimConfig) -> Result<(), SimError> {
     match (cfg.trigger, cfg.pilot.trigger) {
         (TriggerMode::Visual, Trigger::Visual) | (TriggerMode::DaaAlert, Trigger::DaaAlert { .. }) => Ok(()),
-        _ => Err(SimError::Config("sim trigger mode and pilot trigger differ".into())),
+        _ => Err(SimError::TriggerMismatch),
     }
 }

@@ -17,56 +17,81 @@
 //! Triggers ([`TriggerMode`]): `DaaAlert` (the DEGAS reference: filtered alert + the model's
 //! delays) and `Visual` (the study: an Andrews observer per aircraft, [`crate::acquisition`];
 //! the dynamics change `response_delay_s` (default 10 s) after the first acquisition, within
-//! one tick, [`DelayReference`]; the model's own delays are zero). With [`TrackLoss::HoldLastManeuver`] the pilot block is disabled while the track is
-//! lost, so the last commanded maneuver is flown until re-acquisition. [`See`] selects who
-//! responds. The nominal run ([`RunMode::Nominal`]) is the same loop with the operator
-//! disabled; a mitigated run with `See::None` equals it exactly.
+//! one tick, [`DelayReference`]; the model's own delays are zero). With
+//! [`TrackLoss::HoldLastManeuver`] the pilot block is disabled while the track is lost, so the
+//! last commanded maneuver is flown until re-acquisition. [`See`] selects who responds. The
+//! nominal run ([`RunMode::Nominal`]) is the same loop with the operator disabled; a mitigated
+//! run with `See::None` equals it exactly. DEGAS StopConditions ([`stop`]) end a run early
+//! when enabled.
 //!
-//! Output: a [`StepRecord`] per 10 Hz step to a caller-supplied sink (metrics are computed
-//! downstream, e.g. the metrics `RunTracker` in the sweep module) and a [`RunSummary`].
-//! DEGAS StopConditions (5 nmi / 5000 ft cylinder, latched) end a run early when enabled.
-//!
-//! Reuse ([`NominalTrack`], [`run_on_track`]): the nominal track (states, observer looks, raw
-//! alerts of both aircraft) is configuration-independent; a run on it is bit-identical to
-//! [`run`] but takes states, looks and alerts from the track until the first maneuver. The raw
-//! alert is skipped exactly when [`AlertWindow`] rules out every level, and the altitude bands
-//! are computed only at deciding ticks ([`StagedGuidance`]). Steps on the track reach a
-//! [`StepSink`] as [`TrackStep`]s (no state copies; the default rebuilds the full record). The
-//! track also holds what its runs share: the guidance per tick before divergence, the DAIDALUS
-//! answers after divergence keyed by their exact inputs and the StopConditions flags, so the
-//! configurations of an encounter compute each of them once. A target's area is looked up only
-//! within the visual range ([`crate::acquisition::AcquisitionProcess::step_with`]).
+//! Files, in the order of the loop: [`driver`] (the loop and its [`RunPlan`]s), [`agent`]
+//! (one aircraft's tick and observer), [`fly_ahead`] (the dynamics), [`records`] (what the
+//! sink receives), [`stop`]; the reuse of the nominal track: [`track`] and [`daa_memo`].
 
-mod alert_window;
-mod closed_loop;
+mod agent;
 mod config;
+mod daa_memo;
 mod daa_tick;
+mod driver;
 mod encounter;
 mod flight;
+mod fly_ahead;
+mod records;
+mod stop;
 mod surveillance;
 mod track;
 
-pub use alert_window::AlertWindow;
-pub use closed_loop::{
-    AircraftStep, ObserverStep, RunMode, StepRecord, StepSink, TrackFork, TrackStep, resume_nominal_on_track, run,
-    run_mitigated_on_track_forking, run_on_track, run_on_track_with, to_dynamics,
-};
+pub use agent::to_dynamics;
 pub use config::{DelayReference, RATE_TRANSITION_S, See, SimConfig, TrackLoss, TriggerMode, VisualSetup};
-pub use daa_tick::{
-    StagedGuidance, alert_impossible, evaluate, guidance, max_horizontal_threshold_ft, raw_alert, staged_guidance,
-    user_states,
-};
+pub use daa_memo::{GuidanceMemo, TickGuidance};
+pub use daa_tick::{StagedGuidance, evaluate, guidance, staged_guidance, user_states};
+pub use driver::{ClosedLoop, RunMode, RunPlan, run, run_planned};
 pub use encounter::{SimAircraft, SimEncounter, row_at};
-pub use flight::{RunSummary, STEPS_PER_TICK, STOP_DH_FT, STOP_RANGE_FT};
+pub use flight::{RunSummary, STEPS_PER_TICK};
+pub use records::{AircraftStep, ObserverStep, StepRecord, StepSink, TrackStep};
+pub use stop::{STOP_DH_FT, STOP_RANGE_FT};
 pub use surveillance::Surveillance;
 pub use track::NominalTrack;
+
+use crate::acquisition::AcquisitionError;
 
 /// Why a run could not be completed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
-    /// Inconsistent configuration.
-    #[error("simulation configuration: {0}")]
-    Config(String),
+    /// `SimConfig::trigger` and the pilot model's trigger disagree.
+    #[error("simulation configuration: sim trigger mode and pilot trigger differ")]
+    TriggerMismatch,
+    /// A responding aircraft with the visual trigger has no visual model.
+    #[error("simulation configuration: visual trigger needs a visual model for aircraft {aircraft}")]
+    MissingVisualModel {
+        /// 0 = ownship, 1 = intruder.
+        aircraft: usize,
+    },
+    /// The observer model of an aircraft was rejected.
+    #[error("simulation configuration: aircraft {aircraft} observer: {reason}")]
+    ObserverSetup {
+        /// Observer aircraft.
+        aircraft: usize,
+        /// Why.
+        reason: AcquisitionError,
+    },
+    /// A responding aircraft needs DAIDALUS alerter 1.
+    #[error("simulation configuration: DAIDALUS configuration has no alerter 1")]
+    NoAlerter1,
+    /// A nominal track used for another encounter.
+    #[error("nominal track of encounter {track} used for encounter {encounter}")]
+    TrackOfOtherEncounter {
+        /// The track's encounter id.
+        track: u64,
+        /// The run's encounter id.
+        encounter: u64,
+    },
+    /// A nominal track used with other dynamics or DAIDALUS parameters.
+    #[error("nominal track of encounter {track} was flown with other dynamics or DAIDALUS parameters")]
+    TrackOfOtherSetup {
+        /// The track's encounter id.
+        track: u64,
+    },
     /// The encounter cannot be flown.
     #[error("encounter {id}: {reason}")]
     Encounter {
@@ -99,6 +124,30 @@ pub enum SimError {
         /// Observer aircraft.
         aircraft: usize,
         /// Acquisition error.
-        reason: String,
+        reason: AcquisitionError,
     },
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use std::sync::Arc;
+
+    use super::SimEncounter;
+    use crate::look::AreaLookup;
+
+    /// Encounters `ids` of the built-in synthetic set generated with `seed`, ready to fly.
+    pub(crate) fn synthetic_encounters(seed: u64, ids: std::ops::RangeInclusive<u64>) -> Vec<SimEncounter> {
+        let g = crate::encounter::EncounterConfig::builtin_synthetic()
+            .resolve(std::path::Path::new("builtin"), &[], None)
+            .expect("builtin set");
+        let (records, _) = g.generate(seed, ids, &|| {}).expect("generated");
+        records.iter().map(|r| SimEncounter::from_record(r).expect("encounter")).collect()
+    }
+
+    /// A lookup with the same area in every direction, ft².
+    pub(crate) fn flat_area(a_ft2: f64) -> Arc<AreaLookup> {
+        let grid = crate::tables::AzElGrid::default();
+        let table = crate::tables::AreaTable::new(grid, grid.cells().map(|_| a_ft2).collect()).expect("table");
+        Arc::new(AreaLookup::new(&table, crate::look::PoleRows::RowMean))
+    }
 }

@@ -1,6 +1,5 @@
 //! What the closed loop's DAIDALUS step sees of one aircraft (spec `avoidance.md` §1 step 1):
-//! its state and the state-rate velocity. Read by the raw-alert prefilter
-//! ([`super::alert_window`]) and the DAIDALUS tick ([`super::daa_tick`]).
+//! its state and the state-rate velocity ([`super::daa_tick`]).
 
 use crate::dynamics::{AircraftState, StateRates};
 

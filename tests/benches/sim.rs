@@ -28,7 +28,8 @@ use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::WellClearThresholds;
 use seebeseen::pilot::{PilotConfig, PilotParams, Trigger};
 use seebeseen::sim::{
-    NominalTrack, RunMode, See, SimConfig, SimEncounter, TriggerMode, VisualSetup, run, run_on_track,
+    NominalTrack, RunMode, RunPlan, See, SimConfig, SimEncounter, StepRecord, TriggerMode, VisualSetup, run,
+    run_planned,
 };
 use seebeseen::sweep::{WeightedEncounter, run_all, run_encounter_unshared, run_mitigated, run_nominal};
 use seebeseen::tables::{AirframeLibrary, AreaTable, AzElGrid};
@@ -169,7 +170,10 @@ fn mitigated_steps(cfg: &SimConfig, encs: &[WeightedEncounter], tracks: &[Nomina
     encs.iter()
         .zip(tracks)
         .map(|(e, t)| {
-            run_on_track(cfg, &e.encounter, RunMode::Mitigated, t, |r| _ = divan::black_box(r)).map_or(0, |s| s.steps)
+            run_planned(cfg, &e.encounter, RunMode::Mitigated, RunPlan::OnTrack(t), &mut |r: &StepRecord| {
+                _ = divan::black_box(r)
+            })
+            .map_or(0, |s| s.steps)
         })
         .sum()
 }
