@@ -57,7 +57,6 @@ impl Kinematics {
 
     /// From a DEGAS state (`n_ft, e_ft, h_ft`, h up) and its rates (`Ndot, Edot, hdot`, ft/s):
     /// NED = (n, e, −h), velocity (Ṅ, Ė, −ḣ).
-    #[allow(clippy::too_many_arguments)]
     pub fn degas_enu(
         n_ft: Real,
         e_ft: Real,
@@ -97,7 +96,6 @@ impl Pose {
 
     /// A pose from a DEGAS `AircraftState` (`n_ft, e_ft, h_ft`, h up) and `AircraftStateRate`
     /// (`Ndot_ftps, Edot_ftps, hdot_ftps`): NED = (n, e, −h), velocity (Ṅ, Ė, −ḣ).
-    #[allow(clippy::too_many_arguments)]
     pub fn degas_enu(
         n_ft: Real,
         e_ft: Real,

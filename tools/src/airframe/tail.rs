@@ -31,11 +31,22 @@ struct Fin {
     root_chord: f64,
 }
 
+/// Where and how big a fin is (body frame, ft; see [`fin`]).
+struct FinSpec {
+    y0: f64,
+    z_root: f64,
+    h: f64,
+    area: f64,
+    up: f64,
+    cant_deg: f64,
+    x_le_pref: Option<f64>,
+}
+
 /// Fin of area `area` rising `h` from `(y0, z_root)` (upward when `up` > 0), canted by
 /// `cant_deg` (tip outward for y0 ≥ 0). The leading edge prefers `x_le_pref` but moves forward
 /// until both trailing edges lie at or forward of `x_min`.
-#[allow(clippy::too_many_arguments)]
-fn fin(c: &Ctx, y0: f64, z_root: f64, h: f64, area: f64, up: f64, cant_deg: f64, x_le_pref: Option<f64>) -> Fin {
+fn fin(c: &Ctx, spec: FinSpec) -> Fin {
+    let FinSpec { y0, z_root, h, area, up, cant_deg, x_le_pref } = spec;
     let r = &c.r;
     let h = h.max(0.3);
     let taper = if c.e.tail_type.value == TailType::T { 0.8 } else { r.taper_v };
@@ -87,7 +98,10 @@ pub(super) fn tails(c: &Ctx, z_fin_top: f64) -> Vec<(String, Mesh)> {
     match e.tail_type.value {
         TailType::None => {}
         TailType::Conventional | TailType::T | TailType::Cruciform => {
-            let f = fin(c, 0.0, z_root, z_root - z_fin_top, sv, 1.0, 0.0, None);
+            let f = fin(
+                c,
+                FinSpec { y0: 0.0, z_root, h: z_root - z_fin_top, area: sv, up: 1.0, cant_deg: 0.0, x_le_pref: None },
+            );
             let hz = match e.tail_type.value {
                 TailType::T => (z_fin_top + 0.04 * f.tip_chord, f.tip_le.x),
                 TailType::Cruciform => {
@@ -108,7 +122,18 @@ pub(super) fn tails(c: &Ctx, z_fin_top: f64) -> Vec<(String, Mesh)> {
             let sec = c.fus.section(x);
             let zr = sec.top_z() + 0.3 * sec.hh_ft;
             for (side, s) in [("left", -1.0), ("right", 1.0)] {
-                let f = fin(c, s * 0.3 * e.fuselage_width_ft.value, zr, zr - z_fin_top, 0.5 * sv, 1.0, 20.0, None);
+                let f = fin(
+                    c,
+                    FinSpec {
+                        y0: s * 0.3 * e.fuselage_width_ft.value,
+                        z_root: zr,
+                        h: zr - z_fin_top,
+                        area: 0.5 * sv,
+                        up: 1.0,
+                        cant_deg: 20.0,
+                        x_le_pref: None,
+                    },
+                );
                 out.push((format!("fin_{side}"), f.mesh));
             }
             let (m, _, _) = tailplane(c, None, sec.zc_ft, 0.0);
@@ -123,7 +148,18 @@ pub(super) fn tails(c: &Ctx, z_fin_top: f64) -> Vec<(String, Mesh)> {
             let st = c.wing.at(y);
             let zr = st.z_ft;
             for (side, s) in [("left", -1.0), ("right", 1.0)] {
-                let f = fin(c, s * y, zr, zr - z_fin_top, 0.5 * sv, 1.0, -15.0, None);
+                let f = fin(
+                    c,
+                    FinSpec {
+                        y0: s * y,
+                        z_root: zr,
+                        h: zr - z_fin_top,
+                        area: 0.5 * sv,
+                        up: 1.0,
+                        cant_deg: -15.0,
+                        x_le_pref: None,
+                    },
+                );
                 out.push((format!("fin_{side}"), f.mesh));
             }
         }
@@ -137,13 +173,15 @@ pub(super) fn tails(c: &Ctx, z_fin_top: f64) -> Vec<(String, Mesh)> {
             for (side, s) in [("left", -1.0), ("right", 1.0)] {
                 let f = fin(
                     c,
-                    s * 0.97 * tip.y_ft,
-                    zr,
-                    zr - z_fin_top,
-                    0.55 * sv,
-                    1.0,
-                    0.0,
-                    Some(tip.x_le_ft + 0.1 * tip.chord_ft),
+                    FinSpec {
+                        y0: s * 0.97 * tip.y_ft,
+                        z_root: zr,
+                        h: zr - z_fin_top,
+                        area: 0.55 * sv,
+                        up: 1.0,
+                        cant_deg: 0.0,
+                        x_le_pref: Some(tip.x_le_ft + 0.1 * tip.chord_ft),
+                    },
                 );
                 out.push((format!("fin_{side}"), f.mesh));
             }
@@ -184,7 +222,18 @@ pub(super) fn tails(c: &Ctx, z_fin_top: f64) -> Vec<(String, Mesh)> {
             }
             if inverted {
                 let zb = sec.bottom_z() - 0.2 * sec.hh_ft;
-                let f = fin(c, 0.0, zb, 0.4 * e.fuselage_height_ft.value, 0.03 * c.area, -1.0, 0.0, None);
+                let f = fin(
+                    c,
+                    FinSpec {
+                        y0: 0.0,
+                        z_root: zb,
+                        h: 0.4 * e.fuselage_height_ft.value,
+                        area: 0.03 * c.area,
+                        up: -1.0,
+                        cant_deg: 0.0,
+                        x_le_pref: None,
+                    },
+                );
                 out.push(("ventral_fin".to_string(), f.mesh));
             }
         }
