@@ -226,10 +226,6 @@ impl Altitude {
 }
 
 impl Family for Altitude {
-    type RecoveryMemo = ();
-    fn any_free_interval_memo(&self, q: &Query, _memo: &mut ()) -> bool {
-        self.any_free_interval(q)
-    }
     fn index_range(&self) -> (i64, i64) {
         (0, self.maxk)
     }

@@ -9,9 +9,8 @@
 //!    conflict over [max(0, kτ), B];
 //! 3. maximal conflict-free runs become integer intervals (left indices negated).
 
-use crate::daa::detector::{Detector, FixedSpan};
+use crate::daa::detector::Detector;
 use crate::daa::state::TrafficState;
-use crate::daa::vect::Vect3;
 
 /// A monotone maneuver family: trajectory of the ownship while it maneuvers.
 pub trait Kinematic {
@@ -79,89 +78,18 @@ impl LossScan {
     }
 }
 
-/// What the queries of one recovery search share (avoidance.md §6.3, "Recovery bands"): the
-/// bisection asks the same family, detectors, look-ahead T and intruder at each pivot B, and
-/// most per-index facts do not depend on B — the maneuver lines, the violations at j·τ, the
-/// recovery cylinder's loss interval of each line before clipping to [j·τ, B], and the conflict
-/// over [j·τ, T] (the window whenever B ≤ j·τ). Each fact is computed on first use and then
-/// reused, bit for bit. The memo clears itself when a query's detectors, T or intruder differ;
-/// it does not know the family, so one memo serves one family value (`recovery::compute` makes
-/// one per search).
-#[derive(Debug, Default)]
-pub struct ScanMemo {
-    key: Option<MemoKey>,
-    /// [left, right] facts per index.
-    sides: [Vec<IndexFacts>; 2],
-}
-
-/// The exact inputs a [`ScanMemo`] is valid for (bit patterns).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct MemoKey {
-    det: [u64; 5],
-    rec: Option<[u64; 5]>,
-    t: u64,
-    intr: [u64; 6],
-}
-
-impl MemoKey {
-    fn of(q: &Query) -> Self {
-        let i = q.intr;
-        Self {
-            det: q.det.key_bits(),
-            rec: q.rec.map(Detector::key_bits),
-            t: q.t.to_bits(),
-            intr: [i.s.x, i.s.y, i.s.z, i.v.x, i.v.y, i.v.z].map(f64::to_bits),
-        }
-    }
-}
-
-/// B-independent facts of one index (`None` = not computed yet).
-#[derive(Debug, Clone, Copy, Default)]
-struct IndexFacts {
-    /// Relative position at the virtual start and relative velocity of the post-maneuver line.
-    line: Option<(Vect3, Vect3)>,
-    rec_point: Option<bool>,
-    det_point: Option<bool>,
-    /// The recovery detector's unclipped loss interval of the line (inner `None`: not a fixed
-    /// interval, see [`Detector::fixed_span`]).
-    rec_span: Option<Option<FixedSpan>>,
-    /// Conflict over [j·τ, T].
-    det_tail: Option<bool>,
-}
-
-impl ScanMemo {
-    /// The facts of side `right` for query `q`, sized for `max` steps.
-    fn side(&mut self, q: &Query, right: bool, max: i64) -> &mut Vec<IndexFacts> {
-        let key = MemoKey::of(q);
-        if self.key != Some(key) {
-            self.key = Some(key);
-            self.sides = Default::default();
-        }
-        let facts = &mut self.sides[usize::from(right)];
-        let n = usize::try_from(max + 1).unwrap_or(0);
-        if facts.len() < n {
-            facts.resize(n, IndexFacts::default());
-        }
-        facts
-    }
-}
-
 /// One side's scan of a query: the per-index tests of steps 1 and 2, in ascending index
-/// order. Within a recovery search the B-independent facts go through the search's
-/// [`ScanMemo`] (computed once each); without a memo they are computed every time, by the
-/// same operations.
+/// order.
 struct SideScan<'a, K> {
     k: &'a K,
     right: bool,
     q: &'a Query<'a>,
     loss: Option<LossScan>,
-    facts: Option<&'a mut Vec<IndexFacts>>,
 }
 
 impl<'a, K: Kinematic> SideScan<'a, K> {
-    fn new(k: &'a K, right: bool, q: &'a Query<'a>, memo: Option<&'a mut ScanMemo>) -> Self {
-        let max = k.max_steps(right);
-        Self { k, right, q, loss: LossScan::new(k, max, q), facts: memo.map(|m| m.side(q, right, max)) }
+    fn new(k: &'a K, right: bool, q: &'a Query<'a>) -> Self {
+        Self { k, right, q, loss: LossScan::new(k, k.max_steps(right), q) }
     }
 
     /// Number of index steps of the side.
@@ -169,77 +97,45 @@ impl<'a, K: Kinematic> SideScan<'a, K> {
         self.k.max_steps(self.right)
     }
 
-    fn facts(&mut self, j: i64) -> Option<&mut IndexFacts> {
-        let facts = self.facts.as_deref_mut()?;
-        usize::try_from(j).ok().and_then(|i| facts.get_mut(i))
-    }
-
     /// Whether index `j` is the first-loss index ([`LossScan`]; false for instantaneous
     /// maneuvers).
     #[inline(always)]
-    fn loses_at(&mut self, j: i64) -> bool {
+    fn loses_at(&self, j: i64) -> bool {
         let Some(scan) = self.loss else { return false };
         let (k, right, Query { det, rec, intr, .. }) = (self.k, self.right, *self.q);
         let t = j as f64 * scan.ts;
         let at = |d: &Detector| violates(d, &k.step_state(j, right), intr, t);
-        let mut f = self.facts(j);
         if let Some(rec) = rec {
-            if j <= scan.rec_hi && cached(f.as_deref_mut().map(|f| &mut f.rec_point), || at(rec)) {
+            if j <= scan.rec_hi && at(rec) {
                 return true;
             }
         }
-        scan.det_lo <= j && j <= scan.det_hi && cached(f.map(|f| &mut f.det_point), || at(det))
+        scan.det_lo <= j && j <= scan.det_hi && at(det)
     }
 
     /// Step 2: is index `j` conflict-free?
     #[inline(always)]
-    fn conflict_free(&mut self, j: i64) -> bool {
+    fn conflict_free(&self, j: i64) -> bool {
         let (k, right, Query { det, rec, b, t, intr }) = (self.k, self.right, *self.q);
         let ts = k.tstep();
         let tsk = if ts > 0.0 { j as f64 * ts } else { 0.0 };
-        let mut f = self.facts(j);
         // Virtual start: the post-maneuver straight line projected back to t = 0.
-        let (s, v) = cached(f.as_deref_mut().map(|f| &mut f.line), || {
-            let own = if ts > 0.0 { k.step_state(j, right) } else { k.instantaneous(j, right) };
-            (own.s.linear(own.v, -tsk) - intr.s, own.v - intr.v)
-        });
+        let own = if ts > 0.0 { k.step_state(j, right) } else { k.instantaneous(j, right) };
+        let (s, v) = (own.s.linear(own.v, -tsk) - intr.s, own.v - intr.v);
         if let Some(rec) = rec {
             let lo = tsk.max(0.0);
-            if lo <= b {
-                let span = f.as_deref_mut().and_then(|f| *f.rec_span.get_or_insert_with(|| rec.fixed_span(s, v)));
-                let c = match span {
-                    Some(span) => span.conflict(s, v, lo, b),
-                    None => rec.conflict(s, v, lo, b),
-                };
-                if c {
-                    return false;
-                }
+            if lo <= b && rec.conflict(s, v, lo, b) {
+                return false;
             }
         }
         let lo = b.max(tsk);
-        if lo > t {
-            return true;
-        }
-        if lo.to_bits() == tsk.to_bits() {
-            // The window [j·τ, T] does not depend on B.
-            return !cached(f.map(|f| &mut f.det_tail), || det.conflict(s, v, tsk, t));
-        }
-        !det.conflict(s, v, lo, t)
-    }
-}
-
-/// `slot`'s value, computed into it on first use; computed afresh without a slot.
-#[inline(always)]
-fn cached<T: Copy>(slot: Option<&mut Option<T>>, f: impl FnOnce() -> T) -> T {
-    match slot {
-        Some(s) => *s.get_or_insert_with(f),
-        None => f(),
+        lo > t || !det.conflict(s, v, lo, t)
     }
 }
 
 /// `stop`: return as soon as an index is (`Some(true)`) or is not (`Some(false)`) free; the
 /// runs are then partial and only their emptiness / fullness is meaningful.
-fn side_runs<K: Kinematic>(tests: &mut SideScan<K>, stop: Option<bool>) -> Vec<(i64, i64)> {
+fn side_runs<K: Kinematic>(tests: &SideScan<K>, stop: Option<bool>) -> Vec<(i64, i64)> {
     let max = tests.max();
     // The first-loss cap is found on the way (see [`LossScan`]), so an early exit skips the
     // loss tests beyond it; only the all-free test needs it first (any loss: not all free).
@@ -285,29 +181,19 @@ fn merge_sides(left: Vec<(i64, i64)>, right: Vec<(i64, i64)>) -> Vec<(i64, i64)>
 
 /// Conflict-free index runs of both sides, merged in ascending order (left indices negated).
 pub fn monotone_runs<K: Kinematic>(k: &K, q: &Query) -> Vec<(i64, i64)> {
-    runs_of(k, q, None)
-}
-
-/// [`monotone_runs`] through a recovery-search memo ([`ScanMemo`]).
-pub fn monotone_runs_memo<K: Kinematic>(k: &K, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
-    runs_of(k, q, Some(memo))
-}
-
-fn runs_of<K: Kinematic>(k: &K, q: &Query, mut memo: Option<&mut ScanMemo>) -> Vec<(i64, i64)> {
-    let left = side_runs(&mut SideScan::new(k, false, q, memo.as_deref_mut()), None);
-    merge_sides(left, side_runs(&mut SideScan::new(k, true, q, memo), None))
+    merge_sides(side_runs(&SideScan::new(k, false, q), None), side_runs(&SideScan::new(k, true, q), None))
 }
 
 /// True when some index is conflict-free (early exit).
 pub fn monotone_any_free<K: Kinematic>(k: &K, q: &Query) -> bool {
-    !side_runs(&mut SideScan::new(k, true, q, None), Some(true)).is_empty()
-        || !side_runs(&mut SideScan::new(k, false, q, None), Some(true)).is_empty()
+    !side_runs(&SideScan::new(k, true, q), Some(true)).is_empty()
+        || !side_runs(&SideScan::new(k, false, q), Some(true)).is_empty()
 }
 
 /// True when every index is conflict-free (early exit).
 pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
     let full = |right: bool| {
-        let r = side_runs(&mut SideScan::new(k, right, q, None), Some(false));
+        let r = side_runs(&SideScan::new(k, right, q), Some(false));
         r.len() == 1 && r[0] == (0, k.max_steps(right))
     };
     full(true) && full(false)
@@ -315,7 +201,7 @@ pub fn monotone_all_free<K: Kinematic>(k: &K, q: &Query) -> bool {
 
 /// Scans one side until two adjacent free indices are found; returns (index 0 free, index 1
 /// free, found a free pair).
-fn side_pair<K: Kinematic>(tests: &mut SideScan<K>) -> (bool, bool, bool) {
+fn side_pair<K: Kinematic>(tests: &SideScan<K>) -> (bool, bool, bool) {
     let (mut f0, mut f1, mut prev) = (false, false, false);
     for j in 0..=tests.max() {
         if tests.loses_at(j) {
@@ -338,20 +224,11 @@ fn side_pair<K: Kinematic>(tests: &mut SideScan<K>) -> (bool, bool, bool) {
 /// True when some run of at least two adjacent indices is free (a non-degenerate interval of
 /// a direction family), with early exit.
 pub fn monotone_any_pair<K: Kinematic>(k: &K, q: &Query) -> bool {
-    any_pair_of(k, q, None)
-}
-
-/// [`monotone_any_pair`] through a recovery-search memo ([`ScanMemo`]).
-pub fn monotone_any_pair_memo<K: Kinematic>(k: &K, q: &Query, memo: &mut ScanMemo) -> bool {
-    any_pair_of(k, q, Some(memo))
-}
-
-fn any_pair_of<K: Kinematic>(k: &K, q: &Query, mut memo: Option<&mut ScanMemo>) -> bool {
-    let (r0, r1, rp) = side_pair(&mut SideScan::new(k, true, q, memo.as_deref_mut()));
+    let (r0, r1, rp) = side_pair(&SideScan::new(k, true, q));
     if rp {
         return true;
     }
-    let (_, l1, lp) = side_pair(&mut SideScan::new(k, false, q, memo));
+    let (_, l1, lp) = side_pair(&SideScan::new(k, false, q));
     lp || (r0 && (r1 || l1))
 }
 
@@ -359,10 +236,7 @@ fn any_pair_of<K: Kinematic>(k: &K, q: &Query, mut memo: Option<&mut ScanMemo>) 
 mod tests {
     use super::*;
     use crate::daa::bands::horizontal_direction::HorizontalDirection;
-    use crate::daa::bands::horizontal_speed::HorizontalSpeed;
-    use crate::daa::bands::vertical_speed::VerticalSpeed;
-    use crate::daa::bands::{Family, none_set};
-    use crate::daa::config::Config;
+    use crate::daa::vect::Vect3;
     use rand::{Rng, SeedableRng};
 
     /// A converging pair in SI (own at the origin): ground speeds 20–90 m/s, closest approach
@@ -380,51 +254,6 @@ mod tests {
         let k = miss / rv.h().norm().max(1e-9);
         let si = Vect3::new(-rv.x * t - rv.y * k, -rv.y * t + rv.x * k, 1000.0 + dz - rv.z * t);
         (TrafficState { s: Vect3::new(0.0, 0.0, 1000.0), v: vo }, TrafficState { s: si, v: vi })
-    }
-
-    /// Queries as the recovery search asks them (the same detectors, T and intruder; B at the
-    /// bisection pivots, at 0, at T, exactly at index times j·τ and at random), interleaved with
-    /// a second cylinder and a second intruder (the memo must clear itself): the memoised runs and
-    /// answers equal the fresh ones.
-    fn check_family<F: Family<RecoveryMemo = ScanMemo>>(
-        f: &F,
-        tstep: f64,
-        cfg: &Config,
-        intr: [&TrafficState; 2],
-        rng: &mut impl Rng,
-    ) -> (usize, usize) {
-        let det = cfg.alerter(1).expect("alerter 1").levels[1].detector;
-        let t = cfg.lookahead_time;
-        let recs = [
-            Detector::Cylinder { d_m: cfg.min_horizontal_recovery, h_m: cfg.min_vertical_recovery },
-            Detector::Cylinder { d_m: 0.9 * cfg.min_horizontal_recovery, h_m: 0.9 * cfg.min_vertical_recovery },
-        ];
-        let mut bs = vec![0.0, t];
-        let (mut red, mut green) = (0.0, t);
-        while green - red > 0.5 {
-            let pivot = 0.5 * (red + green);
-            bs.push(pivot);
-            if rng.random::<bool>() { red = pivot } else { green = pivot }
-        }
-        for _ in 0..6 {
-            bs.push(rng.random_range(0.0..t));
-            if tstep > 0.0 {
-                bs.push(rng.random_range(0..200) as f64 * tstep);
-            }
-        }
-        let mut memo = ScanMemo::default();
-        let mut free = 0;
-        for (n, &b) in bs.iter().enumerate() {
-            let (rec, intr) = (&recs[usize::from(n % 7 == 6)], intr[usize::from(n % 11 == 10)]);
-            let q = Query { det: &det, rec: Some(rec), b, t, intr };
-            let runs = f.none_runs(&q);
-            assert_eq!(f.none_runs_memo(&q, &mut memo), runs, "query {n}: B {b}");
-            let any = f.any_free_interval(&q);
-            assert_eq!(f.any_free_interval_memo(&q, &mut memo), any, "query {n}: B {b}");
-            assert_eq!(any, !none_set(f, &runs).is_empty());
-            free += usize::from(any);
-        }
-        (free, bs.len())
     }
 
     /// Step 1 as specified: the first recovery violation over j ≤ ⌊B/τ⌋, else the first
@@ -454,7 +283,7 @@ mod tests {
                 for rec in [None, Some(&rec)] {
                     let q = Query { det: &det, rec, b, t: cfg.lookahead_time, intr: &intr };
                     for right in [false, true] {
-                        let mut tests = SideScan::new(&hd, right, &q, None);
+                        let tests = SideScan::new(&hd, right, &q);
                         let max = hd.max_steps(right);
                         let one = (0..=max).find(|&j| tests.loses_at(j)).unwrap_or(max + 1);
                         assert_eq!(one, two_pass_first_loss(&hd, right, &q), "B {b}");
@@ -464,29 +293,5 @@ mod tests {
             }
         }
         assert!(capped > 100, "{capped} capped scans");
-    }
-
-    #[test]
-    fn memoised_scans_equal_fresh_scans() {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
-        let cfg = Config::builtin_noncoop();
-        let (mut free, mut queries) = (0, 0);
-        for _ in 0..150 {
-            let (own, intr) = random_pair(&mut rng);
-            let (_, intr2) = random_pair(&mut rng);
-            let hd = HorizontalDirection::new(&cfg, &own);
-            let hs = HorizontalSpeed::new(&cfg, &own);
-            let vs = VerticalSpeed::new(&cfg, &own);
-            for (f, n) in [
-                check_family(&hd, hd.tstep(), &cfg, [&intr, &intr2], &mut rng),
-                check_family(&hs, hs.tstep(), &cfg, [&intr, &intr2], &mut rng),
-                check_family(&vs, vs.tstep(), &cfg, [&intr, &intr2], &mut rng),
-            ] {
-                free += f;
-                queries += n;
-            }
-        }
-        // Both answers occur often (the geometries are not all trivially free or saturated).
-        assert!(free > queries / 5 && free < queries * 4 / 5, "{free} of {queries} queries free");
     }
 }

@@ -2,10 +2,7 @@
 //! g·tanφ/gs from bank_angle) for k·τ seconds (τ = step/ω), then straight; ±180° in 1° steps.
 
 use super::Family;
-use super::core::{
-    Kinematic, Query, ScanMemo, monotone_all_free, monotone_any_free, monotone_any_pair, monotone_any_pair_memo,
-    monotone_runs, monotone_runs_memo,
-};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_any_pair, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::si;
 use crate::daa::state::TrafficState;
@@ -165,22 +162,11 @@ impl Kinematic for HorizontalDirection {
 }
 
 impl Family for HorizontalDirection {
-    type RecoveryMemo = ScanMemo;
     fn index_range(&self) -> (i64, i64) {
         (-self.max_left, self.max_right)
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
-    }
-    fn none_runs_memo(&self, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
-        monotone_runs_memo(self, q, memo)
-    }
-    fn any_free_interval_memo(&self, q: &Query, memo: &mut ScanMemo) -> bool {
-        if self.max_left + self.max_right >= 2 {
-            monotone_any_pair_memo(self, q, memo)
-        } else {
-            !super::none_set(self, &self.none_runs_memo(q, memo)).is_empty()
-        }
     }
     fn certainly_free(&self, q: &Query) -> bool {
         // The maneuver keeps the vertical path, so no vertical loss means no loss at all.

@@ -2,9 +2,7 @@
 //! gs ± k·step (τ = step/accel), then constant; values clipped to [min_hs, max_hs].
 
 use super::Family;
-use super::core::{
-    Kinematic, Query, ScanMemo, monotone_all_free, monotone_any_free, monotone_runs, monotone_runs_memo,
-};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::state::TrafficState;
 use crate::daa::vect::Vect3;
@@ -64,15 +62,11 @@ impl Kinematic for HorizontalSpeed {
 }
 
 impl Family for HorizontalSpeed {
-    type RecoveryMemo = ScanMemo;
     fn index_range(&self) -> (i64, i64) {
         (-self.max_steps(false), self.max_steps(true))
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
-    }
-    fn none_runs_memo(&self, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
-        monotone_runs_memo(self, q, memo)
     }
     fn certainly_free(&self, q: &Query) -> bool {
         // The maneuver keeps the vertical path, so no vertical loss means no loss at all.

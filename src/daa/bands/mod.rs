@@ -45,18 +45,6 @@ pub trait Family: Sized {
     fn any_free_interval(&self, q: &Query) -> bool {
         !none_set(self, &self.none_runs(q)).is_empty()
     }
-    /// What the family keeps between the queries of one recovery search, which differ only in
-    /// B ([`core::ScanMemo`] for the monotone families; `()` where nothing is kept).
-    type RecoveryMemo: Default;
-    /// [`Family::none_runs`] through the recovery memo (same runs).
-    fn none_runs_memo(&self, q: &Query, _memo: &mut Self::RecoveryMemo) -> Vec<(i64, i64)> {
-        self.none_runs(q)
-    }
-    /// [`Family::any_free_interval`] through the recovery memo (same answer; default: from
-    /// the memoised full runs, as `any_free_interval`'s default).
-    fn any_free_interval_memo(&self, q: &Query, memo: &mut Self::RecoveryMemo) -> bool {
-        !none_set(self, &self.none_runs_memo(q, memo)).is_empty()
-    }
     /// True when no maneuver of the family can conflict (a cheap sound filter; default none).
     fn certainly_free(&self, _q: &Query) -> bool {
         false

@@ -62,19 +62,17 @@ pub fn compute<F: Family>(
     loop {
         let rec = Detector::Cylinder { d_m: d, h_m: h };
         if has_free(f, &Query { det, rec: Some(&rec), b: t, t, intr }) {
-            // The bisection's queries differ only in B: they share one memo.
-            let mut memo = F::RecoveryMemo::default();
             let (mut red, mut green) = (0.0, t);
             while green - red > 0.5 {
                 let pivot = 0.5 * (red + green);
-                if !f.any_free_interval_memo(&Query { det, rec: Some(&rec), b: pivot, t, intr }, &mut memo) {
+                if !f.any_free_interval(&Query { det, rec: Some(&rec), b: pivot, t, intr }) {
                     red = pivot;
                 } else {
                     green = pivot;
                 }
             }
             let time = t.min(green + cfg.recovery_stability_time);
-            let runs = f.none_runs_memo(&Query { det, rec: Some(&rec), b: time, t, intr }, &mut memo);
+            let runs = f.none_runs(&Query { det, rec: Some(&rec), b: time, t, intr });
             let info = RecoveryInfo { time_s: time, nfactor, h_dist_m: d, v_dist_m: h };
             return (info, if runs.is_empty() { None } else { Some(runs) });
         }

@@ -2,9 +2,7 @@
 //! (τ = step/accel), then constant; values clipped to [min_vs, max_vs].
 
 use super::Family;
-use super::core::{
-    Kinematic, Query, ScanMemo, monotone_all_free, monotone_any_free, monotone_runs, monotone_runs_memo,
-};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
 use crate::daa::config::Config;
 use crate::daa::state::TrafficState;
 use crate::daa::vect::Vect3;
@@ -51,15 +49,11 @@ impl Kinematic for VerticalSpeed {
 }
 
 impl Family for VerticalSpeed {
-    type RecoveryMemo = ScanMemo;
     fn index_range(&self) -> (i64, i64) {
         (-self.max_steps(false), self.max_steps(true))
     }
     fn none_runs(&self, q: &Query) -> Vec<(i64, i64)> {
         monotone_runs(self, q)
-    }
-    fn none_runs_memo(&self, q: &Query, memo: &mut ScanMemo) -> Vec<(i64, i64)> {
-        monotone_runs_memo(self, q, memo)
     }
     fn certainly_free(&self, q: &Query) -> bool {
         // The maneuver keeps the horizontal path, so no horizontal loss means no loss at all.

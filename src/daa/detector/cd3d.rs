@@ -16,7 +16,7 @@ pub fn interval(d: f64, h: f64, s: Vect3, v: Vect3, b: f64, t: f64) -> (f64, f64
 
 /// The unclipped loss interval of the line (max(Θ_D(−1), Θ_H(−1)), min(Θ_D(+1), Θ_H(+1))),
 /// independent of the window; `None` when the line never enters the cylinder.
-pub fn span(d: f64, h: f64, s: Vect3, v: Vect3) -> Option<(f64, f64)> {
+fn span(d: f64, h: f64, s: Vect3, v: Vect3) -> Option<(f64, f64)> {
     let (sh, vh) = (s.h(), v.h());
     let vz_zero = almost_equals(v.z, 0.0);
     let (hin, hout) = if almost_equals(vh.x, 0.0) && almost_equals(vh.y, 0.0) {
@@ -35,7 +35,7 @@ pub fn span(d: f64, h: f64, s: Vect3, v: Vect3) -> Option<(f64, f64)> {
 }
 
 /// [`span`] clipped to the window [b, t] as [`interval`] returns it.
-pub fn clip(span: Option<(f64, f64)>, b: f64, t: f64) -> (f64, f64) {
+fn clip(span: Option<(f64, f64)>, b: f64, t: f64) -> (f64, f64) {
     let Some((lo, hi)) = span else { return (t, b) };
     let lo = lo.max(b);
     let hi = hi.min(t);

@@ -154,48 +154,6 @@ impl Detector {
         }
         self.conflict_detection(s, v, b_s, t_s).conflict()
     }
-
-    /// The parameters as bit patterns (kind first), for exact memo keys.
-    pub fn key_bits(&self) -> [u64; 5] {
-        match self {
-            Detector::Wcv(kind, t) => {
-                [*kind as u64, t.dthr_m.to_bits(), t.zthr_m.to_bits(), t.tthr_s.to_bits(), t.tcoa_s.to_bits()]
-            }
-            Detector::Cylinder { d_m, h_m } => [u64::MAX, d_m.to_bits(), h_m.to_bits(), 0, 0],
-        }
-    }
-
-    /// The part of [`Detector::conflict`] that does not depend on the window, for a detector
-    /// whose loss interval is one fixed interval of the line clipped to the window (the
-    /// cylinder); `None` for the WCV volumes, whose interval is computed from the window's start.
-    pub fn fixed_span(&self, s: Vect3, v: Vect3) -> Option<FixedSpan> {
-        match self {
-            Detector::Cylinder { d_m, h_m } => {
-                Some(FixedSpan { d_m: *d_m, h_m: *h_m, span: cd3d::span(*d_m, *h_m, s, v) })
-            }
-            Detector::Wcv(..) => None,
-        }
-    }
-}
-
-/// A cylinder's loss interval of one line before clipping ([`Detector::fixed_span`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FixedSpan {
-    d_m: f64,
-    h_m: f64,
-    span: Option<(f64, f64)>,
-}
-
-impl FixedSpan {
-    /// [`Detector::conflict`] of the cylinder and the line this span was made from (the same
-    /// result bit for bit: the same interval clipped the same way).
-    pub fn conflict(&self, s: Vect3, v: Vect3, b_s: f64, t_s: f64) -> bool {
-        if almost_equals(b_s, t_s) {
-            return cd3d::violation(self.d_m, self.h_m, s.linear(v, b_s), v);
-        }
-        let (lo, hi) = cd3d::clip(self.span, b_s, t_s);
-        ConflictData::from_interval(lo, hi).conflict()
-    }
 }
 
 fn horizontal_wcv(kind: WcvKind, t: &WcvTable, s: Vect3, v: Vect3) -> bool {
