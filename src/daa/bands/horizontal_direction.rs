@@ -91,41 +91,6 @@ fn rotate(v: Vect3, a: f64) -> Vect3 {
 }
 
 impl HorizontalDirection {
-    /// Any turn keeps the ownship within gs·t of its start, so it stays farther than the
-    /// detector's horizontal reach from the intruder when
-    /// min over t ∈ [0, T] of f(t) = |s_own − s_int(t)| − gs·t exceeds it.
-    ///
-    /// f is convex, so a golden-section search keeps a minimiser in its bracket [a, b]; f is
-    /// Lipschitz with L = |v_int| + gs, so min f ≥ f(m) − L·(b − a)/2 at the midpoint m. The
-    /// test uses that lower bound (with a relative margin for rounding): a sound filter.
-    fn out_of_reach(&self, q: &Query) -> bool {
-        const INV_PHI: f64 = 0.618_033_988_749_894_9;
-        let gs = self.own.v.gs();
-        let vi = q.intr.v.h();
-        let reach = q.det.horizontal_reach(gs + vi.norm());
-        let d0 = (self.own.s - q.intr.s).h();
-        let f = |t: f64| d0.linear(vi, -t).norm() - gs * t;
-        let (mut a, mut b) = (0.0, q.t);
-        let (mut x1, mut x2) = (b - INV_PHI * (b - a), a + INV_PHI * (b - a));
-        let (mut f1, mut f2) = (f(x1), f(x2));
-        for _ in 0..24 {
-            if f1 <= f2 {
-                (b, x2, f2) = (x2, x1, f1);
-                x1 = b - INV_PHI * (b - a);
-                f1 = f(x1);
-            } else {
-                (a, x1, f1) = (x1, x2, f2);
-                x2 = a + INV_PHI * (b - a);
-                f2 = f(x2);
-            }
-        }
-        let lipschitz = vi.norm() + gs;
-        let fmin = f(0.5 * (a + b)) - lipschitz * 0.5 * (b - a);
-        fmin > reach * (1.0 + 1e-9) + 1e-6
-    }
-}
-
-impl HorizontalDirection {
     /// State after turning for `t` s towards `right`, given (sin, cos) of the turn angle ±ω·t
     /// (the velocity is rotated by the same angle).
     fn turn_state(&self, t: f64, right: bool, sn: f64, cs: f64) -> TrafficState {
@@ -171,7 +136,7 @@ impl Family for HorizontalDirection {
     fn certainly_free(&self, q: &Query) -> bool {
         // The maneuver keeps the vertical path, so no vertical loss means no loss at all.
         let (s, v) = self.own.relative_to(q.intr);
-        q.rec.is_none() && (!q.det.vertical_loss_possible(s, v, q.t) || self.out_of_reach(q))
+        q.rec.is_none() && !q.det.vertical_loss_possible(s, v, q.t)
     }
     fn any_free_interval(&self, q: &Query) -> bool {
         if self.max_left + self.max_right >= 2 {
@@ -218,52 +183,5 @@ impl Family for HorizontalDirection {
     }
     fn recovery_enabled(&self, cfg: &Config) -> bool {
         cfg.recovery_hdir
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::daa::bands::Query;
-    use rand::{Rng, SeedableRng};
-
-    /// The out-of-reach filter is sound (it never passes a geometry whose sampled minimum of
-    /// f is within reach) and useful (it passes every geometry whose minimum clears the reach
-    /// by 0.1 %).
-    #[test]
-    fn out_of_reach_is_sound_and_tight() {
-        let (cfg, det, _) = super::super::noncoop_recovery_setup();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let (mut passed, mut clear) = (0, 0);
-        for _ in 0..3000 {
-            let mut v = || {
-                let (gs, trk): (f64, f64) = (rng.random_range(0.0..120.0), rng.random_range(0.0..TAU));
-                Vect3::new(gs * trk.sin(), gs * trk.cos(), 0.0)
-            };
-            let own = TrafficState { s: Vect3::new(0.0, 0.0, 1000.0), v: v() };
-            let vi = v();
-            let d = rng.random_range(0.0..40_000.0);
-            let a: f64 = rng.random_range(0.0..TAU);
-            let intr = TrafficState { s: Vect3::new(d * a.sin(), d * a.cos(), 1000.0), v: vi };
-            let f = HorizontalDirection::new(&cfg, &own);
-            let t = rng.random_range(1.0..200.0);
-            let q = Query { det: &det, rec: None, b: 0.0, t, intr: &intr };
-            let (gs, reach) = (own.v.gs(), det.horizontal_reach(own.v.gs() + vi.h().norm()));
-            let d0 = (own.s - intr.s).h();
-            let sampled = (0..=20_000)
-                .map(|k| {
-                    let tk = t * k as f64 / 20_000.0;
-                    d0.linear(vi.h(), -tk).norm() - gs * tk
-                })
-                .fold(f64::INFINITY, f64::min);
-            let out = f.out_of_reach(&q);
-            assert!(!out || sampled > reach, "passed with sampled min {sampled} ≤ reach {reach}");
-            if sampled > reach * 1.001 {
-                clear += 1;
-                assert!(out, "missed: sampled min {sampled}, reach {reach}, T {t}");
-            }
-            passed += usize::from(out);
-        }
-        assert!(clear > 300 && passed >= clear, "{passed} passed, {clear} clear");
     }
 }

@@ -120,16 +120,6 @@ impl Detector {
         }
     }
 
-    /// Horizontal distance beyond which the volume cannot be violated when the relative
-    /// horizontal speed is at most `max_rel_speed` (m): D + TTHR·|v| for the WCV volumes (from
-    /// τmod, tcpa or tep ≤ TTHR), D for the cylinder.
-    pub fn horizontal_reach(&self, max_rel_speed: f64) -> f64 {
-        match self {
-            Detector::Wcv(_, t) => t.dthr_m + t.tthr_s.max(0.0) * max_rel_speed,
-            Detector::Cylinder { d_m, .. } => *d_m,
-        }
-    }
-
     /// False only when no state with this vertical relative motion can lose separation in
     /// `[0, t_s]` whatever the horizontal motion (a sound filter for direction and speed
     /// maneuvers, which keep the vertical path).
