@@ -30,6 +30,7 @@ mod format;
 mod generate;
 mod model_file;
 mod pairing;
+mod resolve;
 mod sample;
 mod screen;
 mod shard;
