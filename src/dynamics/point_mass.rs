@@ -83,93 +83,15 @@ impl PointMass {
 
     /// State derivative `F(y, u)` (`avoidance.md` §4 items 1–7), with `V = max(1, v)`.
     pub fn rates(&self, s: &AircraftState, c: &Command) -> StateRates {
-        self.rates_memo(s, c, &mut TrigMemo::default())
+        let [f] = self.rates_lanes([s], [c], [&mut TrigMemo::default()]);
+        f
     }
 
-    /// [`PointMass::rates`], taking the sines and cosines of angles equal (bit for bit) to
-    /// those of the previous call on `memo` from it: most steps leave the pitch, and many the
-    /// bank or heading, unchanged, and the trig is most of the cost. Bit-identical.
-    #[inline]
-    pub fn rates_memo(&self, s: &AircraftState, c: &Command, memo: &mut TrigMemo) -> StateRates {
-        let l = &self.limits;
-        let g = G_FTPS2;
-        let v = s.v_ftps;
-        let vc = v.max(1.0);
-        let dv_cmd = c.dv_ftps2;
-        let v_dot = match self.speed_mode {
-            SpeedLimitMode::RateClamp => clamp(
-                clamp(dv_cmd, -l.dv_max_ftps2, l.dv_max_ftps2),
-                10.0 * (l.v_min_ftps - v),
-                10.0 * (l.v_max_ftps - v),
-            ),
-            SpeedLimitMode::StateClamp => dv_cmd,
-        };
-        let ((sth, cth), (sph, cph), (sps, cps)) = memo.trig(s);
-        // Reciprocals computed once (divisions dominate the step's cost).
-        let inv_cth = 1.0 / cth;
-        let tth = sth * inv_cth;
-        let inv_vc = 1.0 / vc;
-        let hd_now = v * sth;
-        let hdd_cmd = match c.vertical {
-            Vertical::AccelFtps2(a) => a,
-            Vertical::RateFtps(dh) => (clamp(dh, -l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
-            Vertical::Hold => (clamp(hd_now, -l.dh_max_ftps, l.dh_max_ftps) - hd_now) * INV_DT,
-        };
-        // Bank limit from the vertical demand (item 3).
-        let hdd_lim = hdd_cmd.min(vc * l.q_max_radps * cph * cth);
-        let d = vc * vc * l.q_max_radps * l.q_max_radps - 4.0 * g * dv_cmd * sth
-            + 4.0 * g * hdd_lim
-            + 4.0 * g * g * cth * cth;
-        // φ_lim = 0.98·acos(c). acos is only evaluated when the cheap lower bound
-        // acos(c) ≥ √(2(1 − c)) cannot show that the new bank stays inside the limit; the
-        // result is bit-identical either way (the limit only matters when it binds).
-        let cc = if d < 0.0 { Real::NAN } else { (-vc * l.q_max_radps + d.sqrt()) * inv_cth * (0.5 / g) };
-        let phi_max_of = |cc: Real| {
-            if d < 0.0 {
-                l.phi_max_rad
-            } else if cc.abs() < 1.0 {
-                l.phi_max_rad.min(0.98 * cc.acos())
-            } else {
-                0.0
-            }
-        };
-        // Pitch and yaw rates (items 4–5).
-        let q = clamp(
-            (hdd_cmd * inv_cth + g * cth * sph * sph - dv_cmd * tth) * inv_vc / cph,
-            -l.q_max_radps,
-            l.q_max_radps,
-        );
-        let r = clamp(g * sph * cth * inv_vc, -l.r_max_radps, l.r_max_radps);
-        let yaw = q * sph + r * cph;
-        let psi_dot = yaw * inv_cth;
-        // Roll rate (item 6).
-        let mut p = clamp(ROLL_GAIN * (c.dpsi_radps - psi_dot), -l.p_max_radps, l.p_max_radps);
-        let phi_new = (s.phi_rad + DT_S * p).abs();
-        let surely_inside = d < 0.0 && phi_new <= l.phi_max_rad
-            || cc.abs() < 1.0 && phi_new <= l.phi_max_rad.min(0.98 * (1.0 - 1e-12) * (2.0 * (1.0 - cc)).sqrt());
-        let phi_max = if surely_inside { l.phi_max_rad } else { phi_max_of(cc) };
-        if s.phi_rad + DT_S * p > phi_max {
-            p = (phi_max - s.phi_rad) * INV_DT;
-        } else if s.phi_rad + DT_S * p < -phi_max {
-            p = (-phi_max - s.phi_rad) * INV_DT;
-        }
-        StateRates {
-            v_dot_ftps2: v_dot,
-            n_dot_ftps: v * cth * cps,
-            e_dot_ftps: v * cth * sps,
-            h_dot_ftps: hd_now,
-            psi_dot_radps: psi_dot,
-            theta_dot_radps: q * cph - r * sph,
-            phi_dot_radps: p + q * sph * tth + r * cph * tth,
-        }
-    }
-
-    /// [`PointMass::rates_memo`] of `N` aircraft at once, lane by lane: the same operations in
-    /// the same order per lane (so each lane equals the one-aircraft call bit for bit; tested),
-    /// written statement by statement across the lanes so that the independent dependency
-    /// chains of two aircraft (divisions and square roots) overlap in the core instead of
-    /// running one after the other. (As the one-lane form of `rates_memo` it compiles to twice
-    /// the instructions, so `rates_memo` keeps its own body.)
+    /// [`PointMass::rates`] of `N` aircraft at once, each through its [`TrigMemo`]. The
+    /// equations are written once, statement by statement across the lanes: each lane runs the
+    /// same operations in the same order as a one-lane call (so the lanes are independent, bit
+    /// for bit), and the dependency chains of two aircraft (divisions and square roots)
+    /// overlap in the core instead of running one after the other.
     #[inline(always)]
     fn rates_lanes<const N: usize>(
         &self,
@@ -190,10 +112,8 @@ impl PointMass {
             ),
             SpeedLimitMode::StateClamp => dv_cmd[i],
         });
-        let mut trig = [((0.0, 1.0), (0.0, 1.0), (0.0, 1.0)); N];
-        for (i, m) in memo.into_iter().enumerate() {
-            trig[i] = m.trig(s[i]);
-        }
+        let mut memo = memo;
+        let trig: [_; N] = std::array::from_fn(|i| memo[i].trig(s[i]));
         let (sth, cth) = (lane::<N>(|i| trig[i].0.0), lane::<N>(|i| trig[i].0.1));
         let (sph, cph) = (lane::<N>(|i| trig[i].1.0), lane::<N>(|i| trig[i].1.1));
         let (sps, cps) = (lane::<N>(|i| trig[i].2.0), lane::<N>(|i| trig[i].2.1));
@@ -271,10 +191,10 @@ impl PointMass {
         self.step_memo(s, c, &mut TrigMemo::default())
     }
 
-    /// [`PointMass::step_memo`] of `N` aircraft at once ([`PointMass::rates_lanes`]): each
-    /// equals its own `step_memo` bit for bit, and the computations overlap. Always inlined:
-    /// with two callers (the nominal and the general loop) the compiler kept it out of line,
-    /// and the sweep then took 6 % more instructions.
+    /// [`PointMass::step_memo`] of `N` aircraft at once, the rates written statement by
+    /// statement across the lanes: each equals its own `step_memo` bit for bit, and the
+    /// computations overlap. Always inlined: left to itself the compiler keeps it out of line
+    /// for its two callers in the sim, which costs the sweep 6 % more instructions.
     #[inline(always)]
     pub fn step_memo_lanes<const N: usize>(
         &self,
@@ -289,12 +209,13 @@ impl PointMass {
         f
     }
 
-    /// [`PointMass::step`] through a [`TrigMemo`] ([`PointMass::rates_memo`]); keep one memo
+    /// [`PointMass::step`] through a [`TrigMemo`], which reuses the sines and cosines of
+    /// angles equal (bit for bit) to those of the previous step: most steps leave the pitch,
+    /// and many the bank or heading, unchanged, and the trig is most of the cost. Keep one memo
     /// per aircraft along its track. Bit-identical.
     #[inline]
     pub fn step_memo(&self, s: &mut AircraftState, c: &Command, memo: &mut TrigMemo) -> StateRates {
-        let f = self.rates_memo(s, c, memo);
-        self.advance(s, &f);
+        let [f] = self.step_memo_lanes(std::array::from_mut(s), [c], std::array::from_mut(memo));
         f
     }
 
@@ -400,7 +321,7 @@ mod tests {
             hits += usize::from(th == s.theta_rad && ph == s.phi_rad && ps == s.psi_rad);
             s = AircraftState { theta_rad: th, phi_rad: ph, psi_rad: ps, v_ftps: rng.random_range(2.0..400.0), ..s };
             let c = Command::scripted(rng.random_range(-20.0..20.0), rng.random_range(-0.1..0.1), 0.0);
-            let (want, got) = (m.rates(&s, &c), m.rates_memo(&s, &c, &mut memo));
+            let (want, [got]) = (m.rates(&s, &c), m.rates_lanes([&s], [&c], [&mut memo]));
             let bits = |f: &StateRates| {
                 [
                     f.v_dot_ftps2,
