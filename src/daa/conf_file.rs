@@ -145,22 +145,31 @@ impl Entry {
     }
 }
 
-fn split_line(raw: &str) -> Option<Option<(String, String, String)>> {
+/// One line of a `.conf` file.
+enum Line {
+    /// Empty or a `#` comment.
+    Blank,
+    /// `key = value [unit]` (unit empty when absent).
+    Setting { key: String, value: String, unit: String },
+    /// Anything else: no `=`, or a unit bracket left open.
+    Malformed,
+}
+
+fn split_line(raw: &str) -> Line {
     let line = raw.trim();
     if line.is_empty() || line.starts_with('#') {
-        return Some(None);
+        return Line::Blank;
     }
-    let (key, rest) = line.split_once('=')?;
+    let Some((key, rest)) = line.split_once('=') else { return Line::Malformed };
     let rest = rest.trim();
     let (value, unit) = match rest.find('[') {
         Some(i) => {
-            let unit = rest[i + 1..].trim_end();
-            let unit = unit.strip_suffix(']')?;
+            let Some(unit) = rest[i + 1..].trim_end().strip_suffix(']') else { return Line::Malformed };
             (rest[..i].trim(), unit.trim())
         }
         None => (rest, ""),
     };
-    Some(Some((key.trim().to_string(), value.to_string(), unit.to_string())))
+    Line::Setting { key: key.trim().to_string(), value: value.to_string(), unit: unit.to_string() }
 }
 
 /// Reads a `.conf` file.
@@ -175,11 +184,11 @@ pub fn parse(text: &str, path: &Path) -> Result<Config, ConfFileError> {
     let mut entries = Vec::new();
     for (i, raw) in text.lines().enumerate() {
         match split_line(raw) {
-            None => {
+            Line::Malformed => {
                 return Err(Located::new(Location::file(path).at_line(i + 1), ConfError::Syntax(raw.to_string())));
             }
-            Some(None) => {}
-            Some(Some((key, value, unit))) => entries.push(Entry { line: i + 1, key, value, unit }),
+            Line::Blank => {}
+            Line::Setting { key, value, unit } => entries.push(Entry { line: i + 1, key, value, unit }),
         }
     }
     let at = |e: &Entry| Location::file(path).at_line(e.line).with_field(e.key.clone());
