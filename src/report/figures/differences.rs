@@ -13,9 +13,9 @@ use std::collections::HashMap;
 use std::rc::Rc;
 
 use super::super::plot::{BarChart, BarSeries, Chart, Figure, PlotError};
-use super::super::results::{ConfigurationRow, EncounterRow, ResultsDir};
+use super::super::results::{ConfigurationRow, EncounterRow, ResultsDir, ResultsError};
 use super::{BAR_SIZE, Grid, ValueRow, Writer, X_GRID_LABEL, find, slug};
-use crate::metrics::{BootstrapConfig, PairedOutcome, Pairing, ratio_difference};
+use crate::metrics::{BootstrapConfig, DifferenceError, PairedOutcome, Pairing, ratio_difference};
 use crate::study::bootstrap_seed;
 
 /// Resamples of the difference intervals (avoidance.md §5.4: B ≥ 1000).
@@ -24,17 +24,36 @@ const RESAMPLES: usize = 1000;
 /// Per-encounter rows by configuration id, read once.
 struct Encounters<'r> {
     results: &'r ResultsDir,
-    cache: HashMap<String, Result<Rc<[EncounterRow]>, String>>,
+    cache: HashMap<String, Result<Rc<[EncounterRow]>, Rc<ResultsError>>>,
 }
 
 impl Encounters<'_> {
-    fn of(&mut self, config_id: &str) -> Result<Rc<[EncounterRow]>, String> {
+    fn of(&mut self, config_id: &str) -> Result<Rc<[EncounterRow]>, NoWhisker> {
         let results = self.results;
         self.cache
             .entry(config_id.to_string())
-            .or_insert_with(|| results.encounters(config_id).map(Rc::from).map_err(|e| e.to_string()))
+            .or_insert_with(|| results.encounters(config_id).map(Rc::from).map_err(Rc::new))
             .clone()
+            .map_err(NoWhisker::Encounters)
     }
+}
+
+/// Why a difference bar has no whisker (the report's note).
+#[derive(Debug, thiserror::Error)]
+enum NoWhisker {
+    /// A per-encounter file is missing or unreadable (its message names the file).
+    #[error("{0}")]
+    Encounters(Rc<ResultsError>),
+    /// The bootstrap has no interval.
+    #[error("{minuend} − {subtrahend}: {error}")]
+    Bootstrap {
+        /// Configuration of RR(a).
+        minuend: String,
+        /// Configuration of RR(b).
+        subtrahend: String,
+        /// Why (in the message, not the `source()`).
+        error: DifferenceError,
+    },
 }
 
 /// NMAC indicators of rows.
@@ -55,7 +74,7 @@ fn interval(
     a: &ConfigurationRow,
     b: &ConfigurationRow,
     pairing: Pairing,
-) -> Result<(f64, f64), String> {
+) -> Result<(f64, f64), NoWhisker> {
     let (ra, rb) = (enc.of(&a.config_id)?, enc.of(&b.config_id)?);
     let (pa, pb) = match pairing {
         Pairing::SameEncounters => {
@@ -69,7 +88,11 @@ fn interval(
         seed: bootstrap_seed(seed, &format!("{}-minus-{}", a.config_id, b.config_id)),
         ..Default::default()
     };
-    let d = ratio_difference(&pa, &pb, pairing, &cfg).map_err(|e| format!("{} − {}: {e}", a.config_id, b.config_id))?;
+    let d = ratio_difference(&pa, &pb, pairing, &cfg).map_err(|error| NoWhisker::Bootstrap {
+        minuend: a.config_id.clone(),
+        subtrahend: b.config_id.clone(),
+        error,
+    })?;
     Ok((d.ci.lo, d.ci.hi))
 }
 
@@ -107,7 +130,8 @@ fn series(
                     ci.push(match interval(&mut enc, seed, x, y, pairing) {
                         Ok(lh) if both_defined => Some(lh),
                         Ok(_) => None,
-                        Err(m) => {
+                        Err(e) => {
+                            let m = e.to_string();
                             if !skipped.contains(&m) {
                                 skipped.push(m);
                             }

@@ -10,7 +10,7 @@
 
 use rayon::prelude::*;
 
-use super::super::results::{NmacOutcomes, ResultsDir, read_nmac_outcomes};
+use super::super::results::{NmacOutcomes, ResultsDir, ResultsError, read_nmac_outcomes};
 use super::levels::{ENCOUNTER_SET, Space};
 use crate::metrics::{BootstrapConfig, IndexedOutcome, shared_replicates};
 use crate::study::bootstrap_seed;
@@ -47,11 +47,11 @@ pub fn replicate(results: &ResultsDir, space: &Space<'_>) -> Replicates {
     let mut out = Replicates { per_config: vec![None; n], notes: Vec::new(), files_read: 0 };
     for set in space.levels(set_col) {
         let members: Vec<usize> = (0..n).filter(|&i| space.value(i, set_col) == set).collect();
-        let read: Vec<Result<NmacOutcomes, String>> = members
+        let read: Vec<Result<NmacOutcomes, ResultsError>> = members
             .par_iter()
             .map(|&i| {
                 let id = &space.rows[i].config_id;
-                read_nmac_outcomes(&results.encounters_path(id)).map_err(|e| e.to_string())
+                read_nmac_outcomes(&results.encounters_path(id))
             })
             .collect();
         let mut ok: Vec<(usize, NmacOutcomes)> = Vec::new();

@@ -13,9 +13,9 @@ pub enum MeshError {
         /// The extension found.
         ext: String,
     },
-    /// The OBJ parser (tobj) rejected the file.
+    /// The OBJ parser (tobj) rejected the file (its error in the message, not the `source()`).
     #[error("OBJ parse error: {0}")]
-    Obj(String),
+    Obj(tobj::LoadError),
     /// A record could not be parsed (STL, OBJ pre-scan).
     #[error("malformed record {text:?} (expected {expected})")]
     Malformed {

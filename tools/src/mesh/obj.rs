@@ -15,7 +15,7 @@ pub fn parse_obj(text: &str, path: &Path) -> Result<Mesh, Located<MeshError>> {
     let mut reader = std::io::BufReader::new(text.as_bytes());
     // Materials are irrelevant to silhouettes: ignore any mtllib.
     let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| Err(tobj::LoadError::GenericFailure))
-        .map_err(|e| Located::new(Location::file(path), MeshError::Obj(e.to_string())))?;
+        .map_err(|e| Located::new(Location::file(path), MeshError::Obj(e)))?;
     let mut mesh = Mesh::default();
     for m in &models {
         let part = Mesh {
