@@ -104,6 +104,13 @@ pub(crate) fn sin_cos_poly(x: Real) -> (Real, Real) {
     let kb = x * std::f64::consts::FRAC_2_PI + ROUND_MAGIC;
     let kf = kb - ROUND_MAGIC;
     let q = kb.to_bits();
+    reduced_sin_cos(x, kf, q)
+}
+
+/// (sin x, cos x) from the nearest quadrant `kf` = k (as a float) and its bits `q` (k mod 4
+/// in the low bits): x − k·π/2 in two parts, the polynomials, the quadrant's swap and signs.
+#[inline(always)]
+fn reduced_sin_cos(x: Real, kf: Real, q: u64) -> (Real, Real) {
     // x − k·head is exact (Sterbenz); the tail's product and subtraction are carried in δ.
     let r1 = x - kf * PIO2_HI;
     let w = kf * PIO2_LO;
@@ -138,19 +145,7 @@ pub fn atan2(y: Real, x: Real) -> Real {
     let swap = one_if(ay > ax);
     let (mn, mx) = (ax.min(ay), ax.max(ay));
     let big = one_if(mn > 0.5 * mx);
-    // t ∈ [0, ½] directly, or (t − 1)/(t + 1) ∈ (−⅓, 0] (exact numerator by Sterbenz);
-    // multiplying by 0.0 or 1.0 selects without a branch.
-    let num = mn - big * mx;
-    let den = mx + big * mn;
-    let t = num / if den == 0.0 { 1.0 } else { den };
-    let z = t * t;
-    let z2 = z * z;
-    let z4 = z2 * z2;
-    let z8 = z4 * z4;
-    let q0 = (A[0] + A[1] * z) + (A[2] + A[3] * z) * z2;
-    let q1 = (A[4] + A[5] * z) + (A[6] + A[7] * z) * z2;
-    let q2 = (A[8] + A[9] * z) + (A[10] + A[11] * z) * z2;
-    let p = t + t * z * ((q0 + q1 * z4) + q2 * z8);
+    let p = reduced_atan(mn, mx, big);
     // Result = m·π/4 ± p: |y| > |x| reflects about π/4 (m → 2 − m, sign flips), x < 0 about
     // π/2 (m → 4 − m, sign flips). m ∈ {0, …, 4} and the sign as exact small-integer floats.
     let xneg = one_if(x.is_sign_negative());
@@ -161,8 +156,26 @@ pub fn atan2(y: Real, x: Real) -> Real {
     a.copysign(y)
 }
 
-/// The previous implementation (integer quadrant, octant tables), kept as the oracle of the
-/// exact rewrites in `sin_cos_poly` and `atan2`.
+/// atan of the reduced argument: t = mn/mx when `big` = 0, (mn − mx)/(mx + mn) when `big` = 1
+/// (mn ≤ mx, both ≥ 0). t ∈ [0, ½] directly, or (t − 1)/(t + 1) ∈ (−⅓, 0] (exact numerator by
+/// Sterbenz); multiplying by 0.0 or 1.0 selects without a branch.
+#[inline(always)]
+fn reduced_atan(mn: Real, mx: Real, big: Real) -> Real {
+    let num = mn - big * mx;
+    let den = mx + big * mn;
+    let t = num / if den == 0.0 { 1.0 } else { den };
+    let z = t * t;
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let z8 = z4 * z4;
+    let q0 = (A[0] + A[1] * z) + (A[2] + A[3] * z) * z2;
+    let q1 = (A[4] + A[5] * z) + (A[6] + A[7] * z) * z2;
+    let q2 = (A[8] + A[9] * z) + (A[10] + A[11] * z) * z2;
+    t + t * z * ((q0 + q1 * z4) + q2 * z8)
+}
+
+/// The integer-quadrant sine/cosine (same reduction and polynomials, quadrant by conversion)
+/// and the octant-table arctangent: the oracles of the branch-free `sin_cos_poly` and `atan2`.
 #[cfg(test)]
 mod previous {
     #![allow(clippy::all)]
@@ -191,18 +204,6 @@ mod previous {
         0.0,
     ];
 
-    /// Flips the sign of `x` when bit 1 of `q` is set.
-    #[inline(always)]
-    fn flip_if_bit1(x: Real, q: u64) -> Real {
-        Real::from_bits(x.to_bits() ^ ((q & 2) << 62))
-    }
-
-    /// `b` where `mask` is all ones, `a` where it is zero (bitwise blend, no branch).
-    #[inline(always)]
-    fn blend(a: Real, b: Real, mask: u64) -> Real {
-        Real::from_bits((a.to_bits() & !mask) | (b.to_bits() & mask))
-    }
-
     /// (sin x, cos x). See the module documentation for the accuracy contract.
     #[inline]
     pub(super) fn sin_cos(x: Real) -> (Real, Real) {
@@ -212,24 +213,7 @@ mod previous {
         }
         let kf = (x * std::f64::consts::FRAC_2_PI + ROUND_MAGIC) - ROUND_MAGIC;
         let q = kf as i64 as u64;
-        // x − k·head is exact (Sterbenz); the tail's product and subtraction are carried in δ.
-        let r1 = x - kf * PIO2_HI;
-        let w = kf * PIO2_LO;
-        let r = r1 - w;
-        let delta = (r1 - r) - w;
-        let z = r * r;
-        // Estrin form: short dependency chains (the look is latency-bound).
-        let z2 = z * z;
-        let z4 = z2 * z2;
-        let ps = (S[0] + S[1] * z) + (S[2] + S[3] * z) * z2 + (S[4] + S[5] * z) * z4;
-        let pc = (C[0] + C[1] * z) + (C[2] + C[3] * z) * z2 + (C[4] + C[5] * z) * z4;
-        let s = r + (r * z * ps + delta * (1.0 - 0.5 * z));
-        let hz = 0.5 * z;
-        let wc = 1.0 - hz;
-        let c = wc + (((1.0 - wc) - hz) + (z2 * pc - r * delta));
-        // Odd quadrants swap sine and cosine.
-        let odd = 0u64.wrapping_sub(q & 1);
-        (flip_if_bit1(blend(s, c, odd), q), flip_if_bit1(blend(c, s, odd), q.wrapping_add(1)))
+        reduced_sin_cos(x, kf, q)
     }
 
     /// atan2(y, x) in rad, (−π, π]. See the module documentation for the accuracy contract.
@@ -239,20 +223,7 @@ mod previous {
         let swap = u64::from(ay > ax);
         let (mn, mx) = (ax.min(ay), ax.max(ay));
         let big = u64::from(mn > 0.5 * mx);
-        let bigf = big as Real;
-        // t ∈ [0, ½] directly, or (t − 1)/(t + 1) ∈ (−⅓, 0] (exact numerator by Sterbenz);
-        // multiplying by 0.0 or 1.0 selects without a branch.
-        let num = mn - bigf * mx;
-        let den = mx + bigf * mn;
-        let t = num / if den == 0.0 { 1.0 } else { den };
-        let z = t * t;
-        let z2 = z * z;
-        let z4 = z2 * z2;
-        let z8 = z4 * z4;
-        let q0 = (A[0] + A[1] * z) + (A[2] + A[3] * z) * z2;
-        let q1 = (A[4] + A[5] * z) + (A[6] + A[7] * z) * z2;
-        let q2 = (A[8] + A[9] * z) + (A[10] + A[11] * z) * z2;
-        let p = t + t * z * ((q0 + q1 * z4) + q2 * z8);
+        let p = reduced_atan(mn, mx, big as Real);
         // Result = m·π/4 ± p: |y| > |x| reflects about π/4 (m → 2 − m, sign flips), x < 0 about
         // π/2 (m → 4 − m, sign flips).
         let xneg = x.to_bits() >> 63;

@@ -44,6 +44,20 @@ pub struct Query<'a> {
     pub intr: &'a TrafficState,
 }
 
+/// Index steps of a speed family (horizontal or vertical speed) from its current value to a
+/// bound `range` away.
+pub(super) fn speed_steps(range: f64, step: f64) -> i64 {
+    ((range / step).ceil() as i64).max(0)
+}
+
+/// The values of a speed family's index run [lo, hi] (value `v0 + k·step` at index k),
+/// clipped to its domain [min, max]; empty when nothing is left.
+pub(super) fn speed_interval(v0: f64, step: f64, lo: i64, hi: i64, (min, max): (f64, f64)) -> Vec<(f64, f64)> {
+    let a = (v0 + lo as f64 * step).max(min);
+    let b = (v0 + hi as f64 * step).min(max);
+    if a < b { vec![(a, b)] } else { Vec::new() }
+}
+
 fn violates(det: &Detector, own: &TrafficState, intr: &TrafficState, t: f64) -> bool {
     let it = intr.linear(t);
     det.violation(own.s - it.s, own.v - it.v)

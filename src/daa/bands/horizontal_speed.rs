@@ -2,7 +2,7 @@
 //! gs ± k·step (τ = step/accel), then constant; values clipped to [min_hs, max_hs].
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs, speed_interval, speed_steps};
 use crate::daa::config::Config;
 use crate::daa::state::TrafficState;
 use crate::daa::vect::Vect3;
@@ -42,8 +42,7 @@ impl Kinematic for HorizontalSpeed {
         if self.accel > 0.0 { self.step / self.accel } else { 0.0 }
     }
     fn max_steps(&self, up: bool) -> i64 {
-        let r = if up { self.max - self.gs } else { self.gs - self.min };
-        ((r / self.step).ceil() as i64).max(0)
+        speed_steps(if up { self.max - self.gs } else { self.gs - self.min }, self.step)
     }
     fn trajectory(&self, t: f64, up: bool) -> TrafficState {
         let a = if up { self.accel } else { -self.accel };
@@ -80,9 +79,7 @@ impl Family for HorizontalSpeed {
         monotone_all_free(self, q)
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
-        let a = (self.gs + lo as f64 * self.step).max(self.min);
-        let b = (self.gs + hi as f64 * self.step).min(self.max);
-        if a < b { vec![(a, b)] } else { Vec::new() }
+        speed_interval(self.gs, self.step, lo, hi, self.domain())
     }
     fn domain(&self) -> (f64, f64) {
         (self.min, self.max)

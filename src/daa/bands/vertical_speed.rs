@@ -2,7 +2,7 @@
 //! (τ = step/accel), then constant; values clipped to [min_vs, max_vs].
 
 use super::Family;
-use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs};
+use super::core::{Kinematic, Query, monotone_all_free, monotone_any_free, monotone_runs, speed_interval, speed_steps};
 use crate::daa::config::Config;
 use crate::daa::state::TrafficState;
 use crate::daa::vect::Vect3;
@@ -30,8 +30,7 @@ impl Kinematic for VerticalSpeed {
     }
     fn max_steps(&self, up: bool) -> i64 {
         let vz = self.own.v.z;
-        let r = if up { self.max - vz } else { vz - self.min };
-        ((r / self.step).ceil() as i64).max(0)
+        speed_steps(if up { self.max - vz } else { vz - self.min }, self.step)
     }
     fn trajectory(&self, t: f64, up: bool) -> TrafficState {
         let a = if up { self.accel } else { -self.accel };
@@ -67,10 +66,7 @@ impl Family for VerticalSpeed {
         monotone_all_free(self, q)
     }
     fn to_real(&self, lo: i64, hi: i64) -> Vec<(f64, f64)> {
-        let vz = self.own.v.z;
-        let a = (vz + lo as f64 * self.step).max(self.min);
-        let b = (vz + hi as f64 * self.step).min(self.max);
-        if a < b { vec![(a, b)] } else { Vec::new() }
+        speed_interval(self.own.v.z, self.step, lo, hi, self.domain())
     }
     fn domain(&self) -> (f64, f64) {
         (self.min, self.max)
