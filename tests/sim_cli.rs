@@ -205,5 +205,5 @@ fn run_cli_alerted_search_switches_beta_after_the_alert() {
     assert!(get("mit_own_t_acq_s") > 77.0, "{}", get("mit_own_t_acq_s"));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(tmp.path().join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["config"]["beta_alerted"], 40000.0);
+    assert_eq!(summary["config"]["beta_alerted_per_sr_s"], 40000.0);
 }

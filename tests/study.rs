@@ -62,6 +62,17 @@ pub fn daa_conf() -> Option<PathBuf> {
     reference::path("daidalus-v2.0.1/DEGAS_noncoop.conf")
 }
 
+/// An error and its sources, as the command line prints them (`a: b: c`).
+fn chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        s = format!("{s}: {c}");
+        cause = c.source();
+    }
+    s
+}
+
 fn parse_err(text: &str) -> String {
     match Experiment::parse(text, Path::new("exp.toml")) {
         Ok(_) => panic!("accepted:\n{text}"),
@@ -96,7 +107,7 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
         ),
         (
             with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [0.0, 5.0]"),
-            "exp.toml: line 12: field axes.visual_range_nmi: 0 (expected a finite visual range > 0 nmi)",
+            "exp.toml: line 12: field axes.visual_range_nmi: 0 (expected R > 0 nmi, inf for no attenuation)",
         ),
         (
             with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [2.0]\nbeta_per_sr_s = [4250.0]"),
@@ -122,14 +133,17 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
             with("scan = \"weighted\"", "scan = \"weighted\"\narea_source = \"paper\""),
             "exp.toml: line 10: field fixed.area_source: `paper` is not a declared area source (expected `seebeseen`, `degas` or a [[area_source]] name)",
         ),
-        (with("seed = 5", "seed = \"five\""), "exp.toml: line 2: invalid type: string \"five\", expected u64"),
+        (
+            with("seed = 5", "seed = \"five\""),
+            "exp.toml: line 2: field seed: invalid type: string \"five\", expected u64",
+        ),
         (
             with("bootstrap_resamples = 100", "bootstrap_resamples = 0"),
             "exp.toml: line 3: field bootstrap_resamples: 0 (expected ≥ 1; 1000 or more for study-grade CIs)",
         ),
         (
             with("generator = \"synthetic\"", "generator = \"mitll\""),
-            "exp.toml: line 17: unknown variant `mitll`, expected `synthetic` or `mit-ll`",
+            "exp.toml: line 17: field encounter_set[0].generator: unknown variant `mitll`, expected `synthetic` or `mit-ll`",
         ),
         (
             base.split("[[encounter_set]]").next().unwrap().to_string(),
@@ -138,6 +152,22 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
         (
             with("scan = \"weighted\"", "scan = \"weighted\"\ndelay_s = -1.0"),
             "exp.toml: line 10: field fixed.delay_s: -1 (expected a finite delay ≥ 0 s)",
+        ),
+        (
+            with("scan = \"weighted\"", "scan = \"weighted\"\nfov = \"wide\""),
+            "exp.toml: line 10: field fixed.fov: `wide` (expected one of study, degas, unlimited or four numbers LEFT,RIGHT,UP,DOWN",
+        ),
+        (
+            with("scan = \"weighted\"", "scan = \"weighted\"\nfov = \"120,80,95,17\""),
+            "exp.toml: line 10: field fixed.fov: `120,80,95,17`: UP 95 is outside 0–90°",
+        ),
+        (
+            with("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [2.0]\npilot = [\"stochastic\", \"random\"]"),
+            "exp.toml: line 13: field axes.pilot: `random` (expected one of stochastic, deterministic)",
+        ),
+        (
+            with("beta_per_sr_s = 17000.0", "beta_per_sr_s = nan"),
+            "exp.toml: line 8: field fixed.beta_per_sr_s: NaN (expected finite β ≥ 0 sr⁻¹·s⁻¹)",
         ),
     ];
     for (text, want) in &cases {
@@ -152,17 +182,19 @@ fn unknown_airframes_and_missing_files_fail_before_any_work() {
     let base = small_toml(Path::new("/nonexistent/DEGAS_noncoop.conf"), 10, 5);
     let dir = tempfile::tempdir().unwrap();
     let exp = Experiment::parse(&base, Path::new("exp.toml")).unwrap();
-    let e = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err().to_string();
+    let e = chain(&prepare(&exp, &dir.path().join("exp.toml")).unwrap_err());
     assert!(e.starts_with("daa_config: /nonexistent/DEGAS_noncoop.conf"), "{e}");
     let Some(daa) = daa_conf() else { return };
     let text = small_toml(&daa, 10, 5).replace("scan = \"weighted\"", "scan = \"weighted\"\nownship = \"zz99\"");
     let exp = Experiment::parse(&text, Path::new("exp.toml")).unwrap();
-    let e = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err().to_string();
-    assert!(e.contains("unknown aircraft type \"zz99\""), "{e}");
+    let e = chain(&prepare(&exp, &dir.path().join("exp.toml")).unwrap_err());
+    assert!(e.starts_with("area source `seebeseen`: unknown aircraft type \"zz99\""), "{e}");
     let text = small_toml(&daa, 10, 5).replace("encounter_config = \"fixed-wing\"", "encounter_config = \"nope.toml\"");
     let exp = Experiment::parse(&text, Path::new("exp.toml")).unwrap();
-    let e = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err().to_string();
-    assert!(e.contains("encounter set `fixed-wing`") && e.contains("nope.toml"), "{e}");
+    let err = prepare(&exp, &dir.path().join("exp.toml")).unwrap_err();
+    assert_eq!(err.to_string(), format!("{}: encounter set `fixed-wing`", dir.path().join("exp.toml").display()));
+    let e = chain(&err);
+    assert!(e.contains("nope.toml") && e.matches("nope.toml").count() == 1, "{e}");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
 }
 
@@ -268,7 +300,7 @@ fn a_rerun_resumes_recomputing_only_lost_chunks_and_guards_the_experiment() {
 /// NMACs) with the extra `[fixed]` lines.
 fn trend_sweep(daa: &Path, fixed: &str, count: u64) -> BTreeMap<String, (f64, usize)> {
     let tmp = tempfile::tempdir().unwrap();
-    let fw = seebeseen::study::scenario::BUILTIN_ENCOUNTER_CONFIGS[0].1;
+    let fw = seebeseen::study::sets::BUILTIN_ENCOUNTER_CONFIGS[0].1;
     let conflicts = fw
         .replace("hmd_edges_ft = [-2000.0, -500.0, 500.0, 2000.0]", "hmd_edges_ft = [-450.0, 0.0, 450.0]")
         .replace("hmd_proportions = [1.0, 1.0, 1.0]", "hmd_proportions = [1.0, 1.0]")

@@ -129,10 +129,21 @@ mod tests {
         assert!(e1(-1.0).is_nan());
     }
 
+    /// One Simpson panel [a, b]: its end and midpoint values and its estimate `s`.
+    #[derive(Clone, Copy)]
+    struct Panel {
+        a: f64,
+        b: f64,
+        fa: f64,
+        fm: f64,
+        fb: f64,
+        s: f64,
+    }
+
     /// Adaptive Simpson quadrature, absolute tolerance `tol`.
     fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
-        #[allow(clippy::too_many_arguments)]
-        fn rec(f: &dyn Fn(f64) -> f64, a: f64, b: f64, fa: f64, fm: f64, fb: f64, s: f64, tol: f64, d: u32) -> f64 {
+        fn rec(f: &dyn Fn(f64) -> f64, p: Panel, tol: f64, d: u32) -> f64 {
+            let Panel { a, b, fa, fm, fb, s } = p;
             let m = 0.5 * (a + b);
             let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
             let (flm, frm) = (f(lm), f(rm));
@@ -141,10 +152,12 @@ mod tests {
             if d == 0 || (sl + sr - s).abs() <= 15.0 * tol {
                 return sl + sr + (sl + sr - s) / 15.0;
             }
-            rec(f, a, m, fa, flm, fm, sl, tol / 2.0, d - 1) + rec(f, m, b, fm, frm, fb, sr, tol / 2.0, d - 1)
+            let left = Panel { a, b: m, fa, fm: flm, fb: fm, s: sl };
+            let right = Panel { a: m, b, fa: fm, fm: frm, fb, s: sr };
+            rec(f, left, tol / 2.0, d - 1) + rec(f, right, tol / 2.0, d - 1)
         }
         let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
-        rec(f, a, b, fa, fm, fb, (b - a) / 6.0 * (fa + 4.0 * fm + fb), tol, 50)
+        rec(f, Panel { a, b, fa, fm, fb, s: (b - a) / 6.0 * (fa + 4.0 * fm + fb) }, tol, 50)
     }
 
     #[test]

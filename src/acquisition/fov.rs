@@ -1,4 +1,9 @@
-//! Cockpit field of view and crew search intensities (spec `visual-acquisition.md` §1.3).
+//! Cockpit field of view and crew search intensities (spec `visual-acquisition.md` §1.3):
+//! the limits themselves ([`FieldOfView`], one range rule per angle) and how experiments and
+//! flags name them ([`Fov`]: a preset or four custom angles).
+
+use std::fmt;
+use std::str::FromStr;
 
 use super::AcquisitionError;
 use crate::math::Real;
@@ -34,16 +39,27 @@ impl FieldOfView {
     /// No limit at all (ATC-151: every direction visible).
     pub const UNLIMITED: Self = Self { left_deg: 180.0, right_deg: 180.0, up_deg: 90.0, down_deg: 90.0 };
 
+    /// Largest left or right limit, deg.
+    pub const MAX_SIDE_DEG: Real = 180.0;
+    /// Largest up or down limit, deg.
+    pub const MAX_VERTICAL_DEG: Real = 90.0;
+
+    /// Whether `deg` is a valid limit with maximum `max_deg`: in [0, max] (NaN never).
+    pub fn limit_ok(deg: Real, max_deg: Real) -> bool {
+        (0.0..=max_deg).contains(&deg)
+    }
+
     /// Checks the limits are within range.
     pub fn validate(&self) -> Result<(), AcquisitionError> {
         for (field, v, max) in [
-            ("fov.left_deg", self.left_deg, 180.0),
-            ("fov.right_deg", self.right_deg, 180.0),
-            ("fov.up_deg", self.up_deg, 90.0),
-            ("fov.down_deg", self.down_deg, 90.0),
+            ("fov.left_deg", self.left_deg, Self::MAX_SIDE_DEG),
+            ("fov.right_deg", self.right_deg, Self::MAX_SIDE_DEG),
+            ("fov.up_deg", self.up_deg, Self::MAX_VERTICAL_DEG),
+            ("fov.down_deg", self.down_deg, Self::MAX_VERTICAL_DEG),
         ] {
-            if !(0.0..=max).contains(&v) {
-                let expected = if max == 180.0 { "a limit in [0, 180] deg" } else { "a limit in [0, 90] deg" };
+            if !Self::limit_ok(v, max) {
+                let expected =
+                    if max == Self::MAX_SIDE_DEG { "a limit in [0, 180] deg" } else { "a limit in [0, 90] deg" };
                 return Err(AcquisitionError::OutOfRange { field, value: v, expected });
             }
         }
@@ -65,6 +81,150 @@ impl FieldOfView {
     #[inline]
     fn elevation_ok(&self, elevation_deg: Real) -> bool {
         elevation_deg >= -self.down_deg && elevation_deg <= self.up_deg
+    }
+}
+
+/// How experiments (`fov = "study"`) and flags (`--fov 120,80,15,17`) name a field of view:
+/// a preset, or four custom limits `LEFT,RIGHT,UP,DOWN` in degrees. Both spellings parse with
+/// [`FromStr`] and print back with [`Display`](fmt::Display) as written (numbers as Rust `{}`
+/// of f64).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Fov {
+    /// The study's: left 120°, right 80°, up 15°, down 17° (default).
+    #[default]
+    Study,
+    /// The DEGAS class defaults: left 110°, right 90°, up 35°, down 20°.
+    Degas,
+    /// No limit at all.
+    Unlimited,
+    /// Custom limits (validated).
+    Custom(FieldOfView),
+}
+
+/// What `LEFT,RIGHT,UP,DOWN` means, as messages say it after "expected".
+const FOV_EXPECTED: &str = "study, degas, unlimited or four numbers LEFT,RIGHT,UP,DOWN in degrees (left and right \
+                            0–180, up and down 0–90), e.g. 120,80,15,17";
+
+/// A field of view that does not parse (every message names the text and what is expected).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FovError {
+    /// Not a preset name (and no comma-separated values).
+    #[error("`{found}` (expected one of {FOV_EXPECTED})")]
+    Unknown {
+        /// The text.
+        found: String,
+    },
+    /// Neither a preset nor four values.
+    #[error("`{found}`: {count} values (expected {FOV_EXPECTED})")]
+    Count {
+        /// The text.
+        found: String,
+        /// Comma-separated values found.
+        count: usize,
+    },
+    /// A value that is not a number.
+    #[error("`{found}`: {name} {value:?} is not a number (expected {FOV_EXPECTED})")]
+    NotANumber {
+        /// The text.
+        found: String,
+        /// LEFT, RIGHT, UP or DOWN.
+        name: &'static str,
+        /// The value.
+        value: String,
+    },
+    /// A limit out of range.
+    #[error("`{found}`: {name} {value} is outside 0–{max}° (expected {FOV_EXPECTED})")]
+    OutOfRange {
+        /// The text.
+        found: String,
+        /// LEFT, RIGHT, UP or DOWN.
+        name: &'static str,
+        /// The value.
+        value: Real,
+        /// Its maximum, deg.
+        max: Real,
+    },
+}
+
+impl Fov {
+    /// The preset names.
+    pub const PRESETS: &'static [&'static str] = &["study", "degas", "unlimited"];
+
+    /// The limits.
+    pub fn field_of_view(self) -> FieldOfView {
+        match self {
+            Fov::Study => FieldOfView::default(),
+            Fov::Degas => FieldOfView::DEGAS,
+            Fov::Unlimited => FieldOfView::UNLIMITED,
+            Fov::Custom(f) => f,
+        }
+    }
+
+    /// The text of a configuration id: the preset name, or the four limits joined by `-`.
+    pub fn slug(self) -> String {
+        match self {
+            Fov::Custom(f) => format!("{}-{}-{}-{}", f.left_deg, f.right_deg, f.up_deg, f.down_deg),
+            p => p.to_string(),
+        }
+    }
+}
+
+impl FromStr for Fov {
+    type Err = FovError;
+
+    fn from_str(text: &str) -> Result<Self, FovError> {
+        match text {
+            "study" => return Ok(Fov::Study),
+            "degas" => return Ok(Fov::Degas),
+            "unlimited" => return Ok(Fov::Unlimited),
+            _ => {}
+        }
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        if parts.len() == 1 {
+            return Err(FovError::Unknown { found: text.to_string() });
+        }
+        let [l, r, u, d] = parts[..] else {
+            return Err(FovError::Count { found: text.to_string(), count: parts.len() });
+        };
+        let limit = |name: &'static str, v: &str, max: Real| -> Result<Real, FovError> {
+            let x: Real =
+                v.parse().map_err(|_| FovError::NotANumber { found: text.to_string(), name, value: v.to_string() })?;
+            if FieldOfView::limit_ok(x, max) {
+                Ok(x)
+            } else {
+                Err(FovError::OutOfRange { found: text.to_string(), name, value: x, max })
+            }
+        };
+        Ok(Fov::Custom(FieldOfView {
+            left_deg: limit("LEFT", l, FieldOfView::MAX_SIDE_DEG)?,
+            right_deg: limit("RIGHT", r, FieldOfView::MAX_SIDE_DEG)?,
+            up_deg: limit("UP", u, FieldOfView::MAX_VERTICAL_DEG)?,
+            down_deg: limit("DOWN", d, FieldOfView::MAX_VERTICAL_DEG)?,
+        }))
+    }
+}
+
+impl fmt::Display for Fov {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Fov::Study => f.write_str("study"),
+            Fov::Degas => f.write_str("degas"),
+            Fov::Unlimited => f.write_str("unlimited"),
+            Fov::Custom(v) => write!(f, "{},{},{},{}", v.left_deg, v.right_deg, v.up_deg, v.down_deg),
+        }
+    }
+}
+
+impl serde::Serialize for Fov {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Fov {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = <std::borrow::Cow<'de, str> as serde::Deserialize>::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
     }
 }
 
@@ -133,5 +293,23 @@ mod tests {
         assert!(FieldOfView { right_deg: f64::NAN, ..f }.validate().is_err());
         assert!(Crew { pl: -0.5, pr: 0.0 }.validate().is_err());
         assert!(Crew { pl: 0.5, pr: 2.0 }.validate().is_ok());
+    }
+
+    #[test]
+    fn presets_and_custom_limits_parse_to_one_type_and_print_back() {
+        for text in ["study", "degas", "unlimited", "120,80,15,17", "90.5,0,90,0"] {
+            let fov: Fov = text.parse().unwrap();
+            assert_eq!(fov.to_string(), text);
+        }
+        let custom: Fov = "120,80,15,17".parse().unwrap();
+        assert_eq!(custom.field_of_view(), Fov::Study.field_of_view());
+        assert_eq!(custom.slug(), "120-80-15-17");
+        assert_eq!("degas".parse::<Fov>().unwrap().field_of_view(), FieldOfView::DEGAS);
+        let e = |t: &str| t.parse::<Fov>().unwrap_err().to_string();
+        assert!(e("120,80,15").starts_with("`120,80,15`: 3 values (expected study, degas, unlimited or four"));
+        assert!(e("wide").starts_with("`wide` (expected one of study, degas, unlimited or four numbers"));
+        assert!(e("120,80,15,x").starts_with("`120,80,15,x`: DOWN \"x\" is not a number"));
+        assert!(e("200,80,15,17").starts_with("`200,80,15,17`: LEFT 200 is outside 0–180°"));
+        assert!(e("120,80,NaN,17").contains("UP NaN is outside 0–90°"));
     }
 }

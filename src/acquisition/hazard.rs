@@ -1,7 +1,7 @@
 //! The Andrews hazard: λ = β_eff·VIS·VDF·A/r²·exp(−2.996·r/R) for r ≤ RLIM, else 0, with
 //! RLIM = min(1.1284·√A/δ, R) (spec `visual-acquisition.md` §1.1, §1.2).
 
-use super::AcquisitionError;
+use super::{AcquisitionError, limits};
 use crate::math::Real;
 use crate::units::visual::FT_PER_NMI;
 
@@ -37,10 +37,10 @@ pub struct HazardParams {
 impl Default for HazardParams {
     fn default() -> Self {
         Self {
-            beta_per_sr_s: 17000.0,
+            beta_per_sr_s: limits::DEFAULT_BETA_PER_SR_S,
             beta_alerted_per_sr_s: None,
-            visual_range_nmi: 20.0,
-            dlim_arcmin: 1.0,
+            visual_range_nmi: limits::DEFAULT_VISUAL_RANGE_NMI,
+            dlim_arcmin: limits::DEFAULT_DLIM_ARCMIN,
             vis: 1.0,
             vdf: 1.0,
         }
@@ -66,26 +66,16 @@ fn check(field: &'static str, value: Real, ok: bool, expected: &'static str) -> 
 }
 
 impl Hazard {
-    /// Validates `params`: β ≥ 0 and finite, R > 0 (∞ allowed), DLIM ≥ 0 finite, VIS and VDF
-    /// in [0, 1].
+    /// Validates `params`: β, alerted β, R and DLIM by their [`limits`] rules (R = ∞
+    /// allowed), VIS and VDF in [0, 1].
     pub fn new(params: HazardParams) -> Result<Self, AcquisitionError> {
         let p = params;
-        check(
-            "beta_per_sr_s",
-            p.beta_per_sr_s,
-            p.beta_per_sr_s.is_finite() && p.beta_per_sr_s >= 0.0,
-            "finite β ≥ 0 sr⁻¹·s⁻¹",
-        )?;
+        limits::BETA_PER_SR_S.check(p.beta_per_sr_s)?;
         if let Some(b) = p.beta_alerted_per_sr_s {
-            check("beta_alerted_per_sr_s", b, b.is_finite() && b >= 0.0, "finite β ≥ 0 sr⁻¹·s⁻¹")?;
+            limits::BETA_ALERTED_PER_SR_S.check(b)?;
         }
-        check("visual_range_nmi", p.visual_range_nmi, p.visual_range_nmi > 0.0, "R > 0 nmi (inf for no attenuation)")?;
-        check(
-            "dlim_arcmin",
-            p.dlim_arcmin,
-            p.dlim_arcmin.is_finite() && p.dlim_arcmin >= 0.0,
-            "finite DLIM ≥ 0 arc-min",
-        )?;
+        limits::VISUAL_RANGE_NMI.check(p.visual_range_nmi)?;
+        limits::DLIM_ARCMIN.check(p.dlim_arcmin)?;
         check("vis", p.vis, (0.0..=1.0).contains(&p.vis), "VIS in [0, 1]")?;
         check("vdf", p.vdf, (0.0..=1.0).contains(&p.vdf), "VDF in [0, 1]")?;
         let visual_range_ft = p.visual_range_nmi * FT_PER_NMI;

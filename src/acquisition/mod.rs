@@ -12,7 +12,9 @@
 //! * [`FieldOfView`], [`Crew`] — left-seat limits in the observer body frame (right seat
 //!   mirrored); β_eff = β·(PL·1[left FOV] + PR·1[right FOV]), PL/PR real-valued.
 //! * [`Scan`] — none (whole FOV), or a DOV [`ScanPattern`] in [`ScanMode`] `Expected`, `Gaze`
-//!   or `MeanPreserving`; the study does not say which reading it used.
+//!   or `MeanPreserving`; the study does not say which reading it used. [`ScanPreset`] names
+//!   the built-in ones, [`Fov`] the fields of view.
+//! * [`limits`] — the one default and validity rule of R, β, alerted β and DLIM.
 //! * [`AcquisitionProcess`] — per observer, one [`AcquisitionProcess::step`] per Δt
 //!   (default 0.1 s): midpoint hazard, p = 1 − exp(−∫λ dt) against an independent uniform
 //!   from the observer's keyed stream; [`PostAcquisition::Latch`] or `TrackWhileInFov`;
@@ -43,22 +45,33 @@
 //! assert!((p - 0.05723).abs() < 2e-4); // spec V2, full model
 //! ```
 
+mod choice;
 pub mod closed_form;
 pub mod degas_compat;
+mod draw;
 mod fov;
 mod hazard;
+pub mod limits;
 mod process;
 mod scan;
+mod scan_preset;
 
-pub use fov::{Crew, FieldOfView};
+pub use choice::UnknownName;
+pub(crate) use choice::named_choice;
+pub use draw::{Draw, PostAcquisition};
+pub use fov::{Crew, FieldOfView, Fov, FovError};
 pub use hazard::{Hazard, HazardParams, KOSCHMIEDER, RAD_PER_ARCMIN, RLIM_FACTOR};
-pub use process::{
-    AcquisitionEvent, AcquisitionProcess, DRAW, Draw, GAZE, ObserverConfig, ObserverStreams, PostAcquisition,
-    StepOutcome,
-};
-pub use scan::{GazeState, Partition, SCAN_NAMES, STUDY_PARTITIONS, Scan, ScanMode, ScanPattern};
+pub use process::{AcquisitionEvent, AcquisitionProcess, DRAW, GAZE, ObserverConfig, ObserverStreams, StepOutcome};
+pub use scan::{GazeState, Partition, STUDY_PARTITIONS, Scan, ScanMode, ScanPattern};
+pub use scan_preset::ScanPreset;
 
 use crate::math::Real;
+
+impl From<limits::OutOfRange> for AcquisitionError {
+    fn from(e: limits::OutOfRange) -> Self {
+        AcquisitionError::OutOfRange { field: e.key, value: e.value, expected: e.expected }
+    }
+}
 
 /// Invalid acquisition configuration or input (never a panic, never a silent NaN).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -5,7 +5,7 @@
 use rand::Rng;
 
 use super::scan::GazeState;
-use super::{AcquisitionError, Crew, FieldOfView, Hazard, HazardParams, Scan, ScanMode};
+use super::{AcquisitionError, Crew, Draw, FieldOfView, Hazard, HazardParams, PostAcquisition, Scan, ScanMode};
 use crate::look::{AreaLookup, Look, Pose};
 use crate::math::Real;
 use crate::rng::{Purpose, Stream, substream};
@@ -14,44 +14,6 @@ use crate::rng::{Purpose, Stream, substream};
 pub const DRAW: Purpose = Purpose("acquisition/draw");
 /// Purpose of the gaze draws of the `gaze` scan mode (one substream per observer index).
 pub const GAZE: Purpose = Purpose("acquisition/gaze");
-
-/// What happens after an acquisition.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-pub enum PostAcquisition {
-    /// Acquired for good (Andrews; default; DEGAS-spec name `LatchForever`).
-    #[default]
-    Latch,
-    /// The track is lost on the first step with the target outside the field of view of
-    /// every searching seat; re-acquisition needs a new event (the study; DEGAS
-    /// `DropWhenOutOfFov`).
-    TrackWhileInFov,
-}
-
-/// How each step's acquisition is drawn (spec §1.4, §2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-pub enum Draw {
-    /// Correct: acquire when U_k < p_k = 1 − exp(−∫_step λ dt), U_k independent per step
-    /// (default).
-    #[default]
-    PerStep,
-    /// The DEGAS quirk (Q22), for sensitivity runs only: a fresh U_k every step compared with
-    /// the *cumulative* P(t_k) = 1 − exp(−Λ(t_k)), Λ the hazard integrated since the start. The
-    /// chance of acquisition by step n becomes 1 − Π(1 − P_k): it grossly over-detects
-    /// whenever P is not ≈ 0, so acquisitions come much earlier than the Andrews model says.
-    ///
-    /// Gated as `VisualAqSurveillanceBlock_devAlt` gates its draw (spec §2.6–2.7): no draw and
-    /// no acquisition in a step with the target outside the field of view of every searching
-    /// seat or beyond RLIM (≤ R), where the block's PACQ is 0 or its detection is masked by
-    /// inFOV. With [`PostAcquisition::TrackWhileInFov`] the track state then follows the
-    /// block's isValid_k = inFOV_k ∧ (isValid_{k−1} ∨ detected_k). What the mode does *not*
-    /// reproduce: the block's PACQ itself (a forward rectangle sum from RNG2 = RNG − RDOT·t2 in
-    /// mixed units, Q7 and Q14–Q19, which is 0 at every range ≥ 1 ft with the default t2 = 0),
-    /// its compass-bearing and horizontal-range geometry (Q3–Q5, Q8, Q9, Q13), PL/PR as
-    /// booleans (Q11) and one uniform sequence per seed for every encounter (Q21). Here Λ is
-    /// the Andrews hazard with body-frame angles, slant range and consistent units, so the mode
-    /// isolates the draw; [`crate::acquisition::degas_compat`] is the block quirk by quirk.
-    DegasCumulative,
-}
 
 /// Everything that defines one observer's acquisition model.
 #[derive(Debug, Clone, PartialEq)]
@@ -670,7 +632,7 @@ mod tests {
         for b in [-110.0, -30.0, 30.0, 75.0] {
             assert_eq!(integral(max(ScanPattern::study_uniform()), Crew::default(), b), none);
         }
-        let w = || Scan::from_name("weighted-max", 2.0).unwrap();
+        let w = || crate::acquisition::ScanPreset::WeightedMax.scan();
         assert_eq!(integral(w(), Crew::default(), -30.0), none);
         assert_eq!(integral(w(), Crew::default(), 30.0), none);
         for b in [-90.0, 70.0] {

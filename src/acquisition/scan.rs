@@ -169,17 +169,6 @@ pub enum ScanMode {
     MaxNormalised,
 }
 
-/// Scan names of experiment files and `seebeseen run --scan`: `none`, or a pattern
-/// (`uniform`, `weighted`) with an optional mode suffix (`-gaze`, `-mean-preserving`, `-max`;
-/// none = expected value). `uniform-mean-preserving` and `uniform-max` are `none` in effect and
-/// therefore not offered.
-pub const SCAN_NAMES: &[&str] =
-    &["none", "uniform", "weighted", "uniform-gaze", "weighted-gaze", "weighted-mean-preserving", "weighted-max"];
-
-/// The accepted scan names, as an error message lists them.
-const SCAN_LIST: &str =
-    "none, uniform, weighted, uniform-gaze, weighted-gaze, weighted-mean-preserving or weighted-max";
-
 /// The scan model of one observer: no pattern (whole FOV always watched) or a pattern with a
 /// mode.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -224,15 +213,6 @@ impl Scan {
         let scan = Scan::Pattern(pattern, mode);
         scan.validate()?;
         Ok(scan)
-    }
-
-    /// The scan of one of [`SCAN_NAMES`] (gaze dwell `dwell_s`).
-    pub fn from_name(name: &str, dwell_s: Real) -> Result<Self, AcquisitionError> {
-        if !SCAN_NAMES.contains(&name) {
-            return Err(AcquisitionError::UnknownName { field: "scan", found: name.to_string(), expected: SCAN_LIST });
-        }
-        let (pattern, mode) = name.split_once('-').unwrap_or((name, "expected"));
-        Self::from_names(pattern, mode, dwell_s)
     }
 
     /// Checks the gaze dwell.
@@ -356,24 +336,6 @@ mod tests {
             "scan.pattern: unknown value \"dov\" (expected none, weighted or uniform)"
         );
         assert!(Scan::from_names("weighted", "stare", 2.0).is_err());
-        assert_eq!(
-            Scan::from_name("weighted-mean-preserving", 2.0).unwrap(),
-            Scan::Pattern(ScanPattern::study_weighted(), ScanMode::MeanPreserving)
-        );
-        assert_eq!(Scan::from_name("weighted", 2.0).unwrap(), Scan::from_names("weighted", "expected", 2.0).unwrap());
-        assert_eq!(
-            Scan::from_name("uniform-gaze", 3.0).unwrap(),
-            Scan::Pattern(ScanPattern::study_uniform(), ScanMode::Gaze { dwell_s: 3.0 })
-        );
-        assert_eq!(
-            Scan::from_name("weighted-stare", 2.0).unwrap_err().to_string(),
-            "scan: unknown value \"weighted-stare\" (expected none, uniform, weighted, uniform-gaze, weighted-gaze, \
-             weighted-mean-preserving or weighted-max)"
-        );
-        assert_eq!(
-            Scan::from_name("weighted-max", 2.0).unwrap(),
-            Scan::Pattern(ScanPattern::study_weighted(), ScanMode::MaxNormalised)
-        );
         assert_eq!(ScanPattern::study_weighted().max_relative_weights(), vec![3.5 / 5.75, 1.0, 1.0, 3.5 / 5.75]);
         assert_eq!(ScanPattern::study_uniform().max_relative_weights(), vec![1.0; 4]);
         assert!(Scan::from_names("weighted", "gaze", -1.0).is_err());

@@ -6,12 +6,12 @@ use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use seebeseen::acquisition::closed_form::head_on_hazard;
-use seebeseen::acquisition::{Hazard, HazardParams};
+use seebeseen::acquisition::{Hazard, HazardParams, limits};
 use seebeseen::io::AtomicFile;
 use seebeseen::tables::AirframeLibrary;
 use seebeseen::units::visual::{FT_PER_NMI, FTPS_PER_KT};
 
-use super::run::AreaSourceArg;
+use super::scenario::AreaSourceArg;
 
 /// Searching pilots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -45,13 +45,13 @@ pub struct Args {
     #[arg(long, value_name = "T")]
     tau_s: f64,
     /// Meteorological visual range R, nmi (> 0; `inf` = no attenuation and no R cap).
-    #[arg(long, value_name = "R", default_value_t = 20.0)]
+    #[arg(long, value_name = "R", default_value_t = limits::DEFAULT_VISUAL_RANGE_NMI)]
     visual_range_nmi: f64,
-    /// Search effectiveness β per pilot, sr⁻¹·s⁻¹ (≥ 0).
-    #[arg(long, value_name = "B", default_value_t = 17000.0)]
-    beta: f64,
+    /// Search effectiveness β per pilot, sr⁻¹·s⁻¹ (finite, ≥ 0).
+    #[arg(long, visible_alias = "beta", value_name = "B", default_value_t = limits::DEFAULT_BETA_PER_SR_S)]
+    beta_per_sr_s: f64,
     /// Resolution limit DLIM, arc-minutes (≥ 0; 0 = no resolution cutoff).
-    #[arg(long, value_name = "D", default_value_t = 1.0)]
+    #[arg(long, value_name = "D", default_value_t = limits::DEFAULT_DLIM_ARCMIN)]
     dlim_arcmin: f64,
     /// Initial range, nmi (> 0). Default: beyond RLIM (the hazard is 0 there).
     #[arg(long, value_name = "S")]
@@ -94,13 +94,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         None => f64::INFINITY,
     };
     let hazard = Hazard::new(HazardParams {
-        beta_per_sr_s: args.beta,
+        beta_per_sr_s: args.beta_per_sr_s,
         visual_range_nmi: args.visual_range_nmi,
         dlim_arcmin: args.dlim_arcmin,
         ..HazardParams::default()
     })
     .context("invalid acquisition parameters")?;
-    let beta_eff = args.beta * if args.pilots == Pilots::Both { 2.0 } else { 1.0 };
+    let beta_eff = args.beta_per_sr_s * if args.pilots == Pilots::Both { 2.0 } else { 1.0 };
     let rlim_ft = hazard.rlim_ft(a_ft2);
     let r_start = start_ft.min(rlim_ft);
     let lambda_at = |tau: f64| head_on_hazard(&hazard, beta_eff, a_ft2, v_ftps, start_ft, v_ftps * tau);

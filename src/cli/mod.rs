@@ -12,6 +12,7 @@ mod merge;
 mod models;
 mod report;
 mod run;
+mod scenario;
 mod slurm;
 mod study;
 mod sweep;

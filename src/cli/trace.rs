@@ -10,7 +10,7 @@ use seebeseen::io::atomic_write;
 use seebeseen::math::wrap_deg_360;
 use seebeseen::sim::{RunMode, StepRecord, run};
 
-use super::run::{Scenario, build_config, load_encounters};
+use super::scenario::{Scenario, build_config, load_encounters};
 
 /// Arguments of `seebeseen trace`.
 #[derive(Debug, clap::Args)]

@@ -49,6 +49,7 @@ mod command;
 mod config;
 mod draws;
 mod guidance;
+mod mode;
 mod model;
 mod own_state;
 
@@ -57,6 +58,7 @@ pub use command::{AircraftCommand, CommandFormatter, held_tick};
 pub use config::{DelayDist, DelayParams, GammaOffset, PilotConfig, PilotParams, PilotQuirks, Trigger};
 pub use draws::PilotKey;
 pub use guidance::{ALT_PAIRS, AltitudePair, CENTER_CELL, G_LEN, Guidance, GuidanceError, HEADING_CELLS};
+pub use mode::PilotMode;
 pub use model::{DrawnDelays, GivenGuidance, GuidanceSource, PilotInput, PilotModel, PilotOutput};
 pub use own_state::OwnState;
 

@@ -1,17 +1,22 @@
-//! Closed-loop configuration (avoidance.md §1).
+//! Closed-loop configuration (avoidance.md §1): [`SimConfig`] with its see-and-avoid setup
+//! ([`SimConfig::see_and_avoid`], [`SimConfig::with_pilot`]) and the response delay's default
+//! and rule, and the spellings of the closed-loop choices as experiment files, flags and
+//! result rows write them: [`See`], [`TriggerMode`], [`DelayReference`] and the pilot's
+//! [`PilotMode`] (named here because `pilot` may not depend on `acquisition`, which holds the
+//! naming macro).
 
 use std::sync::Arc;
 
-use crate::acquisition::ObserverConfig;
+use crate::acquisition::limits::Rule;
+use crate::acquisition::{ObserverConfig, named_choice};
 use crate::daa::Config as DaaConfig;
 use crate::daa::alert_filter::AlertFilterParams;
 use crate::dynamics::PointMass;
 use crate::look::AreaLookup;
-use crate::pilot::{PilotConfig, PilotParams, Trigger};
+use crate::pilot::{PilotConfig, PilotMode, PilotParams, Trigger};
 
 /// Which aircraft may see (and maneuver): `--see own|int|both|none`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum See {
     /// Nobody responds (equals the nominal run).
     None,
@@ -29,38 +34,33 @@ impl See {
     pub fn allows(self, i: usize) -> bool {
         matches!((self, i), (See::Both, _) | (See::Own, 0) | (See::Int, 1))
     }
-
-    /// Parses `none|own|int|both`.
-    pub fn parse(s: &str) -> Option<Self> {
-        Some(match s {
-            "none" => See::None,
-            "own" => See::Own,
-            "int" => See::Int,
-            "both" => See::Both,
-            _ => return None,
-        })
-    }
 }
 
+named_choice!(See { None => "none", Own => "own", Int => "int", Both => "both" });
+
 /// What starts a pilot's avoidance (avoidance.md §5.5, "Maneuver start").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum TriggerMode {
     /// DEGAS reference: the filtered DAIDALUS alert with the pilot model's own delays. The
     /// pilot config must use `Trigger::DaaAlert`.
     DaaAlert,
     /// The study: visual acquisition + `response_delay_s`; the pilot config must use
-    /// `Trigger::Visual` (model delays zero, latency counted once).
+    /// `Trigger::Visual` (model delays zero, latency counted once). Default.
+    #[default]
     Visual,
 }
+
+named_choice!(TriggerMode { DaaAlert => "daa-alert", Visual => "visual" });
+
+// `FromStr`, `Display` and serde of the pilot's mode (module doc).
+named_choice!(PilotMode { Stochastic => "stochastic", Deterministic => "deterministic" });
 
 /// What the visual trigger's response delay d is counted to (visual trigger).
 ///
 /// Tick arithmetic: acquisition happens at the end of a 0.1 s step, t_acq; the pilot runs at
 /// the whole-second ticks k; a command made at tick k is flown from the step ending at k + 1
 /// (the 1 s slow→fast rate transition), which is where the dynamics first change.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum DelayReference {
     /// d runs from acquisition to the first change in the commanded dynamics (the study:
     /// "maneuvers commence 10 s after visual acquisition"): the pilot triggers at the first
@@ -73,6 +73,8 @@ pub enum DelayReference {
     /// tick k ≥ t_acq + d and the dynamics change after [d + 1, d + 2).
     PilotOutput,
 }
+
+named_choice!(DelayReference { Maneuver => "maneuver", PilotOutput => "pilot-output" });
 
 impl DelayReference {
     /// The trigger time after acquisition for a response delay `delay_s`, s.
@@ -151,6 +153,13 @@ pub struct SimConfig {
 }
 
 impl SimConfig {
+    /// Default response delay after acquisition, s (the study: "maneuvers commence 10 s after
+    /// visual acquisition"). Everywhere: here, experiment files, `seebeseen run`.
+    pub const DEFAULT_RESPONSE_DELAY_S: f64 = 10.0;
+
+    /// The response delay's rule: finite, ≥ 0 s (key `delay_s`).
+    pub const RESPONSE_DELAY_S: Rule = Rule::new("delay_s", "a finite delay ≥ 0 s", |v| v.is_finite() && v >= 0.0);
+
     /// The DEGAS integration-test setup: deterministic pilot (`noBufferMode`), `daa-alert`,
     /// ownship equipped, intruder unequipped, no visual model.
     pub fn degas_integration_test(daa: Arc<DaaConfig>) -> Self {
@@ -161,7 +170,7 @@ impl SimConfig {
             pilot: PilotConfig::degas_integration_test(),
             trigger: TriggerMode::DaaAlert,
             see: See::Own,
-            response_delay_s: 10.0,
+            response_delay_s: Self::DEFAULT_RESPONSE_DELAY_S,
             delay_reference: DelayReference::default(),
             track_loss: TrackLoss::default(),
             visual: [None, None],
@@ -173,39 +182,32 @@ impl SimConfig {
     }
 
     /// The see-and-avoid setup shared by `seebeseen run` and the study sweeps: the DEGAS
-    /// integration-test dynamics, alert filter and stop conditions, a pilot with `params`
-    /// (its trigger set to visual when `trigger` is [`TriggerMode::Visual`]),
+    /// integration-test dynamics, alert filter and stop conditions, the stochastic pilot with
+    /// the visual trigger (change both with [`SimConfig::with_pilot`]), who sees, delay, seed
+    /// and alerted search as [`SimConfig::degas_integration_test`] (set them as fields),
     /// [`TrackLoss::HoldLastManeuver`], and both aircraft observing each other with the same
     /// `observer` model: the ownship looks at `target_areas[1]` (the intruder's airframe), the
     /// intruder at `target_areas[0]`.
-    #[allow(clippy::too_many_arguments)]
-    pub fn see_and_avoid(
-        daa: Arc<DaaConfig>,
-        params: PilotParams,
-        trigger: TriggerMode,
-        see: See,
-        response_delay_s: f64,
-        seed: u64,
-        observer: ObserverConfig,
-        target_areas: [Arc<AreaLookup>; 2],
-    ) -> Self {
-        let mut pilot = PilotConfig::new(params);
-        if trigger == TriggerMode::Visual {
-            pilot = pilot.with_trigger(Trigger::Visual);
-        }
+    pub fn see_and_avoid(daa: Arc<DaaConfig>, observer: ObserverConfig, target_areas: [Arc<AreaLookup>; 2]) -> Self {
         let [own_area, int_area] = target_areas;
         SimConfig {
-            pilot,
-            trigger,
-            see,
-            response_delay_s,
             track_loss: TrackLoss::HoldLastManeuver,
-            seed,
             visual: [
                 Some(VisualSetup { observer: observer.clone(), target_area: int_area }),
                 Some(VisualSetup { observer, target_area: own_area }),
             ],
             ..SimConfig::degas_integration_test(daa)
         }
+        .with_pilot(PilotMode::Stochastic.params(), TriggerMode::Visual)
+    }
+
+    /// The same configuration with a pilot of `params` and the maneuver trigger `trigger`
+    /// (the pilot's own trigger set to match: visual for [`TriggerMode::Visual`]).
+    pub fn with_pilot(self, params: PilotParams, trigger: TriggerMode) -> Self {
+        let mut pilot = PilotConfig::new(params);
+        if trigger == TriggerMode::Visual {
+            pilot = pilot.with_trigger(Trigger::Visual);
+        }
+        SimConfig { pilot, trigger, ..self }
     }
 }

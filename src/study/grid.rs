@@ -4,7 +4,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::experiment::{BUILTIN_AREA_SOURCE, DEFAULT_DELAY_REFERENCE, DEFAULT_DRAW, DEFAULT_SCAN, Experiment};
+use super::experiment::Experiment;
+use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset};
+use crate::pilot::PilotMode;
+use crate::sim::{DelayReference, See};
 
 /// One point of the grid: everything that distinguishes a mitigated run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -25,30 +28,27 @@ pub struct Configuration {
     pub visual_range_nmi: f64,
     /// β, sr⁻¹·s⁻¹.
     pub beta_per_sr_s: f64,
-    /// Scan pattern name.
-    pub scan: String,
-    /// Field-of-view name.
-    pub fov: String,
+    /// Scan.
+    pub scan: ScanPreset,
+    /// Field of view.
+    pub fov: Fov,
     /// Response delay, s.
     pub delay_s: f64,
     /// What the delay is counted to (`maneuver` or `pilot-output`).
-    pub delay_reference: String,
+    pub delay_reference: DelayReference,
     /// Pilot mode.
-    pub pilot: String,
+    pub pilot: PilotMode,
     /// Who sees.
-    pub see: String,
+    pub see: See,
     /// Post-acquisition behaviour.
-    pub post_acquisition: String,
+    pub post_acquisition: PostAcquisition,
     /// Acquisition draw (`per-step` or the DEGAS quirk `degas-cumulative`).
-    pub acquisition_draw: String,
+    pub acquisition_draw: Draw,
 }
 
-fn num_axis(axis: &Option<Vec<f64>>, fixed: Option<f64>, default: f64) -> Vec<f64> {
-    axis.clone().unwrap_or_else(|| vec![fixed.unwrap_or(default)])
-}
-
-fn name_axis(axis: &Option<Vec<String>>, fixed: &Option<String>, default: &str) -> Vec<String> {
-    axis.clone().unwrap_or_else(|| vec![fixed.clone().unwrap_or_else(|| default.to_string())])
+/// The values of one parameter: its axis, else its (normalised) fixed value.
+fn values<T: Clone>(axis: &Option<Vec<T>>, fixed: &Option<T>) -> Vec<T> {
+    axis.clone().unwrap_or_else(|| fixed.iter().cloned().collect())
 }
 
 /// Number formatting in slugs: Rust `{}` of f64 (`3`, `2.5`, `4250`).
@@ -59,19 +59,20 @@ fn num(v: f64) -> String {
 /// Expands the grid. `airframes[i]` are set i's default [ownship, intruder] types (its own keys
 /// or the class defaults); `[fixed]`/`[axes]` airframes override them.
 pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration> {
-    let f = &exp.fixed;
+    let normalised = exp.normalised();
+    let f = &normalised.fixed;
     let a = &exp.axes;
-    let ranges = num_axis(&a.visual_range_nmi, f.visual_range_nmi, 3.0);
-    let betas = num_axis(&a.beta_per_sr_s, f.beta_per_sr_s, 17000.0);
-    let delays = num_axis(&a.delay_s, f.delay_s, 10.0);
-    let scans = name_axis(&a.scan, &f.scan, DEFAULT_SCAN);
-    let fovs = name_axis(&a.fov, &f.fov, "study");
-    let sources = name_axis(&a.area_source, &f.area_source, BUILTIN_AREA_SOURCE);
-    let pilots = name_axis(&a.pilot, &f.pilot, "stochastic");
-    let sees = name_axis(&a.see, &f.see, "both");
-    let posts = name_axis(&a.post_acquisition, &f.post_acquisition, "latch");
-    let draws = name_axis(&a.acquisition_draw, &f.acquisition_draw, DEFAULT_DRAW);
-    let refs = name_axis(&a.delay_reference, &f.delay_reference, DEFAULT_DELAY_REFERENCE);
+    let ranges = values(&a.visual_range_nmi, &f.visual_range_nmi);
+    let betas = values(&a.beta_per_sr_s, &f.beta_per_sr_s);
+    let delays = values(&a.delay_s, &f.delay_s);
+    let scans = values(&a.scan, &f.scan);
+    let fovs = values(&a.fov, &f.fov);
+    let sources = values(&a.area_source, &f.area_source);
+    let pilots = values(&a.pilot, &f.pilot);
+    let sees = values(&a.see, &f.see);
+    let posts = values(&a.post_acquisition, &f.post_acquisition);
+    let draws = values(&a.acquisition_draw, &Some(f.acquisition_draw.unwrap_or_default()));
+    let refs = values(&a.delay_reference, &f.delay_reference);
     let mut out = Vec::new();
     for (si, set) in exp.encounter_sets.iter().enumerate() {
         if a.encounter_set.as_ref().is_some_and(|list| !list.contains(&set.name)) {
@@ -98,22 +99,22 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
         let mut k = [0usize; 13];
         loop {
             let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
-            let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], &scans[k[5]], &fovs[k[6]], delays[k[7]]);
-            let (pilot, see, post, draw) = (&pilots[k[8]], &sees[k[9]], &posts[k[10]], &draws[k[11]]);
-            let delay_reference = &refs[k[12]];
+            let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], scans[k[5]], fovs[k[6]], delays[k[7]]);
+            let (pilot, see, post, draw) = (pilots[k[8]], sees[k[9]], posts[k[10]], draws[k[11]]);
+            let delay_reference = refs[k[12]];
             let parts = [
                 format!("area-{src}"),
                 format!("own-{own}"),
                 format!("int-{int}"),
                 format!("r{}", num(r)),
                 format!("b{}", num(b)),
-                scan.clone(),
-                format!("fov-{fov}"),
+                scan.to_string(),
+                format!("fov-{}", fov.slug()),
                 format!("d{}", num(d)),
-                pilot.clone(),
+                pilot.to_string(),
                 format!("see-{see}"),
-                post.clone(),
-                draw.clone(),
+                post.to_string(),
+                draw.to_string(),
                 format!("dref-{delay_reference}"),
             ];
             let mut id = exp.short(si).to_string();
@@ -132,14 +133,14 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 intruder: int.clone(),
                 visual_range_nmi: r,
                 beta_per_sr_s: b,
-                scan: scan.clone(),
-                fov: fov.clone(),
+                scan,
+                fov,
                 delay_s: d,
-                pilot: pilot.clone(),
-                see: see.clone(),
-                post_acquisition: post.clone(),
-                acquisition_draw: draw.clone(),
-                delay_reference: delay_reference.clone(),
+                pilot,
+                see,
+                post_acquisition: post,
+                acquisition_draw: draw,
+                delay_reference,
             });
             // Odometer step.
             let mut axis = dims.len();
@@ -189,6 +190,6 @@ mod tests {
         assert_eq!(g.len(), 128);
         assert_eq!(g[0].id, "fw-r2-b4250-uniform-per-step");
         assert_eq!(g[1].id, "fw-r2-b4250-uniform-degas-cumulative");
-        assert_eq!(g.iter().filter(|c| c.acquisition_draw == "degas-cumulative").count(), 64);
+        assert_eq!(g.iter().filter(|c| c.acquisition_draw == Draw::DegasCumulative).count(), 64);
     }
 }

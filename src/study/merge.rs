@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::StudyError;
 use super::results::{Plan, write_results};
-use super::runner::{RunStats, assemble, utc_now, write_timing};
+use super::workdir::{RunStats, assemble, utc_now, write_timing};
 use crate::encounter::Shard;
 use crate::io::{Location, atomic_write, with_path};
 

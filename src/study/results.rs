@@ -13,8 +13,8 @@ use serde::{Deserialize, Serialize};
 use super::StudyError;
 use super::grid::Configuration;
 use super::rows::{
-    CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow, FAILURE_COLUMNS, from_lines, header,
-    to_line,
+    CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow, FAILURE_COLUMNS, RowError, from_lines,
+    header, to_line,
 };
 use crate::io::atomic_write;
 use crate::metrics::{BootstrapConfig, PairedOutcome, RunOutcome, bootstrap_split_ci, risk_ratio};
@@ -118,7 +118,7 @@ fn configuration_row(
     c: &Configuration,
     rows: &[String],
     n_failed: usize,
-) -> Result<ConfigurationRow, String> {
+) -> Result<ConfigurationRow, RowError> {
     let columns = header(ENCOUNTER_COLUMNS);
     let facts: Vec<EncounterRow> = from_lines(rows, &columns)?;
     let pairs = |m: fn(&EncounterRow) -> bool, n: fn(&EncounterRow) -> bool| -> Vec<PairedOutcome> {
@@ -153,12 +153,12 @@ fn configuration_row(
         intruder: c.intruder.clone(),
         visual_range_nmi: c.visual_range_nmi,
         beta_per_sr_s: c.beta_per_sr_s,
-        scan: c.scan.clone(),
-        fov: c.fov.clone(),
+        scan: c.scan.to_string(),
+        fov: c.fov.to_string(),
         delay_s: c.delay_s,
-        pilot: c.pilot.clone(),
-        see: c.see.clone(),
-        post_acquisition: c.post_acquisition.clone(),
+        pilot: c.pilot.to_string(),
+        see: c.see.to_string(),
+        post_acquisition: c.post_acquisition.to_string(),
         n_encounters: facts.len() as f64,
         n_failed: n_failed as f64,
         n_nominal_nmac: count(|f| f.nom_nmac),
@@ -176,8 +176,8 @@ fn configuration_row(
         lowc_ratio: lowc + 0.0,
         p_acq_own: p_acq(|f| before_tca(f.own_t_acq_s, f)) + 0.0,
         p_acq_int: p_acq(|f| before_tca(f.int_t_acq_s, f)) + 0.0,
-        acquisition_draw: c.acquisition_draw.clone(),
-        delay_reference: c.delay_reference.clone(),
+        acquisition_draw: c.acquisition_draw.to_string(),
+        delay_reference: c.delay_reference.to_string(),
         extra: Default::default(),
     })
 }
@@ -198,7 +198,7 @@ pub fn write_results(
 ) -> Result<usize, StudyError> {
     let enc_dir = out.join("encounters");
     std::fs::create_dir_all(&enc_dir).map_err(|e| crate::io::with_path(e, &enc_dir))?;
-    let lines: Vec<Result<String, String>> = plan
+    let lines: Vec<Result<String, StudyError>> = plan
         .configurations
         .par_iter()
         .zip(rows.par_iter())
@@ -206,12 +206,12 @@ pub fn write_results(
             let n_failed = failures.iter().filter(|f| f.0 == c.id).count();
             configuration_row(plan, c, r, n_failed)
                 .and_then(|row| to_line(&row))
-                .map_err(|m| format!("configuration {}: {m}", c.id))
+                .map_err(|source| StudyError::Row { id: c.id.clone(), source: Box::new(source) })
         })
         .collect();
     let mut conf = format!("{CONFIGURATION_COLUMNS}\n");
     for l in lines {
-        conf.push_str(&l.map_err(StudyError::Setup)?);
+        conf.push_str(&l?);
         conf.push('\n');
     }
     for (c, r) in plan.configurations.iter().zip(rows) {

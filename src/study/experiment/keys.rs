@@ -1,5 +1,6 @@
 //! Key-level help for experiment messages: "did you mean" suggestions for unknown keys
-//! (preferring the unit-suffixed key) and the line of `key = …` in a section.
+//! (preferring the unit-suffixed key), the line of `key = …` in a section and the key whose
+//! value is at a byte offset (for the values serde rejects while parsing).
 
 /// Levenshtein distance (for "did you mean" suggestions).
 fn distance(a: &str, b: &str) -> usize {
@@ -63,6 +64,42 @@ pub(super) fn line_of(text: &str, section: &str, nth: usize, key: &str) -> Optio
     None
 }
 
+/// The qualified key (`seed`, `fixed.scan`, `encounter_set[1].generator`) whose value holds
+/// byte `offset` of `text`; `None` when the offset is in a key, a header or no assignment
+/// (a continuation line of a multi-line array belongs to the key above it).
+pub(super) fn field_at(text: &str, offset: usize) -> Option<String> {
+    let mut section = String::new();
+    let mut tables = std::collections::BTreeMap::<String, usize>::new();
+    let mut field = None;
+    let mut start = 0;
+    for raw in text.split_inclusive('\n') {
+        if start > offset {
+            break;
+        }
+        let line = raw.trim();
+        if let Some(h) = line.strip_prefix("[[") {
+            section = h.split("]]").next().unwrap_or("").trim().to_string();
+            *tables.entry(section.clone()).or_default() += 1;
+            field = None;
+        } else if let Some(h) = line.strip_prefix('[') {
+            section = h.split(']').next().unwrap_or("").trim().to_string();
+            field = None;
+        } else if let Some((key, _)) = line.split_once('=') {
+            let key = key.trim();
+            let eq = start + raw.find('=').unwrap_or(0);
+            if !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
+                field = (offset > eq).then(|| match tables.get(&section) {
+                    Some(n) => format!("{section}[{}].{key}", n - 1),
+                    None if section.is_empty() => key.to_string(),
+                    None => format!("{section}.{key}"),
+                });
+            }
+        }
+        start += raw.len();
+    }
+    field
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -83,5 +120,16 @@ mod tests {
         assert_eq!(line_of(t, "axes", 0, "scan"), Some(3));
         assert_eq!(line_of(t, "encounter_set", 1, "count"), Some(7));
         assert_eq!(line_of(t, "fixed", 0, "scan"), None);
+    }
+
+    #[test]
+    fn field_at_names_the_key_of_a_value() {
+        let t = "seed = \"x\"\n[axes]\nscan = [\n  \"a\",\n]\n[[encounter_set]]\nn = 1\n[[encounter_set]]\ngenerator = \"g\"\n";
+        let at = |needle: &str| field_at(t, t.find(needle).unwrap());
+        assert_eq!(at("\"x\"").as_deref(), Some("seed"));
+        assert_eq!(at("seed"), None);
+        assert_eq!(at("\"a\"").as_deref(), Some("axes.scan"));
+        assert_eq!(at("\"g\"").as_deref(), Some("encounter_set[1].generator"));
+        assert_eq!(at("[axes]"), None);
     }
 }

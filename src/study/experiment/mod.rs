@@ -1,7 +1,7 @@
 //! The experiment file (TOML, unit-suffixed keys, unknown keys rejected): seed, encounter sets,
 //! area-table sources, fixed parameters and axes. [`Experiment::parse`] checks everything that
 //! can be checked without loading files, so a bad file fails before any work starts; the
-//! errors name the file, the line, the key and what was expected. [`Experiment::normalised`]
+//! errors name the file, the line, the key (for a bad value) and what was expected. [`Experiment::normalised`]
 //! fills in every default; its TOML text is what `DIR/experiment.toml` holds and what the
 //! experiment hash is computed over.
 //!
@@ -69,6 +69,7 @@ impl Experiment {
         let exp: Experiment = toml::from_str(text).map_err(|e| {
             let mut loc = Location::file(path);
             loc.line = e.span().map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            loc.field = e.span().and_then(|s| keys::field_at(text, s.start));
             StudyError::Invalid { location: loc, message: keys::unknown_key_message(e.message()) }
         })?;
         exp.validate(text, path)?;
@@ -90,37 +91,33 @@ impl Experiment {
         s.short.as_deref().unwrap_or(&s.name)
     }
 
-    /// Every default filled in: `[fixed]` holds each parameter that is not an axis.
+    /// Every default filled in: `[fixed]` holds each parameter that is not an axis, except
+    /// `acquisition_draw` (left out when not given, so experiments written before the key
+    /// existed keep their hash).
     pub fn normalised(&self) -> Experiment {
+        fn fill<T>(v: &mut Option<T>, axis: bool, default: Option<T>) {
+            if !axis && v.is_none() {
+                *v = default;
+            }
+        }
         let mut e = self.clone();
-        let (f, a) = (&mut e.fixed, &e.axes);
-        let fill_num = |v: &mut Option<f64>, axis: bool, d: f64| {
-            if !axis && v.is_none() {
-                *v = Some(d);
-            }
-        };
-        fill_num(&mut f.visual_range_nmi, a.visual_range_nmi.is_some(), 3.0);
-        fill_num(&mut f.beta_per_sr_s, a.beta_per_sr_s.is_some(), 17000.0);
-        fill_num(&mut f.delay_s, a.delay_s.is_some(), 10.0);
-        let fill = |v: &mut Option<String>, axis: bool, d: &str| {
-            if !axis && v.is_none() {
-                *v = Some(d.to_string());
-            }
-        };
-        fill(&mut f.scan, a.scan.is_some(), DEFAULT_SCAN);
-        fill(&mut f.fov, a.fov.is_some(), "study");
-        fill(&mut f.area_source, a.area_source.is_some(), BUILTIN_AREA_SOURCE);
-        fill(&mut f.pilot, a.pilot.is_some(), "stochastic");
-        fill(&mut f.see, a.see.is_some(), "both");
-        fill(&mut f.post_acquisition, a.post_acquisition.is_some(), "latch");
-        fill(&mut f.delay_reference, a.delay_reference.is_some(), DEFAULT_DELAY_REFERENCE);
+        let (f, a, d) = (&mut e.fixed, &e.axes, Fixed::defaults());
+        fill(&mut f.visual_range_nmi, a.visual_range_nmi.is_some(), d.visual_range_nmi);
+        fill(&mut f.beta_per_sr_s, a.beta_per_sr_s.is_some(), d.beta_per_sr_s);
+        fill(&mut f.delay_s, a.delay_s.is_some(), d.delay_s);
+        fill(&mut f.scan, a.scan.is_some(), d.scan);
+        fill(&mut f.fov, a.fov.is_some(), d.fov);
+        fill(&mut f.area_source, a.area_source.is_some(), d.area_source);
+        fill(&mut f.pilot, a.pilot.is_some(), d.pilot);
+        fill(&mut f.see, a.see.is_some(), d.see);
+        fill(&mut f.post_acquisition, a.post_acquisition.is_some(), d.post_acquisition);
+        fill(&mut f.delay_reference, a.delay_reference.is_some(), d.delay_reference);
         e
     }
 
     /// The normalised TOML text (`DIR/experiment.toml`).
     pub fn to_toml(&self) -> Result<String, StudyError> {
-        let body = toml::to_string(&self.normalised())
-            .map_err(|e| StudyError::Setup(format!("cannot serialise the experiment: {e}")))?;
+        let body = toml::to_string(&self.normalised()).map_err(StudyError::Toml)?;
         Ok(format!("# seebeseen experiment (normalised: every default filled in)\n{body}"))
     }
 }

@@ -1,7 +1,12 @@
 //! The experiment file's tables and keys (`docs/study.md`): every key carries its unit, unknown
-//! keys are rejected (`deny_unknown_fields`), and the allowed names of the named parameters.
+//! keys are rejected (`deny_unknown_fields`), named parameters are typed (their spellings are
+//! the types' `FromStr`/`Display`), and [`Fixed::defaults`] holds every default.
 
 use serde::{Deserialize, Serialize};
+
+use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset, limits};
+use crate::pilot::PilotMode;
+use crate::sim::{DelayReference, See, SimConfig};
 
 /// Default bootstrap resamples B (avoidance.md §5.4: B ≥ 1000).
 pub const DEFAULT_RESAMPLES: usize = 1000;
@@ -12,30 +17,6 @@ pub const BUILTIN_AREA_SOURCE: &str = "seebeseen";
 /// The second built-in area source: the DEGAS tables (`area_tables/degas/`, embedded; the
 /// study paper's own). A declared `[[area_source]]` of this name replaces it.
 pub const DEGAS_AREA_SOURCE: &str = "degas";
-
-/// Scan names (`acquisition::Scan::from_name`): a pattern with an optional mode suffix.
-pub const SCANS: &[&str] = crate::acquisition::SCAN_NAMES;
-/// Field-of-view names: the study's (120/80/15/17 deg), DEGAS's (110/90/35/20), unlimited.
-pub const FOVS: &[&str] = &["study", "degas", "unlimited"];
-/// Pilot-model modes.
-pub const PILOTS: &[&str] = &["stochastic", "deterministic"];
-/// Who sees and maneuvers.
-pub const SEES: &[&str] = &["none", "own", "int", "both"];
-/// Behaviour after acquisition.
-pub const POSTS: &[&str] = &["latch", "track-while-in-fov"];
-/// Acquisition draws: the correct per-step draw, or the DEGAS cumulative-probability quirk
-/// (`acquisition::Draw`, sensitivity runs only).
-pub const DRAWS: &[&str] = &["per-step", "degas-cumulative"];
-/// What `delay_s` is counted to: the first change in the commanded dynamics (the study), or
-/// the pilot block's trigger as DEGAS counts its pilot delays (`sim::DelayReference`).
-pub const DELAY_REFERENCES: &[&str] = &["maneuver", "pilot-output"];
-/// Default scan: none (spec visual-acquisition.md §4.2 item 7: default to none).
-pub const DEFAULT_SCAN: &str = "none";
-/// Default delay reference.
-pub const DEFAULT_DELAY_REFERENCE: &str = "maneuver";
-/// Default acquisition draw. Left out of the normalised `[fixed]` when not given, so
-/// experiments written before the key existed keep their hash.
-pub const DEFAULT_DRAW: &str = "per-step";
 
 /// How a set's encounters are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -89,24 +70,24 @@ pub struct AreaSourceSpec {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Fixed {
-    /// Meteorological visual range R, nmi (> 0). Default 3 (the VFR minimum).
+    /// Meteorological visual range R, nmi (> 0, `inf` allowed). Default 3 (the VFR minimum).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub visual_range_nmi: Option<f64>,
     /// Search effectiveness β, sr⁻¹·s⁻¹ (≥ 0). Default 17000.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub beta_per_sr_s: Option<f64>,
-    /// Scan (`acquisition::SCAN_NAMES`). Default none (the whole field of view).
+    /// Scan (`acquisition::ScanPreset`). Default none (the whole field of view).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub scan: Option<String>,
-    /// Field of view (`study|degas|unlimited`). Default study.
+    pub scan: Option<ScanPreset>,
+    /// Field of view (`study|degas|unlimited` or `LEFT,RIGHT,UP,DOWN` degrees). Default study.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fov: Option<String>,
+    pub fov: Option<Fov>,
     /// Response delay after acquisition, s (≥ 0), counted to `delay_reference`. Default 10.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub delay_s: Option<f64>,
     /// What `delay_s` is counted to (`maneuver|pilot-output`). Default maneuver.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub delay_reference: Option<String>,
+    pub delay_reference: Option<DelayReference>,
     /// Ownship airframe for every set (overrides the class default).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ownship: Option<String>,
@@ -119,16 +100,16 @@ pub struct Fixed {
     pub area_source: Option<String>,
     /// Pilot model (`stochastic|deterministic`). Default stochastic.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub pilot: Option<String>,
+    pub pilot: Option<PilotMode>,
     /// Who sees and maneuvers (`none|own|int|both`). Default both.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub see: Option<String>,
+    pub see: Option<See>,
     /// After acquisition (`latch|track-while-in-fov`). Default latch.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub post_acquisition: Option<String>,
+    pub post_acquisition: Option<PostAcquisition>,
     /// Acquisition draw (`per-step|degas-cumulative`). Default per-step (the correct one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub acquisition_draw: Option<String>,
+    pub acquisition_draw: Option<Draw>,
 }
 
 /// Multi-valued parameters (`[axes]`): the grid is their Cartesian product per set.
@@ -143,16 +124,16 @@ pub struct Axes {
     pub beta_per_sr_s: Option<Vec<f64>>,
     /// Scan patterns.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub scan: Option<Vec<String>>,
+    pub scan: Option<Vec<ScanPreset>>,
     /// Fields of view.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fov: Option<Vec<String>>,
+    pub fov: Option<Vec<Fov>>,
     /// Response delays, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub delay_s: Option<Vec<f64>>,
     /// Delay references.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub delay_reference: Option<Vec<String>>,
+    pub delay_reference: Option<Vec<DelayReference>>,
     /// Ownship airframes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ownship: Option<Vec<String>>,
@@ -164,17 +145,39 @@ pub struct Axes {
     pub area_source: Option<Vec<String>>,
     /// Pilot modes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub pilot: Option<Vec<String>>,
+    pub pilot: Option<Vec<PilotMode>>,
     /// Who sees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub see: Option<Vec<String>>,
+    pub see: Option<Vec<See>>,
     /// Post-acquisition behaviours.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub post_acquisition: Option<Vec<String>>,
+    pub post_acquisition: Option<Vec<PostAcquisition>>,
     /// Acquisition draws.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub acquisition_draw: Option<Vec<String>>,
+    pub acquisition_draw: Option<Vec<Draw>>,
     /// Subset of the declared encounter sets (default: all).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub encounter_set: Option<Vec<String>>,
+}
+
+impl Fixed {
+    /// The default of every parameter (what an experiment that does not set it runs); no
+    /// airframes (they default per set, from its classes).
+    pub fn defaults() -> Fixed {
+        Fixed {
+            visual_range_nmi: Some(limits::STUDY_VISUAL_RANGE_NMI),
+            beta_per_sr_s: Some(limits::DEFAULT_BETA_PER_SR_S),
+            scan: Some(ScanPreset::default()),
+            fov: Some(Fov::default()),
+            delay_s: Some(SimConfig::DEFAULT_RESPONSE_DELAY_S),
+            delay_reference: Some(DelayReference::default()),
+            ownship: None,
+            intruder: None,
+            area_source: Some(BUILTIN_AREA_SOURCE.to_string()),
+            pilot: Some(PilotMode::default()),
+            see: Some(See::default()),
+            post_acquisition: Some(PostAcquisition::default()),
+            acquisition_draw: Some(Draw::default()),
+        }
+    }
 }

@@ -1,22 +1,28 @@
 //! Validation of an experiment before any work (`Experiment::validate`): names, counts, id
-//! prefixes, value ranges with units, axes (non-empty, distinct, known names) and contradictory
+//! prefixes, value ranges with units (the parameters' own rules, `acquisition::limits` and
+//! `SimConfig::RESPONSE_DELAY_S`), axes (non-empty, distinct, known names) and contradictory
 //! settings (a key both in `[fixed]` and `[axes]`, per-set airframes beside global ones, model
-//! files for a synthetic set). Every error names the file, the line, the key and what was expected.
+//! files for a synthetic set). Named choices (scan, fov, pilot, …) are typed, so parsing has
+//! already checked their spelling. Every error names the file, the line, the key and what was
+//! expected.
 
+use std::fmt::Display;
 use std::path::Path;
 
 use super::Experiment;
 use super::keys::line_of;
-use super::schema::{
-    BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE, DELAY_REFERENCES, DRAWS, FOVS, GeneratorKind, PILOTS, POSTS, SCANS, SEES,
-};
+use super::schema::{BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE, GeneratorKind};
+use crate::acquisition::limits::{self, Rule};
 use crate::io::Location;
+use crate::sim::SimConfig;
 use crate::study::StudyError;
 
-/// (key, `[fixed]` value, `[axes]` values) of a numeric parameter.
-type NumberParam<'a> = (&'static str, Option<f64>, Option<&'a Vec<f64>>);
-/// (key, `[fixed]` value, `[axes]` values) of a named parameter.
-type NameParam<'a> = (&'static str, &'a Option<String>, &'a Option<Vec<String>>);
+/// One parameter: its key, `[fixed]` value and `[axes]` values.
+struct Param<'a, T> {
+    key: &'static str,
+    fixed: Option<&'a T>,
+    axis: Option<&'a Vec<T>>,
+}
 
 /// Validation context: file, text, and the error constructor.
 struct Check<'a> {
@@ -39,40 +45,19 @@ impl Check<'_> {
     }
 }
 
-fn check_number(key: &str, v: f64) -> Result<(), String> {
-    let ok = v.is_finite()
-        && match key {
-            "visual_range_nmi" => v > 0.0,
-            _ => v >= 0.0,
-        };
-    if ok {
-        return Ok(());
-    }
-    Err(match key {
-        "visual_range_nmi" => format!("{v} (expected a finite visual range > 0 nmi)"),
-        "beta_per_sr_s" => format!("{v} (expected a finite search effectiveness ≥ 0 sr⁻¹·s⁻¹)"),
-        _ => format!("{v} (expected a finite delay ≥ 0 s)"),
-    })
+/// `v` by `rule`, as an experiment message says it.
+fn check_number(rule: Rule, v: f64) -> Result<(), String> {
+    rule.check(v).map(|_| ()).map_err(|e| format!("{v} (expected {})", e.expected))
 }
 
-fn check_name(key: &str, v: &str) -> Result<(), String> {
-    let allowed: &[&str] = match key {
-        "scan" => SCANS,
-        "fov" => FOVS,
-        "pilot" => PILOTS,
-        "see" => SEES,
-        "post_acquisition" => POSTS,
-        "acquisition_draw" => DRAWS,
-        "delay_reference" => DELAY_REFERENCES,
-        _ => {
-            return if v.trim().is_empty() {
-                Err("empty name (expected an ICAO designator or a name)".into())
-            } else {
-                Ok(())
-            };
-        }
-    };
-    if allowed.contains(&v) { Ok(()) } else { Err(format!("`{v}` (expected one of {})", allowed.join(", "))) }
+/// An airframe or area-source name: not empty.
+fn check_name(v: &str) -> Result<(), String> {
+    if v.trim().is_empty() { Err("empty name (expected an ICAO designator or a name)".into()) } else { Ok(()) }
+}
+
+/// No check beyond parsing (typed choices).
+fn none<T>(_: &T) -> Result<(), String> {
+    Ok(())
 }
 
 fn slug_ok(s: &str) -> bool {
@@ -141,7 +126,7 @@ impl Experiment {
             }
             for (k, v) in [("ownship", &s.ownship), ("intruder", &s.intruder)] {
                 if let Some(v) = v {
-                    check_name(k, v).map_err(|m| c.err("encounter_set", i, k, m))?;
+                    check_name(v).map_err(|m| c.err("encounter_set", i, k, m))?;
                     let global = if k == "ownship" {
                         self.fixed.ownship.is_some() || self.axes.ownship.is_some()
                     } else {
@@ -182,87 +167,81 @@ impl Experiment {
         self.validate_parameters(&c)
     }
 
+    /// Checks one parameter: not both fixed and an axis, every value by `check`, axes
+    /// non-empty and distinct (`quote`: values are names, written in backticks).
+    fn check_param<T: PartialEq + Display>(
+        c: &Check<'_>,
+        p: Param<'_, T>,
+        quote: bool,
+        check: impl Fn(&T) -> Result<(), String>,
+    ) -> Result<(), StudyError> {
+        let k = p.key;
+        if p.fixed.is_some() && p.axis.is_some() {
+            return Err(c.err(
+                "axes",
+                0,
+                k,
+                format!("`{k}` is set in both [fixed] and [axes] (contradictory: keep one)"),
+            ));
+        }
+        if let Some(v) = p.fixed {
+            check(v).map_err(|m| c.err("fixed", 0, k, m))?;
+        }
+        if let Some(vs) = p.axis {
+            if vs.is_empty() {
+                return Err(c.err("axes", 0, k, "empty axis (expected at least one value)".into()));
+            }
+            for (i, v) in vs.iter().enumerate() {
+                check(v).map_err(|m| c.err("axes", 0, k, m))?;
+                if vs[..i].contains(v) {
+                    let v = if quote { format!("`{v}`") } else { v.to_string() };
+                    return Err(c.err("axes", 0, k, format!("duplicate value {v} (expected distinct values)")));
+                }
+            }
+        }
+        Ok(())
+    }
+
     fn validate_parameters(&self, c: &Check<'_>) -> Result<(), StudyError> {
         let f = &self.fixed;
         let a = &self.axes;
-        let numbers: [NumberParam<'_>; 3] = [
-            ("visual_range_nmi", f.visual_range_nmi, a.visual_range_nmi.as_ref()),
-            ("beta_per_sr_s", f.beta_per_sr_s, a.beta_per_sr_s.as_ref()),
-            ("delay_s", f.delay_s, a.delay_s.as_ref()),
+        let numbers = [
+            (limits::VISUAL_RANGE_NMI, &f.visual_range_nmi, &a.visual_range_nmi),
+            (limits::BETA_PER_SR_S, &f.beta_per_sr_s, &a.beta_per_sr_s),
+            (SimConfig::RESPONSE_DELAY_S, &f.delay_s, &a.delay_s),
         ];
-        for (k, fv, av) in numbers {
-            if fv.is_some() && av.is_some() {
-                return Err(c.err(
-                    "axes",
-                    0,
-                    k,
-                    format!("`{k}` is set in both [fixed] and [axes] (contradictory: keep one)"),
+        for (rule, fixed, axis) in numbers {
+            let p = Param { key: rule.key, fixed: fixed.as_ref(), axis: axis.as_ref() };
+            Self::check_param(c, p, false, |v| check_number(rule, *v))?;
+        }
+        Self::check_param(c, Param { key: "scan", fixed: f.scan.as_ref(), axis: a.scan.as_ref() }, true, none)?;
+        Self::check_param(c, Param { key: "fov", fixed: f.fov.as_ref(), axis: a.fov.as_ref() }, true, none)?;
+        let names = [("ownship", &f.ownship, &a.ownship), ("intruder", &f.intruder, &a.intruder)];
+        for (key, fixed, axis) in names {
+            let p = Param { key, fixed: fixed.as_ref(), axis: axis.as_ref() };
+            Self::check_param(c, p, true, |v: &String| check_name(v))?;
+        }
+        let area = Param { key: "area_source", fixed: f.area_source.as_ref(), axis: a.area_source.as_ref() };
+        Self::check_param(c, area, true, |v: &String| {
+            check_name(v)?;
+            if v != BUILTIN_AREA_SOURCE && v != DEGAS_AREA_SOURCE && !self.area_sources.iter().any(|s| &s.name == v) {
+                return Err(format!(
+                    "`{v}` is not a declared area source (expected `{BUILTIN_AREA_SOURCE}`, `{DEGAS_AREA_SOURCE}` or a [[area_source]] name)"
                 ));
             }
-            if let Some(v) = fv {
-                check_number(k, v).map_err(|m| c.err("fixed", 0, k, m))?;
-            }
-            if let Some(vs) = av {
-                if vs.is_empty() {
-                    return Err(c.err("axes", 0, k, "empty axis (expected at least one value)".into()));
-                }
-                for (i, v) in vs.iter().enumerate() {
-                    check_number(k, *v).map_err(|m| c.err("axes", 0, k, m))?;
-                    if vs[..i].contains(v) {
-                        return Err(c.err("axes", 0, k, format!("duplicate value {v} (expected distinct values)")));
-                    }
-                }
-            }
-        }
-        let names: [NameParam<'_>; 10] = [
-            ("scan", &f.scan, &a.scan),
-            ("fov", &f.fov, &a.fov),
-            ("ownship", &f.ownship, &a.ownship),
-            ("intruder", &f.intruder, &a.intruder),
-            ("area_source", &f.area_source, &a.area_source),
-            ("pilot", &f.pilot, &a.pilot),
-            ("see", &f.see, &a.see),
-            ("post_acquisition", &f.post_acquisition, &a.post_acquisition),
-            ("acquisition_draw", &f.acquisition_draw, &a.acquisition_draw),
-            ("delay_reference", &f.delay_reference, &a.delay_reference),
-        ];
-        for (k, fv, av) in names {
-            if fv.is_some() && av.is_some() {
-                return Err(c.err(
-                    "axes",
-                    0,
-                    k,
-                    format!("`{k}` is set in both [fixed] and [axes] (contradictory: keep one)"),
-                ));
-            }
-            let check = |v: &str| -> Result<(), String> {
-                check_name(k, v)?;
-                if k == "area_source"
-                    && v != BUILTIN_AREA_SOURCE
-                    && v != DEGAS_AREA_SOURCE
-                    && !self.area_sources.iter().any(|s| s.name == v)
-                {
-                    return Err(format!(
-                        "`{v}` is not a declared area source (expected `{BUILTIN_AREA_SOURCE}`, `{DEGAS_AREA_SOURCE}` or a [[area_source]] name)"
-                    ));
-                }
-                Ok(())
-            };
-            if let Some(v) = fv {
-                check(v).map_err(|m| c.err("fixed", 0, k, m))?;
-            }
-            if let Some(vs) = av {
-                if vs.is_empty() {
-                    return Err(c.err("axes", 0, k, "empty axis (expected at least one value)".into()));
-                }
-                for (i, v) in vs.iter().enumerate() {
-                    check(v).map_err(|m| c.err("axes", 0, k, m))?;
-                    if vs[..i].contains(v) {
-                        return Err(c.err("axes", 0, k, format!("duplicate value `{v}` (expected distinct values)")));
-                    }
-                }
-            }
-        }
+            Ok(())
+        })?;
+        Self::check_param(c, Param { key: "pilot", fixed: f.pilot.as_ref(), axis: a.pilot.as_ref() }, true, none)?;
+        Self::check_param(c, Param { key: "see", fixed: f.see.as_ref(), axis: a.see.as_ref() }, true, none)?;
+        let post =
+            Param { key: "post_acquisition", fixed: f.post_acquisition.as_ref(), axis: a.post_acquisition.as_ref() };
+        Self::check_param(c, post, true, none)?;
+        let draw =
+            Param { key: "acquisition_draw", fixed: f.acquisition_draw.as_ref(), axis: a.acquisition_draw.as_ref() };
+        Self::check_param(c, draw, true, none)?;
+        let dref =
+            Param { key: "delay_reference", fixed: f.delay_reference.as_ref(), axis: a.delay_reference.as_ref() };
+        Self::check_param(c, dref, true, none)?;
         if let Some(sets) = &a.encounter_set {
             if sets.is_empty() {
                 return Err(c.err("axes", 0, "encounter_set", "empty axis (expected at least one set name)".into()));

@@ -14,6 +14,11 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+mod text;
+
+pub use text::{FieldError, RowError, from_line, from_lines, from_record, header, to_line};
+use text::{flag, id, num};
+
 /// `encounters/<config_id>.csv` header (the field names of [`EncounterRow`], in order).
 pub const ENCOUNTER_COLUMNS: &str = "encounter_id,weight,nom_nmac,mit_nmac,nom_hmd_ft,nom_vmd_ft,nom_tca_s,mit_hmd_ft,\
 mit_vmd_ft,mit_tca_s,nom_lowc,mit_lowc,own_acquired,own_t_acq_s,int_acquired,int_t_acq_s,own_t_maneuver_s,\
@@ -191,210 +196,6 @@ pub struct ConfigurationRow {
     pub extra: BTreeMap<String, String>,
 }
 
-/// A row as one CSV line (no newline), in the column order of its type.
-pub fn to_line<R: Serialize>(row: &R) -> Result<String, String> {
-    let mut w = csv::WriterBuilder::new().has_headers(false).buffer_capacity(512).from_writer(Vec::with_capacity(256));
-    w.serialize(row).map_err(|e| e.to_string())?;
-    let mut bytes = w.into_inner().map_err(|e| e.to_string())?;
-    if bytes.last() == Some(&b'\n') {
-        bytes.pop();
-    }
-    String::from_utf8(bytes).map_err(|e| e.to_string())
-}
-
-/// Parses one CSV line written by [`to_line`] for a type whose header is `columns`.
-pub fn from_line<R: serde::de::DeserializeOwned>(line: &str, columns: &csv::StringRecord) -> Result<R, String> {
-    let mut rdr = csv::ReaderBuilder::new().has_headers(false).from_reader(line.as_bytes());
-    let rec = rdr.records().next().ok_or("empty row")?.map_err(|e| e.to_string())?;
-    if rec.len() != columns.len() {
-        return Err(format!("row with {} fields (expected {}): {line}", rec.len(), columns.len()));
-    }
-    from_record(columns, &rec).map_err(|e| e.to_string())
-}
-
-/// Parses lines written by [`to_line`] (one row each) with one CSV reader (building a reader
-/// per line cost 4 % of a study's CPU).
-pub fn from_lines<R: serde::de::DeserializeOwned>(
-    lines: &[String],
-    columns: &csv::StringRecord,
-) -> Result<Vec<R>, String> {
-    let text = lines.join("\n");
-    let mut rdr = csv::ReaderBuilder::new().has_headers(false).flexible(true).from_reader(text.as_bytes());
-    let mut out = Vec::with_capacity(lines.len());
-    let mut rec = csv::StringRecord::new();
-    for line in lines {
-        if !rdr.read_record(&mut rec).map_err(|e| e.to_string())? {
-            return Err(format!("missing row: {line}"));
-        }
-        if rec.len() != columns.len() {
-            return Err(format!("row with {} fields (expected {}): {line}", rec.len(), columns.len()));
-        }
-        out.push(from_record(columns, &rec).map_err(|e| e.to_string())?);
-    }
-    if rdr.read_record(&mut rec).map_err(|e| e.to_string())? {
-        return Err(format!("a row spans several lines or a line holds several rows near: {:?}", rec));
-    }
-    Ok(out)
-}
-
-/// Why a row does not match its type: the column (when known) and the message.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{}{message}", field.as_ref().map(|f| format!("column {f}: ")).unwrap_or_default())]
-pub struct FieldError {
-    /// The column whose value is bad.
-    pub field: Option<String>,
-    /// What was wrong and what was expected (e.g. `"ten" is not a number (f64, NaN allowed)`).
-    pub message: String,
-}
-
-impl serde::de::Error for FieldError {
-    fn custom<T: std::fmt::Display>(msg: T) -> Self {
-        FieldError { field: None, message: msg.to_string() }
-    }
-}
-
-/// A row of type `R` from the fields of `record` named by `header` (columns matched by name;
-/// unknown columns ignored; the error names the bad column).
-pub fn from_record<R: serde::de::DeserializeOwned>(
-    header: &csv::StringRecord,
-    record: &csv::StringRecord,
-) -> Result<R, FieldError> {
-    R::deserialize(Fields { it: header.iter().zip(record.iter()), value: None })
-}
-
-/// The (column, value) pairs of a row as a serde map.
-struct Fields<'a, I: Iterator<Item = (&'a str, &'a str)>> {
-    it: I,
-    value: Option<(&'a str, &'a str)>,
-}
-
-impl<'de, 'a, I: Iterator<Item = (&'a str, &'a str)>> serde::Deserializer<'de> for Fields<'a, I> {
-    type Error = FieldError;
-    fn deserialize_any<V: serde::de::Visitor<'de>>(self, v: V) -> Result<V::Value, FieldError> {
-        v.visit_map(self)
-    }
-    serde::forward_to_deserialize_any! {
-        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf option unit
-        unit_struct newtype_struct seq tuple tuple_struct map struct enum identifier ignored_any
-    }
-}
-
-impl<'de, 'a, I: Iterator<Item = (&'a str, &'a str)>> serde::de::MapAccess<'de> for Fields<'a, I> {
-    type Error = FieldError;
-    fn next_key_seed<K: serde::de::DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, FieldError> {
-        use serde::de::IntoDeserializer;
-        match self.it.next() {
-            Some((k, v)) => {
-                self.value = Some((k, v));
-                seed.deserialize(k.into_deserializer()).map(Some)
-            }
-            None => Ok(None),
-        }
-    }
-    fn next_value_seed<V: serde::de::DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, FieldError> {
-        use serde::de::IntoDeserializer;
-        let (k, v) = self.value.take().unwrap_or(("?", ""));
-        let de: serde::de::value::StrDeserializer<'_, FieldError> = v.into_deserializer();
-        seed.deserialize(de).map_err(|e| FieldError { field: Some(k.to_string()), message: e.message })
-    }
-}
-
-/// The header of a column list as a CSV record.
-pub fn header(columns: &str) -> csv::StringRecord {
-    csv::StringRecord::from(columns.split(',').collect::<Vec<_>>())
-}
-
-/// f64 as Rust `{}` text (`NaN`, `inf`); read with `str::parse::<f64>`.
-mod num {
-    /// Writes `{}` of `v`.
-    pub fn serialize<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_str(v)
-    }
-
-    /// Reads an f64 (text; also native numbers from self-describing formats).
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = f64;
-            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str("a number (f64, NaN allowed)")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<f64, E> {
-                v.trim().parse().map_err(|_| E::custom(format!("{v:?} is not a number (f64, NaN allowed)")))
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<f64, E> {
-                Ok(v)
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<f64, E> {
-                Ok(v as f64)
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<f64, E> {
-                Ok(v as f64)
-            }
-        }
-        d.deserialize_str(V)
-    }
-}
-
-/// bool as `0`/`1` (`true`/`false` also read).
-mod flag {
-    /// Writes `0` or `1`.
-    pub fn serialize<S: serde::Serializer>(v: &bool, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_u8(u8::from(*v))
-    }
-
-    /// Reads `0`/`1`/`false`/`true`.
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<bool, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = bool;
-            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str("a boolean 0 or 1")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<bool, E> {
-                match v.trim() {
-                    "0" | "false" => Ok(false),
-                    "1" | "true" => Ok(true),
-                    _ => Err(E::custom(format!("{v:?} is not a boolean 0 or 1"))),
-                }
-            }
-            fn visit_bool<E: serde::de::Error>(self, v: bool) -> Result<bool, E> {
-                Ok(v)
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<bool, E> {
-                self.visit_str(&v.to_string())
-            }
-        }
-        d.deserialize_str(V)
-    }
-}
-
-/// u64 ids as decimal text.
-mod id {
-    /// Writes the decimal id.
-    pub fn serialize<S: serde::Serializer>(v: &u64, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_u64(*v)
-    }
-
-    /// Reads a non-negative integer.
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<u64, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = u64;
-            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str("a non-negative integer")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<u64, E> {
-                v.trim().parse().map_err(|_| E::custom(format!("{v:?} is not a non-negative integer")))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<u64, E> {
-                Ok(v)
-            }
-        }
-        d.deserialize_str(V)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -438,13 +239,13 @@ mod tests {
         assert_eq!(format!("{many:?}"), format!("{:?}", vec![back; 3]));
         let short = line.rsplit_once(',').unwrap().0.to_string();
         let e = from_lines::<EncounterRow>(&[line.clone(), short], &header(ENCOUNTER_COLUMNS)).unwrap_err();
-        assert!(e.starts_with("row with "), "{e}");
+        assert!(e.to_string().starts_with("row with "), "{e}");
         assert_eq!(to_line(&back).unwrap(), line);
         assert!(back.own_t_acq_s.is_nan() && back.weight == r.weight);
         let e = from_line::<EncounterRow>(&line.replacen(",1,0,", ",yes,0,", 1), &header(ENCOUNTER_COLUMNS));
-        assert_eq!(e.unwrap_err(), "column nom_nmac: \"yes\" is not a boolean 0 or 1");
+        assert_eq!(e.unwrap_err().to_string(), "column nom_nmac: \"yes\" is not a boolean 0 or 1");
         let e = from_line::<EncounterRow>("7,1", &header(ENCOUNTER_COLUMNS));
-        assert_eq!(e.unwrap_err(), "row with 2 fields (expected 18): 7,1");
+        assert_eq!(e.unwrap_err().to_string(), "row with 2 fields (expected 18): 7,1");
     }
 
     #[test]
