@@ -177,6 +177,25 @@ fn bad_experiment_files_are_rejected_with_exact_messages() {
     assert!(cases.len() >= 8);
 }
 
+/// Typed values keep their spelling: an infinite R and a custom field of view parse, normalise
+/// and print back unchanged, and their grid ids are slugs.
+#[test]
+fn infinite_visual_range_and_custom_fov_round_trip_through_the_normalised_file() {
+    let base = small_toml(Path::new("/x/DEGAS_noncoop.conf"), 10, 5)
+        .replace("visual_range_nmi = [2.0, 5.0]", "visual_range_nmi = [3.0, inf]\nfov = [\"study\", \"90,90,20,20\"]");
+    let exp = Experiment::parse(&base, Path::new("exp.toml")).unwrap();
+    let text = exp.to_toml().unwrap();
+    assert!(
+        text.contains("visual_range_nmi = [3.0, inf]") && text.contains("fov = [\"study\", \"90,90,20,20\"]"),
+        "{text}"
+    );
+    let again = Experiment::parse(&text, Path::new("experiment.toml")).unwrap();
+    assert_eq!(again.to_toml().unwrap(), text);
+    let af = vec![["c172".to_string(), "c172".to_string()]; 2];
+    let ids: Vec<String> = seebeseen::study::expand(&exp, &af).into_iter().map(|c| c.id).collect();
+    assert_eq!(ids[..4], ["fw-r3-fov-study", "fw-r3-fov-90-90-20-20", "fw-rinf-fov-study", "fw-rinf-fov-90-90-20-20"]);
+}
+
 #[test]
 fn unknown_airframes_and_missing_files_fail_before_any_work() {
     let base = small_toml(Path::new("/nonexistent/DEGAS_noncoop.conf"), 10, 5);

@@ -183,14 +183,15 @@ impl SimConfig {
 
     /// The see-and-avoid setup shared by `seebeseen run` and the study sweeps: the DEGAS
     /// integration-test dynamics, alert filter and stop conditions, the stochastic pilot with
-    /// the visual trigger (change both with [`SimConfig::with_pilot`]), who sees, delay, seed
-    /// and alerted search as [`SimConfig::degas_integration_test`] (set them as fields),
-    /// [`TrackLoss::HoldLastManeuver`], and both aircraft observing each other with the same
-    /// `observer` model: the ownship looks at `target_areas[1]` (the intruder's airframe), the
-    /// intruder at `target_areas[0]`.
+    /// the visual trigger (change both with [`SimConfig::with_pilot`]), both aircraft seeing
+    /// and maneuvering, [`TrackLoss::HoldLastManeuver`], and both observing each other with
+    /// the same `observer` model: the ownship looks at `target_areas[1]` (the intruder's
+    /// airframe), the intruder at `target_areas[0]`. Delay, delay reference, alerted search and
+    /// seed are the defaults of [`SimConfig::degas_integration_test`]; set them as fields.
     pub fn see_and_avoid(daa: Arc<DaaConfig>, observer: ObserverConfig, target_areas: [Arc<AreaLookup>; 2]) -> Self {
         let [own_area, int_area] = target_areas;
         SimConfig {
+            see: See::Both,
             track_loss: TrackLoss::HoldLastManeuver,
             visual: [
                 Some(VisualSetup { observer: observer.clone(), target_area: int_area }),

@@ -145,3 +145,43 @@ pub fn daa_config(exp: &Experiment, base: &Path) -> Result<(Arc<DaaConfig>, Stri
     let path = exp.daa_config.as_ref().map(|p| resolve_path(base, p));
     load_daa_config(path.as_deref()).map_err(|e| StudyError::DaaConfig(Box::new(e)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scenario() -> Scenario {
+        Scenario {
+            visual_range_nmi: 3.0,
+            beta_per_sr_s: 8500.0,
+            beta_alerted_per_sr_s: None,
+            scan: ScanPreset::Weighted,
+            fov: Fov::Study,
+            delay_s: 10.0,
+            delay_reference: DelayReference::Maneuver,
+            pilot: PilotMode::Stochastic,
+            see: See::Both,
+            post_acquisition: PostAcquisition::TrackWhileInFov,
+            acquisition_draw: Draw::PerStep,
+            trigger: TriggerMode::Visual,
+            seed: 1,
+        }
+    }
+
+    #[test]
+    fn the_study_fov_by_name_or_by_angles_is_one_observer() {
+        let custom = Scenario { fov: "120,80,15,17".parse().unwrap(), ..scenario() };
+        assert_eq!(custom.observer(), scenario().observer());
+        assert_ne!(Scenario { fov: Fov::Degas, ..scenario() }.observer(), scenario().observer());
+    }
+
+    #[test]
+    fn each_parameter_is_checked_by_its_rule() {
+        assert!(Scenario { visual_range_nmi: f64::INFINITY, ..scenario() }.validate().is_ok());
+        let key = |s: Scenario| s.validate().unwrap_err().key;
+        assert_eq!(key(Scenario { visual_range_nmi: 0.0, ..scenario() }), "visual_range_nmi");
+        assert_eq!(key(Scenario { beta_per_sr_s: f64::NAN, ..scenario() }), "beta_per_sr_s");
+        assert_eq!(key(Scenario { beta_alerted_per_sr_s: Some(-1.0), ..scenario() }), "beta_alerted_per_sr_s");
+        assert_eq!(key(Scenario { delay_s: f64::INFINITY, ..scenario() }), "delay_s");
+    }
+}
