@@ -12,15 +12,9 @@ use seebeseen::daa::{Evaluation, TrafficState, UserState, alerting, conf_file, d
 use seebeseen::io::AtomicFile;
 use serde_json::Value;
 
-/// Arguments of `seebeseen daa`.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    #[command(subcommand)]
-    action: Action,
-}
-
+/// The subcommands of `seebeseen daa`.
 #[derive(Debug, clap::Subcommand)]
-enum Action {
+pub enum Args {
     /// Evaluate every state of a JSON-lines file (fields `id`, `own`, `intruder` with
     /// `sx_nmi sy_nmi sz_ft vx_kt vy_kt vz_fpm`) and write one result object per line.
     Eval {
@@ -50,9 +44,9 @@ enum Action {
 
 /// Runs `seebeseen daa`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.action {
-        Action::Eval { conf, input, out } => eval(&conf, &input, &out),
-        Action::Alerting { conf, out, scenario } => {
+    match args {
+        Args::Eval { conf, input, out } => eval(&conf, &input, &out),
+        Args::Alerting { conf, out, scenario } => {
             let cfg = conf_file::read(&conf)?;
             let rows = daa_file::read(&scenario)?;
             let csv = alerting::alerting_csv(&cfg, &rows);

@@ -6,15 +6,9 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 use seebeseen::encounter::{EncounterConfig, Shard, Stats, read_encounter_file, write_jsonl};
 
-/// Arguments of `seebeseen encounters`.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    #[command(subcommand)]
-    action: Action,
-}
-
+/// The subcommands of `seebeseen encounters`.
 #[derive(Debug, clap::Subcommand)]
-enum Action {
+pub enum Args {
     /// Generate an encounter set (JSON Lines) from a TOML config, or from the built-in
     /// synthetic model when no --config is given.
     Generate {
@@ -56,8 +50,8 @@ enum Action {
 
 /// Runs `seebeseen encounters`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.action {
-        Action::Generate { config, models, count, seed, out, shard, threads } => {
+    match args {
+        Args::Generate { config, models, count, seed, out, shard, threads } => {
             if count == 0 {
                 bail!("--count 0: expected at least 1 encounter");
             }
@@ -116,7 +110,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             );
             Ok(())
         }
-        Action::Stats { file, png } => {
+        Args::Stats { file, png } => {
             let (header, records) = read_encounter_file(&file)?;
             if records.is_empty() {
                 bail!("{}: no encounters", file.display());

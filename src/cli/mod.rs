@@ -33,12 +33,16 @@ enum Command {
     /// P(visual acquisition) on a straight head-on approach (exact Andrews hazard integral).
     Acquire(acquire::Args),
     /// Check and summarise projected-area tables (DEGAS CSV or areas.bin).
+    #[command(subcommand)]
     Tables(tables::Args),
     /// Generate importance-sampled encounter sets and summarise encounter files.
+    #[command(subcommand)]
     Encounters(encounters::Args),
     /// Download the MIT LL encounter-model files (pinned commit, sha256-verified).
+    #[command(subcommand)]
     Models(models::Args),
     /// DAIDALUS v2.0.1-compatible alerting and bands (eval vectors, alerting scenarios).
+    #[command(subcommand)]
     Daa(daa::Args),
     /// Closed-loop nominal + mitigated runs over an encounter file: per-encounter CSV, risk ratios.
     Run(run::Args),
@@ -53,6 +57,7 @@ enum Command {
     /// Figures (PNG + SVG), report.html and summary.md for a study results directory.
     Report(report::Args),
     /// Run a sweep on a Slurm cluster: an sbatch job array of shards plus a dependent merge job.
+    #[command(subcommand)]
     Slurm(slurm::Args),
 }
 

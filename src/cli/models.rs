@@ -5,15 +5,9 @@ use std::path::PathBuf;
 
 use seebeseen::encounter::{FetchStatus, MODEL_COMMIT, MODEL_REPO, default_base_url, fetch_models};
 
-/// Arguments of `seebeseen models`.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    #[command(subcommand)]
-    action: Action,
-}
-
+/// The subcommands of `seebeseen models`.
 #[derive(Debug, clap::Subcommand)]
-enum Action {
+pub enum Args {
     /// Download the three OpenSky 1200-code v1.2 models (fwse, rotorcraft, fwme), the
     /// BSD-2-Clause LICENSE and the model README from GitHub at the pinned commit; files
     /// already present with the pinned sha256 are skipped.
@@ -31,8 +25,8 @@ enum Action {
 
 /// Runs `seebeseen models …`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.action {
-        Action::Fetch { dir, base_url } => {
+    match args {
+        Args::Fetch { dir, base_url } => {
             let base = base_url.unwrap_or_else(default_base_url);
             println!("fetching from {base} ({MODEL_REPO} at {MODEL_COMMIT}) into {}", dir.display());
             let mut report = |a: &seebeseen::encounter::ModelAsset, s: FetchStatus| {

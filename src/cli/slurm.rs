@@ -11,15 +11,9 @@ use std::process::Command;
 
 use anyhow::{Context, bail};
 
-/// Arguments of `seebeseen slurm`.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    #[command(subcommand)]
-    action: Action,
-}
-
+/// The subcommands of `seebeseen slurm`.
 #[derive(Debug, clap::Subcommand)]
-enum Action {
+pub enum Args {
     /// Write and submit an `sbatch --array` sweep plus a dependent merge job.
     Submit(SubmitArgs),
 }
@@ -63,8 +57,8 @@ const MAX_TASKS: u32 = 10_000;
 
 /// Runs `seebeseen slurm`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.action {
-        Action::Submit(a) => submit(&a),
+    match args {
+        Args::Submit(a) => submit(&a),
     }
 }
 

@@ -5,15 +5,9 @@ use std::path::PathBuf;
 use anyhow::Context;
 use seebeseen::tables::{AreaPack, degas_csv};
 
-/// Arguments of `seebeseen tables`.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    #[command(subcommand)]
-    action: Action,
-}
-
+/// The subcommands of `seebeseen tables`.
 #[derive(Debug, clap::Subcommand)]
-enum Action {
+pub enum Args {
     /// Validate DEGAS-format CSV tables or an areas.bin pack (spec V7) and summarise them:
     /// front (0,0), side (90,0), top mean and antipodal deviation, all in ft².
     Check {
@@ -25,7 +19,7 @@ enum Action {
 
 /// Runs `seebeseen tables`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let Action::Check { files } = args.action;
+    let Args::Check { files } = args;
     let mut warnings = 0;
     for path in files {
         let bytes = std::fs::read(&path).with_context(|| format!("cannot read {}", path.display()))?;
