@@ -15,6 +15,8 @@
 //! the track's cache. Both plans give the same records and summary, bit for bit (tested here
 //! and in `tests/sim_shared.rs`).
 
+use std::borrow::Cow;
+
 use crate::dynamics::DT_S;
 use crate::look::Look;
 
@@ -58,7 +60,8 @@ pub struct ClosedLoop<'a> {
     track: Option<&'a NominalTrack>,
     /// The run's states are still the track's.
     on_track: bool,
-    /// Both aircraft at the current step.
+    /// Both aircraft at the current step, once the run has left the track (on it, the
+    /// track's states are read in place).
     states: [Surveillance; 2],
     ahead: FlyAhead,
     latch: StopLatch,
@@ -126,13 +129,18 @@ impl<'a> ClosedLoop<'a> {
     /// Both aircraft's 1 Hz tick k.
     fn tick(&mut self, k: usize) -> Result<(), SimError> {
         let on_track = self.on_track();
+        let states = on_track.map_or(&self.states, |t| t.step_states(k * STEPS_PER_TICK));
         for (i, a) in self.agents.iter_mut().enumerate() {
+            if on_track.is_some() {
+                // On the track the aircraft flies its script: it is its own shadow.
+                a.set_shadow(&states[i].state);
+            }
             let daa = match (on_track, self.track) {
                 (Some(t), _) => DaaSource::Track { raw: t.raw_alert(k, i), memo: t.guidance_memo(k, i) },
                 (None, Some(t)) => DaaSource::Cached(t.daa_cache()),
                 (None, None) => DaaSource::Fresh,
             };
-            a.tick(self.cfg, &self.enc.aircraft[i].script, k, &self.states, daa)?;
+            a.tick(self.cfg, &self.enc.aircraft[i].script, k, states, daa)?;
         }
         Ok(())
     }
@@ -167,23 +175,25 @@ impl<'a> ClosedLoop<'a> {
         if !self.cfg.stop_conditions {
             return false;
         }
-        let stop = self.latch.stops_at(inside_stop_cylinder(&self.states[0].state, &self.states[1].state));
+        let s = self.on_track().map_or(&self.states, |t| t.step_states(n));
+        let stop = self.latch.stops_at(inside_stop_cylinder(&s[0].state, &s[1].state));
         self.summary.stopped_early = stop && n < self.enc.steps();
         stop
     }
 
     /// Both aircraft n → n + 1 with the commands held at t_{n+1}; the observers' looks over
     /// the step.
-    fn fly(&mut self, n: usize) -> Result<[Option<Look>; 2], SimError> {
+    fn fly(&mut self, n: usize) -> Result<Cow<'a, [Option<Look>; 2]>, SimError> {
         let m = n + 1;
         let maneuver = self.agents.iter().any(|a| a.maneuvers_at(m));
         if let Some(t) = self.on_track() {
             if !maneuver && m < t.len() {
-                self.states = *t.step_states(m);
-                for (a, s) in self.agents.iter_mut().zip(&self.states) {
-                    a.set_shadow(&s.state);
-                }
-                return Ok(*t.looks_at(m));
+                return Ok(Cow::Borrowed(t.looks_at(m)));
+            }
+            // Leaving the track: the states at n are the track's, and so are the shadows.
+            self.states = *t.step_states(n);
+            for (a, s) in self.agents.iter_mut().zip(&self.states) {
+                a.set_shadow(&s.state);
             }
             self.on_track = false;
         }
@@ -199,7 +209,7 @@ impl<'a> ClosedLoop<'a> {
         for (i, a) in self.agents.iter_mut().enumerate() {
             a.advance_shadow(&self.cfg.dynamics, &self.enc.aircraft[i].script, m, self.track);
         }
-        Ok(step.looks)
+        Ok(Cow::Owned(step.looks))
     }
 
     /// Each observer's step over (m − 1, m].
