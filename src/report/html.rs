@@ -283,8 +283,8 @@ fn configurations_section(h: &mut String, results: &ResultsDir) {
             escape(&c.config_id),
             escape(&c.encounter_set),
             escape(&c.area_source),
-            escape(&paper_gap::levels::scan_with_reading(&c.scan)),
-            escape(if c.acquisition_draw.is_empty() { "per-step" } else { &c.acquisition_draw }),
+            escape(&paper_gap::levels::scan_with_reading(c.scan.name())),
+            escape(c.acquisition_draw.unwrap_or_default().name()),
             num(c.visual_range_nmi),
             num(c.beta_per_sr_s),
             num(c.n_encounters),
@@ -312,10 +312,10 @@ fn configurations_section(h: &mut String, results: &ResultsDir) {
              see {}.</p>",
             escape(&c.ownship),
             escape(&c.intruder),
-            escape(&c.fov),
+            escape(&c.fov.to_string()),
             num(c.delay_s),
-            escape(&c.pilot),
-            escape(&c.see)
+            escape(c.pilot.name()),
+            escape(c.see.name())
         );
     }
 }

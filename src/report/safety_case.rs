@@ -105,7 +105,7 @@ pub fn safety_case(configs: &[ConfigurationRow], c: SafetyConstants) -> SafetyCa
                 config_id: r.config_id.clone(),
                 encounter_set: r.encounter_set.clone(),
                 area_source: r.area_source.clone(),
-                scan: r.scan.clone(),
+                scan: r.scan.to_string(),
                 beta_per_sr_s: r.beta_per_sr_s,
                 rr: (r.rr, r.rr_ci_lo, r.rr_ci_hi),
                 p_mac: (p, r.rr_ci_lo * c.p_mac_given_nmac, r.rr_ci_hi * c.p_mac_given_nmac),
@@ -135,7 +135,7 @@ mod tests {
         ConfigurationRow {
             config_id: id.into(),
             encounter_set: "fixed-wing".into(),
-            scan: "weighted".into(),
+            scan: crate::acquisition::ScanPreset::Weighted,
             visual_range_nmi: r_nmi,
             beta_per_sr_s: 8500.0,
             rr,

@@ -196,7 +196,7 @@ fn write_difference_figure(
 
 /// The configurations of `base` in `set` with `scan`.
 fn of<'a>(base: &[&'a ConfigurationRow], set: &str, scan: &str) -> Vec<&'a ConfigurationRow> {
-    base.iter().copied().filter(|c| c.encounter_set == set && c.scan == scan).collect()
+    base.iter().copied().filter(|c| c.encounter_set == set && c.scan.name() == scan).collect()
 }
 
 pub(super) fn figure_6(

@@ -123,7 +123,7 @@ pub(super) fn sorted_values(it: impl IntoIterator<Item = f64>) -> Vec<f64> {
 
 /// Scans in display order: `uniform`, `weighted`, then others as they appear.
 fn ordered_scans(configs: &[ConfigurationRow]) -> Vec<String> {
-    let mut scans = distinct(configs.iter().map(|c| c.scan.clone()));
+    let mut scans = distinct(configs.iter().map(|c| c.scan.to_string()));
     scans.sort_by_key(|s| match s.as_str() {
         "uniform" => 0,
         "weighted" => 1,
@@ -242,12 +242,9 @@ impl Writer<'_> {
     }
 }
 
-/// The default acquisition draw (results written before the column existed used it).
-const DEFAULT_DRAW: &str = "per-step";
-
 /// A configuration's acquisition draw (`acquisition_draw` column, else the default).
 fn draw_of(c: &ConfigurationRow) -> String {
-    if c.acquisition_draw.is_empty() { DEFAULT_DRAW.to_string() } else { c.acquisition_draw.clone() }
+    c.acquisition_draw.unwrap_or_default().to_string()
 }
 
 /// Writes every figure the results allow into `out_dir` (created if needed).
@@ -269,7 +266,10 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
                 let rows: Vec<&ConfigurationRow> = configs
                     .iter()
                     .filter(|c| {
-                        &c.encounter_set == set && &c.scan == scan && &c.area_source == area && &draw_of(c) == draw
+                        &c.encounter_set == set
+                            && c.scan.name() == scan.as_str()
+                            && &c.area_source == area
+                            && &draw_of(c) == draw
                     })
                     .collect();
                 if rows.is_empty() {
@@ -328,7 +328,8 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     }
     // Figures 6, 7 and the per-set figures use the first area source and the default draw.
     let area0 = areas.first().cloned().unwrap_or_default();
-    let draw0 = if draws.iter().any(|d| d == DEFAULT_DRAW) { DEFAULT_DRAW.to_string() } else { draws[0].clone() };
+    let default_draw = crate::acquisition::Draw::default().to_string();
+    let draw0 = if draws.contains(&default_draw) { default_draw } else { draws[0].clone() };
     let base: Vec<&ConfigurationRow> =
         configs.iter().filter(|c| c.area_source == area0 && draw_of(c) == draw0).collect();
     figure_6(&mut w, results, &base, &sets, &scans)?;
@@ -336,7 +337,7 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     let pref_scan = if scans.iter().any(|s| s == "weighted") { "weighted".to_string() } else { scans[0].clone() };
     for set in &sets {
         let rows: Vec<&ConfigurationRow> =
-            base.iter().copied().filter(|c| &c.encounter_set == set && c.scan == pref_scan).collect();
+            base.iter().copied().filter(|c| &c.encounter_set == set && c.scan.name() == pref_scan).collect();
         acquisition_figure(&mut w, results, set, &pref_scan, &rows)?;
         scatter_figure(&mut w, results, set, &pref_scan, &rows)?;
     }

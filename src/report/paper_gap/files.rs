@@ -89,7 +89,12 @@ pub fn write(gap: &PaperGap, results: &ResultsDir, dir: &Path) -> Result<Vec<Pat
                 b.config_id.clone(),
             ];
             r.extend([a.encounter_set.clone(), b.encounter_set.clone(), a.area_source.clone(), b.area_source.clone()]);
-            r.extend([a.scan.clone(), b.scan.clone(), scan_with_reading(&a.scan), scan_with_reading(&b.scan)]);
+            r.extend([
+                a.scan.to_string(),
+                b.scan.to_string(),
+                scan_with_reading(a.scan.name()),
+                scan_with_reading(b.scan.name()),
+            ]);
             r.extend([draw(a), draw(b), f(a.visual_range_nmi), f(a.beta_per_sr_s), f(a.rr), f(b.rr), f(x.delta)]);
             r.extend(ci(x.ci));
             effects.push(r);

@@ -157,7 +157,7 @@ impl<'r> Space<'r> {
         let values = configs
             .iter()
             .map(|c| {
-                let draw = if c.acquisition_draw.is_empty() { DEFAULT_DRAW } else { c.acquisition_draw.as_str() };
+                let draw = c.acquisition_draw.unwrap_or_default();
                 let mut v = vec![
                     c.encounter_set.clone(),
                     c.area_source.clone(),
@@ -165,12 +165,12 @@ impl<'r> Space<'r> {
                     c.intruder.clone(),
                     num(c.visual_range_nmi),
                     num(c.beta_per_sr_s),
-                    c.scan.clone(),
-                    c.fov.clone(),
+                    c.scan.to_string(),
+                    c.fov.to_string(),
                     num(c.delay_s),
-                    c.pilot.clone(),
-                    c.see.clone(),
-                    c.post_acquisition.clone(),
+                    c.pilot.to_string(),
+                    c.see.to_string(),
+                    c.post_acquisition.unwrap_or_default().to_string(),
                     draw.to_string(),
                 ];
                 v.extend(extras.iter().map(|k| c.extra.get(k).cloned().unwrap_or_default()));

@@ -171,7 +171,7 @@ pub fn factor_table(gap: &PaperGap, results: &ResultsDir) -> TextTable {
                 arrow(&c.from, &c.to),
                 bootstrap_word(e).replace(" bootstrap", ""),
                 levels_of(e, rows, |r| r.area_source.clone()),
-                levels_of(e, rows, |r| scan_with_reading(&r.scan)),
+                levels_of(e, rows, |r| scan_with_reading(r.scan.name())),
                 e.mean_r3.map_or(0, |m| m.cells).to_string(),
                 e.mean_r3.map_or("–".into(), |m| mean_text(m.value, m.ci)),
                 lo,
@@ -290,7 +290,7 @@ pub fn cell_table(gap: &PaperGap, results: &ResultsDir) -> TextTable {
                 arrow(&e.comparison.from, &e.comparison.to),
                 arrow(&a.encounter_set, &b.encounter_set),
                 arrow(&a.area_source, &b.area_source),
-                arrow(&scan_with_reading(&a.scan), &scan_with_reading(&b.scan)),
+                arrow(&scan_with_reading(a.scan.name()), &scan_with_reading(b.scan.name())),
                 arrow(&draw(a), &draw(b)),
                 num(a.visual_range_nmi),
                 num(a.beta_per_sr_s),
@@ -304,9 +304,9 @@ pub fn cell_table(gap: &PaperGap, results: &ResultsDir) -> TextTable {
     TextTable { id: "paper-gap-cells", header, rows: body }
 }
 
-/// A configuration's draw (empty = per-step).
+/// A configuration's draw (results that predate the column drew per step, the default).
 pub fn draw(c: &ConfigurationRow) -> String {
-    if c.acquisition_draw.is_empty() { super::levels::DEFAULT_DRAW.into() } else { c.acquisition_draw.clone() }
+    c.acquisition_draw.unwrap_or_default().to_string()
 }
 
 /// Provenance rows of the section: inputs, area sources, scan readings, the paper.
@@ -325,7 +325,7 @@ pub fn provenance(gap: &PaperGap, results: &ResultsDir) -> Vec<(String, String)>
             format!("{a}: {label}")
         })
         .collect();
-    let scans: Vec<String> = distinct(configs.iter().map(|c| scan_with_reading(&c.scan)));
+    let scans: Vec<String> = distinct(configs.iter().map(|c| scan_with_reading(c.scan.name())));
     vec![
         (
             "against the paper: inputs".into(),

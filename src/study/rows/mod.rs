@@ -14,10 +14,14 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset};
+use crate::pilot::PilotMode;
+use crate::sim::{DelayReference, See};
+
 mod text;
 
 pub use text::{FieldError, RowError, from_line, from_lines, from_record, header, to_line};
-use text::{flag, id, num};
+use text::{flag, id, later, num};
 
 /// `encounters/<config_id>.csv` header (the field names of [`EncounterRow`], in order).
 pub const ENCOUNTER_COLUMNS: &str = "encounter_id,weight,nom_nmac,mit_nmac,nom_hmd_ft,nom_vmd_ft,nom_tca_s,mit_hmd_ft,\
@@ -119,19 +123,20 @@ pub struct ConfigurationRow {
     #[serde(with = "num")]
     pub beta_per_sr_s: f64,
     /// Scan pattern.
-    pub scan: String,
+    pub scan: ScanPreset,
     /// Field-of-view model.
-    pub fov: String,
+    pub fov: Fov,
     /// Delay from acquisition to the pilot trigger, s.
     #[serde(with = "num")]
     pub delay_s: f64,
     /// Pilot mode.
-    pub pilot: String,
+    pub pilot: PilotMode,
     /// Who sees and maneuvers.
-    pub see: String,
-    /// Behaviour after acquisition (empty when the results predate the column).
-    #[serde(default)]
-    pub post_acquisition: String,
+    pub see: See,
+    /// Behaviour after acquisition (`None`, an empty cell, when the results predate the
+    /// column: their pilots latched).
+    #[serde(default, with = "later")]
+    pub post_acquisition: Option<PostAcquisition>,
     /// Encounters run (count).
     #[serde(with = "num")]
     pub n_encounters: f64,
@@ -183,14 +188,14 @@ pub struct ConfigurationRow {
     /// Weighted P(intruder pilot acquires before nominal TCA).
     #[serde(with = "num")]
     pub p_acq_int: f64,
-    /// Acquisition draw (`per-step` / `degas-cumulative`; empty when the results predate the
-    /// column, which means `per-step`).
-    #[serde(default)]
-    pub acquisition_draw: String,
-    /// What `delay_s` is counted to (`maneuver` / `pilot-output`; empty when the results
-    /// predate the column, whose runs counted it to the pilot output).
-    #[serde(default)]
-    pub delay_reference: String,
+    /// Acquisition draw (`None`, an empty cell, when the results predate the column: their
+    /// draws were per step).
+    #[serde(default, with = "later")]
+    pub acquisition_draw: Option<Draw>,
+    /// What `delay_s` is counted to (`None`, an empty cell, when the results predate the
+    /// column: their runs counted it to the pilot output).
+    #[serde(default, with = "later")]
+    pub delay_reference: Option<DelayReference>,
     /// Unknown columns (extra axes), header → value: filled by readers, never written.
     #[serde(skip)]
     pub extra: BTreeMap<String, String>,
@@ -258,8 +263,41 @@ mod tests {
             ..Default::default()
         };
         let line = to_line(&r).unwrap();
-        assert!(line.starts_with("fw-r3,\"a,b\",,,,0,0,,,0,,,,100,0,0,0,NaN,"), "{line}");
+        assert!(line.starts_with("fw-r3,\"a,b\",,,,0,0,none,study,0,stochastic,both,,100,0,0,0,NaN,"), "{line}");
         let back: ConfigurationRow = from_line(&line, &header(CONFIGURATION_COLUMNS)).unwrap();
         assert_eq!((back.encounter_set.as_str(), back.n_encounters), ("a,b", 100.0));
+    }
+
+    /// The choice columns read back as the types they were written from; an empty cell of a
+    /// later column is `None` (the results predate it); a misspelt value names its column and
+    /// the accepted names.
+    #[test]
+    fn choice_columns_are_typed_and_later_ones_may_be_empty() {
+        let r = ConfigurationRow {
+            config_id: "x".into(),
+            scan: ScanPreset::WeightedGaze,
+            fov: "110,90,35,20".parse().unwrap(),
+            pilot: PilotMode::Deterministic,
+            see: See::Own,
+            post_acquisition: Some(PostAcquisition::TrackWhileInFov),
+            acquisition_draw: Some(Draw::DegasCumulative),
+            delay_reference: Some(DelayReference::PilotOutput),
+            ..Default::default()
+        };
+        let columns = header(CONFIGURATION_COLUMNS);
+        let line = to_line(&r).unwrap();
+        let back: ConfigurationRow = from_line(&line, &columns).unwrap();
+        assert_eq!((back.scan, back.fov, back.pilot, back.see), (r.scan, r.fov, r.pilot, r.see), "{line}");
+        assert_eq!(
+            (back.post_acquisition, back.acquisition_draw, back.delay_reference),
+            (r.post_acquisition, r.acquisition_draw, r.delay_reference)
+        );
+        let old =
+            ConfigurationRow { post_acquisition: None, acquisition_draw: None, delay_reference: None, ..r.clone() };
+        let back: ConfigurationRow = from_line(&to_line(&old).unwrap(), &columns).unwrap();
+        assert_eq!((back.post_acquisition, back.acquisition_draw, back.delay_reference), (None, None, None));
+        let bad = line.replace("weighted-gaze", "weighted-gazing");
+        let e = from_line::<ConfigurationRow>(&bad, &columns).unwrap_err().to_string();
+        assert!(e.starts_with("column scan: `weighted-gazing` (expected one of none, uniform"), "{e}");
     }
 }

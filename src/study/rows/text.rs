@@ -244,3 +244,28 @@ pub(super) mod id {
         d.deserialize_str(V)
     }
 }
+
+/// A named choice of a column added after the first results were written: its name, or an
+/// empty cell (`None`) in rows that predate it.
+pub(super) mod later {
+    use std::fmt::Display;
+    use std::str::FromStr;
+
+    /// Writes the name, or nothing for `None`.
+    pub fn serialize<T: Display, S: serde::Serializer>(v: &Option<T>, s: S) -> Result<S::Ok, S::Error> {
+        match v {
+            Some(v) => s.collect_str(v),
+            None => s.serialize_str(""),
+        }
+    }
+
+    /// Reads a name, `None` from an empty cell.
+    pub fn deserialize<'de, T, D>(d: D) -> Result<Option<T>, D::Error>
+    where
+        T: FromStr<Err: Display>,
+        D: serde::Deserializer<'de>,
+    {
+        let s = <std::borrow::Cow<'de, str> as serde::Deserialize>::deserialize(d)?;
+        if s.trim().is_empty() { Ok(None) } else { s.parse().map(Some).map_err(serde::de::Error::custom) }
+    }
+}
