@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::util::reference;
+use seebeseen::acquisition::PostAcquisition;
 use seebeseen::encounter::Shard;
 use seebeseen::study::{Experiment, GeneratorKind, STUDY_TOML, merge, prepare};
 
@@ -395,7 +396,7 @@ fn the_report_reader_reads_what_the_study_writer_writes() {
     let mut text = format!("{CONFIGURATION_COLUMNS}\n");
     for c in &r.configurations {
         assert!(c.extra.is_empty(), "{:?}", c.extra);
-        assert_eq!((c.post_acquisition.as_str(), c.n_encounters, c.n_failed), ("latch", 6.0, 0.0));
+        assert_eq!((c.post_acquisition, c.n_encounters, c.n_failed), (Some(PostAcquisition::Latch), 6.0, 0.0));
         text += &(to_line(c).unwrap() + "\n");
         let rows = r.encounters(&c.config_id).unwrap();
         assert_eq!(rows.iter().map(|e| e.encounter_id).collect::<Vec<_>>(), (1..=6).collect::<Vec<_>>());
@@ -492,7 +493,7 @@ fn the_paper_gap_experiment_runs_and_its_report_has_the_section() {
     p.run(&out, None, &|_| {}).unwrap();
     let results = seebeseen::report::ResultsDir::read(&out).unwrap();
     assert_eq!(results.configurations.len(), 360);
-    let scans: std::collections::BTreeSet<&str> = results.configurations.iter().map(|c| c.scan.as_str()).collect();
+    let scans: std::collections::BTreeSet<&str> = results.configurations.iter().map(|c| c.scan.name()).collect();
     assert!(scans.contains("weighted-max") && scans.contains("weighted-mean-preserving"));
     let files = seebeseen::report::write_report(&out).unwrap();
     let html = std::fs::read_to_string(&files.html).unwrap();
