@@ -82,7 +82,7 @@ pub fn write_synthetic_results(dir: &Path, sets: &[&str], scans: &[&str], n: usi
                     let (ilo, ihi) = ci(induced);
                     writeln!(
                         cfg,
-                        "{id},{set},seebeseen,c172,c172,{r},{beta},{scan},pilot-seats,10,stochastic,both,{n},0,\
+                        "{id},{set},seebeseen,c172,c172,{r},{beta},{scan},study,10,stochastic,both,{n},0,\
                          {n_nom},{n_mit},{rr},{unresolved},{induced},{},{lo},{hi},{ulo},{uhi},{ilo},{ihi},{},{p_acq},\
                          {},x",
                         0.1 * rr,

@@ -284,7 +284,7 @@ fn configurations_section(h: &mut String, results: &ResultsDir) {
             escape(&c.encounter_set),
             escape(&c.area_source),
             escape(&paper_gap::levels::scan_with_reading(c.scan.name())),
-            escape(c.acquisition_draw.unwrap_or_default().name()),
+            escape(c.draw().name()),
             num(c.visual_range_nmi),
             num(c.beta_per_sr_s),
             num(c.n_encounters),

@@ -135,7 +135,7 @@ mod tests {
         ConfigurationRow {
             config_id: id.into(),
             encounter_set: "fixed-wing".into(),
-            scan: crate::acquisition::ScanPreset::Weighted,
+            scan: "weighted".parse().expect("scan"),
             visual_range_nmi: r_nmi,
             beta_per_sr_s: 8500.0,
             rr,

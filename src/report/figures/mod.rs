@@ -244,7 +244,7 @@ impl Writer<'_> {
 
 /// A configuration's acquisition draw (`acquisition_draw` column, else the default).
 fn draw_of(c: &ConfigurationRow) -> String {
-    c.acquisition_draw.unwrap_or_default().to_string()
+    c.draw().to_string()
 }
 
 /// Writes every figure the results allow into `out_dir` (created if needed).
@@ -328,7 +328,7 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     }
     // Figures 6, 7 and the per-set figures use the first area source and the default draw.
     let area0 = areas.first().cloned().unwrap_or_default();
-    let default_draw = crate::acquisition::Draw::default().to_string();
+    let default_draw = ConfigurationRow::default().draw().to_string();
     let draw0 = if draws.contains(&default_draw) { default_draw } else { draws[0].clone() };
     let base: Vec<&ConfigurationRow> =
         configs.iter().filter(|c| c.area_source == area0 && draw_of(c) == draw0).collect();

@@ -157,7 +157,7 @@ impl<'r> Space<'r> {
         let values = configs
             .iter()
             .map(|c| {
-                let draw = c.acquisition_draw.unwrap_or_default();
+                let draw = c.draw();
                 let mut v = vec![
                     c.encounter_set.clone(),
                     c.area_source.clone(),

@@ -306,7 +306,7 @@ pub fn cell_table(gap: &PaperGap, results: &ResultsDir) -> TextTable {
 
 /// A configuration's draw (results that predate the column drew per step, the default).
 pub fn draw(c: &ConfigurationRow) -> String {
-    c.acquisition_draw.unwrap_or_default().to_string()
+    c.draw().to_string()
 }
 
 /// Provenance rows of the section: inputs, area sources, scan readings, the paper.

@@ -201,6 +201,13 @@ pub struct ConfigurationRow {
     pub extra: BTreeMap<String, String>,
 }
 
+impl ConfigurationRow {
+    /// The acquisition draw (rows that predate the column drew per step, the default).
+    pub fn draw(&self) -> Draw {
+        self.acquisition_draw.unwrap_or_default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
