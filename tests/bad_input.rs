@@ -378,6 +378,13 @@ fn cases() -> Vec<Case> {
         Case { class: "field of view with three angles", entry: "run --fov",
             expected: "error: invalid value '120,80,15' for '--fov <L,R,U,D>': `120,80,15`: 3 values (expected study, degas, unlimited or four numbers LEFT,RIGHT,UP,DOWN in degrees (left and right 0–180, up and down 0–90), e.g. 120,80,15,17)",
             run: |d| run_cli(d, &["--fov", "120,80,15"]) },
+        Case { class: "unknown built-in DAIDALUS configuration", entry: "run --daa-config",
+            expected: "seebeseen: builtin:nope: unknown built-in DAIDALUS configuration (--daa-config or daa_config: expected builtin:noncoop, builtin:do365a or a .conf file)",
+            run: |d| {
+                let e = d.join("e.jsonl");
+                cli(d, &["encounters", "generate", "--count", "1", "--threads", "1", "--out", e.to_str().unwrap()]);
+                cli(d, &["run", "--encounters", e.to_str().unwrap(), "--daa-config", "builtin:nope", "--out", "out"])
+            } },
         Case { class: "encounter file without encounters", entry: "run --encounters",
             expected: "seebeseen: {d}/e.jsonl: no encounters",
             run: |d| { let e = write(d, "e.jsonl", format!("{HEADER}\n")); cli(d, &["run", "--encounters", e.to_str().unwrap(), "--daa-config", "x.conf", "--out", "out"]) } },

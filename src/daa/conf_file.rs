@@ -50,6 +50,11 @@ pub enum ConfError {
         "alerter `{0}` has no alert levels (expected at least {0}_alert_1_detector, {0}_alert_1_alerting_time and {0}_alert_1_region)"
     )]
     NoLevels(String),
+    /// A `builtin:` label that names no built-in configuration.
+    #[error(
+        "unknown built-in DAIDALUS configuration (--daa-config or daa_config: expected builtin:noncoop, builtin:do365a or a .conf file)"
+    )]
+    UnknownBuiltin,
     /// A detector class other than WCV_TAUMOD, WCV_TCPA, WCV_TEP, CDCylinder/CD3D.
     #[error("unsupported detector class {0:?} (supported: WCV_TAUMOD, WCV_TCPA, WCV_TEP, CDCylinder, CD3D)")]
     Detector(String),

@@ -13,7 +13,8 @@ use crate::acquisition::limits::{self, OutOfRange};
 use crate::acquisition::{Draw, Fov, HazardParams, ObserverConfig, PostAcquisition, ScanPreset};
 use crate::daa::Config as DaaConfig;
 use crate::daa::builtin::BUILTIN_NONCOOP_LABEL;
-use crate::daa::conf_file::{self, ConfFileError};
+use crate::daa::conf_file::{self, ConfError, ConfFileError};
+use crate::io::{Located, Location};
 use crate::look::{AreaLookup, PoleRows};
 use crate::pilot::PilotMode;
 use crate::sim::{DelayReference, See, SimConfig, TriggerMode};
@@ -130,19 +131,30 @@ pub fn area_lookup(lib: &AirframeLibrary, airframe: &str) -> Result<Arc<AreaLook
     Ok(Arc::new(AreaLookup::new(lib.get(airframe)?, PoleRows::RowMean)))
 }
 
-/// The DAIDALUS configuration and its label: the `.conf` file at `path`, or the built-in noncoop
-/// one (`builtin:noncoop`, equal to `DEGAS_noncoop.conf`) when `None`.
+/// The DAIDALUS configuration and its label: the `.conf` file at `path`, a built-in one named
+/// by its label (`builtin:noncoop`, `builtin:do365a`), or the built-in noncoop one (equal to
+/// `DEGAS_noncoop.conf`) when `None`.
 pub fn load_daa_config(path: Option<&Path>) -> Result<(Arc<DaaConfig>, String), ConfFileError> {
+    let builtin = path.and_then(Path::to_str).and_then(|l| DaaConfig::builtin_named(l).map(|c| (c, l)));
+    if let Some((c, label)) = builtin {
+        return Ok((Arc::new(c), label.to_string()));
+    }
+    if let Some(p) = path.filter(|p| p.to_str().is_some_and(|l| l.starts_with("builtin:"))) {
+        return Err(Located::new(Location::file(p), ConfError::UnknownBuiltin));
+    }
     match path {
         Some(p) => Ok((Arc::new(conf_file::read(p)?), p.display().to_string())),
         None => Ok((Arc::new(DaaConfig::builtin_noncoop()), BUILTIN_NONCOOP_LABEL.to_string())),
     }
 }
 
-/// The DAIDALUS configuration and its label: the file `daa_config` (relative to `base`) or the
-/// built-in noncoop one (`builtin:noncoop`, equal to `DEGAS_noncoop.conf`).
+/// The DAIDALUS configuration and its label: the file `daa_config` (relative to `base`), a
+/// built-in label (`builtin:noncoop`, `builtin:do365a`), or the built-in noncoop one (equal to
+/// `DEGAS_noncoop.conf`).
 pub fn daa_config(exp: &Experiment, base: &Path) -> Result<(Arc<DaaConfig>, String), StudyError> {
-    let path = exp.daa_config.as_ref().map(|p| resolve_path(base, p));
+    let path = exp.daa_config.as_deref().map(|p| {
+        if DaaConfig::builtin_named(p).is_some() { std::path::PathBuf::from(p) } else { resolve_path(base, p) }
+    });
     load_daa_config(path.as_deref()).map_err(|e| StudyError::DaaConfig(Box::new(e)))
 }
 
