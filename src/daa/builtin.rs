@@ -42,24 +42,29 @@ pub const NONCOOP_DTHR_NMI: f64 = 0.55002;
 /// Label of [`Config::builtin_do365a`] in run summaries.
 pub const BUILTIN_DO365A_LABEL: &str = "builtin:do365a";
 
+/// Every built-in label ([`Config::builtin_named`]).
+pub const BUILTIN_LABELS: [&str; 2] = [BUILTIN_NONCOOP_LABEL, BUILTIN_DO365A_LABEL];
+
+/// A WCV_TAUMOD alert level without spreads: DTHR in m, ZTHR in ft, TTHR in s (TCOA 0),
+/// (alerting, early alerting) time in s.
+fn taumod_level(dthr_m: f64, zthr_ft: f64, tthr_s: f64, times_s: (f64, f64), region: Region) -> AlertLevel {
+    AlertLevel {
+        detector: Detector::Wcv(WcvKind::Taumod, WcvTable { dthr_m, zthr_m: zthr_ft * si::FT, tthr_s, tcoa_s: 0.0 }),
+        alerting_time_s: times_s.0,
+        early_alerting_time_s: times_s.1,
+        region,
+        spreads: [0.0; 4],
+    }
+}
+
 impl Config {
     /// The study's non-cooperative DAIDALUS v2.0.1 configuration (DEGAS `setDaidalusToNoncoop`,
     /// avoidance.md §2.2); see the module documentation for the parameter table. SI units, like
     /// every [`Config`]; the arithmetic (value × unit factor) is the `.conf` reader's, so the
     /// result is bit-identical to reading `DEGAS_noncoop.conf`.
     pub fn builtin_noncoop() -> Self {
-        let table = |z_ft: f64| WcvTable {
-            dthr_m: NONCOOP_DTHR_NMI * si::NMI,
-            zthr_m: z_ft * si::FT,
-            tthr_s: 0.0,
-            tcoa_s: 0.0,
-        };
-        let level = |z_ft, alerting_time_s, early_alerting_time_s, region| AlertLevel {
-            detector: Detector::Wcv(WcvKind::Taumod, table(z_ft)),
-            alerting_time_s,
-            early_alerting_time_s,
-            region,
-            spreads: [0.0; 4],
+        let level = |z_ft, alerting_time_s, early_alerting_time_s, region| {
+            taumod_level(NONCOOP_DTHR_NMI * si::NMI, z_ft, 0.0, (alerting_time_s, early_alerting_time_s), region)
         };
         Config {
             min_alt: 0.0 * si::FT,
@@ -85,8 +90,7 @@ impl Config {
 }
 
 impl Config {
-    /// The built-in configuration with this label ([`BUILTIN_NONCOOP_LABEL`],
-    /// [`BUILTIN_DO365A_LABEL`]), if any.
+    /// The built-in configuration with this label (one of [`BUILTIN_LABELS`]), if any.
     pub fn builtin_named(label: &str) -> Option<Self> {
         match label {
             BUILTIN_NONCOOP_LABEL => Some(Self::builtin_noncoop()),
@@ -98,13 +102,7 @@ impl Config {
     /// The DO-365A (no SUM) DAIDALUS v2.0.1 configuration of the reference set; see the module
     /// documentation. Bit-identical to reading `DO_365A_no_SUM.conf`.
     pub fn builtin_do365a() -> Self {
-        let level = |dthr_m: f64, z_ft: f64, tthr_s: f64, times_s: (f64, f64), region| AlertLevel {
-            detector: Detector::Wcv(WcvKind::Taumod, WcvTable { dthr_m, zthr_m: z_ft * si::FT, tthr_s, tcoa_s: 0.0 }),
-            alerting_time_s: times_s.0,
-            early_alerting_time_s: times_s.1,
-            region,
-            spreads: [0.0; 4],
-        };
+        let level = taumod_level;
         let (phase_1, phase_2) = (0.66 * si::NMI, 1500.0 * si::FT);
         Config {
             min_horizontal_recovery: 0.66 * si::NMI,

@@ -52,7 +52,8 @@ pub enum ConfError {
     NoLevels(String),
     /// A `builtin:` label that names no built-in configuration.
     #[error(
-        "unknown built-in DAIDALUS configuration (--daa-config or daa_config: expected builtin:noncoop, builtin:do365a or a .conf file)"
+        "unknown built-in DAIDALUS configuration (--daa-config or daa_config: expected {} or a .conf file)",
+        super::builtin::BUILTIN_LABELS.join(", ")
     )]
     UnknownBuiltin,
     /// A detector class other than WCV_TAUMOD, WCV_TCPA, WCV_TEP, CDCylinder/CD3D.

@@ -111,14 +111,7 @@ impl FlyAhead {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::look::Pose;
-
-    fn scalar_looks(before: &[Option<Kinematics>; 2], after: &[Option<Kinematics>; 2]) -> [Option<Look>; 2] {
-        let [Some(a0), Some(b0)] = before else { return [None, None] };
-        let [Some(a1), Some(b1)] = after else { return [None, None] };
-        let (ab, ba) = Look::pair(&Pose::midpoint_of(a0, a1), &Pose::midpoint_of(b0, b1));
-        [Some(ab), Some(ba)]
-    }
+    use crate::sim::tests::scalar_looks;
 
     /// A block equals flying its steps one at a time with the scalar looks, and a
     /// non-finite state is held back until its step is taken.

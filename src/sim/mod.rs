@@ -133,7 +133,7 @@ pub(crate) mod tests {
     use std::sync::Arc;
 
     use super::SimEncounter;
-    use crate::look::AreaLookup;
+    use crate::look::{AreaLookup, Kinematics, Look, Pose};
 
     /// Encounters `ids` of the built-in synthetic set generated with `seed`, ready to fly.
     pub(crate) fn synthetic_encounters(seed: u64, ids: std::ops::RangeInclusive<u64>) -> Vec<SimEncounter> {
@@ -142,6 +142,15 @@ pub(crate) mod tests {
             .expect("builtin set");
         let (records, _) = g.generate(seed, ids, &|| {}).expect("generated");
         records.iter().map(|r| SimEncounter::from_record(r).expect("encounter")).collect()
+    }
+
+    /// Both observers' looks over one step from the poses at its ends, one `Look::pair` at
+    /// the midpoint poses (the scalar reference of the batched looks).
+    pub(crate) fn scalar_looks(before: &[Option<Kinematics>; 2], after: &[Option<Kinematics>; 2]) -> [Option<Look>; 2] {
+        let [Some(a0), Some(b0)] = before else { return [None, None] };
+        let [Some(a1), Some(b1)] = after else { return [None, None] };
+        let (ab, ba) = Look::pair(&Pose::midpoint_of(a0, a1), &Pose::midpoint_of(b0, b1));
+        [Some(ab), Some(ba)]
     }
 
     /// A lookup with the same area in every direction, ft².

@@ -148,15 +148,11 @@ mod tests {
                     alerts += usize::from(want.is_some_and(|a| a > 0));
                 }
             }
+            let poses = |n: usize| t.step_states(n).each_ref().map(|a| pose(&a.state, &a.rates));
             for m in 1..t.len() {
-                let (a, b) = (t.step_states(m - 1), t.step_states(m));
-                let p = |s: &[Surveillance; 2]| s.each_ref().map(|a| pose(&a.state, &a.rates));
-                let (pa, pb) = (p(a), p(b));
-                let [Some(a0), Some(b0)] = pa else { panic!("finite") };
-                let [Some(a1), Some(b1)] = pb else { panic!("finite") };
-                let (ab, ba) =
-                    Look::pair(&crate::look::Pose::midpoint_of(&a0, &a1), &crate::look::Pose::midpoint_of(&b0, &b1));
-                assert_eq!(*t.looks_at(m), [Some(ab), Some(ba)], "step {m}");
+                let want = crate::sim::tests::scalar_looks(&poses(m - 1), &poses(m));
+                assert!(want[0].is_some() && want[1].is_some(), "step {m}: non-finite pose");
+                assert_eq!(*t.looks_at(m), want, "step {m}");
             }
         }
         assert!(alerts > 0, "no alert on the tracks");

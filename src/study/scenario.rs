@@ -135,12 +135,10 @@ pub fn area_lookup(lib: &AirframeLibrary, airframe: &str) -> Result<Arc<AreaLook
 /// by its label (`builtin:noncoop`, `builtin:do365a`), or the built-in noncoop one (equal to
 /// `DEGAS_noncoop.conf`) when `None`.
 pub fn load_daa_config(path: Option<&Path>) -> Result<(Arc<DaaConfig>, String), ConfFileError> {
-    let builtin = path.and_then(Path::to_str).and_then(|l| DaaConfig::builtin_named(l).map(|c| (c, l)));
-    if let Some((c, label)) = builtin {
+    if let Some(label) = path.and_then(Path::to_str).filter(|l| is_builtin_label(l)) {
+        let c = DaaConfig::builtin_named(label)
+            .ok_or_else(|| Located::new(Location::file(Path::new(label)), ConfError::UnknownBuiltin))?;
         return Ok((Arc::new(c), label.to_string()));
-    }
-    if let Some(p) = path.filter(|p| p.to_str().is_some_and(|l| l.starts_with("builtin:"))) {
-        return Err(Located::new(Location::file(p), ConfError::UnknownBuiltin));
     }
     match path {
         Some(p) => Ok((Arc::new(conf_file::read(p)?), p.display().to_string())),
@@ -148,13 +146,20 @@ pub fn load_daa_config(path: Option<&Path>) -> Result<(Arc<DaaConfig>, String), 
     }
 }
 
+/// Whether a `daa_config` / `--daa-config` value names a built-in configuration rather than a
+/// file (`builtin:…`; an unknown one is an error when loaded).
+fn is_builtin_label(value: &str) -> bool {
+    value.starts_with("builtin:")
+}
+
 /// The DAIDALUS configuration and its label: the file `daa_config` (relative to `base`), a
 /// built-in label (`builtin:noncoop`, `builtin:do365a`), or the built-in noncoop one (equal to
 /// `DEGAS_noncoop.conf`).
 pub fn daa_config(exp: &Experiment, base: &Path) -> Result<(Arc<DaaConfig>, String), StudyError> {
-    let path = exp.daa_config.as_deref().map(|p| {
-        if DaaConfig::builtin_named(p).is_some() { std::path::PathBuf::from(p) } else { resolve_path(base, p) }
-    });
+    let path = exp
+        .daa_config
+        .as_deref()
+        .map(|p| if is_builtin_label(p) { std::path::PathBuf::from(p) } else { resolve_path(base, p) });
     load_daa_config(path.as_deref()).map_err(|e| StudyError::DaaConfig(Box::new(e)))
 }
 

@@ -242,11 +242,6 @@ impl Writer<'_> {
     }
 }
 
-/// A configuration's acquisition draw (`acquisition_draw` column, else the default).
-fn draw_of(c: &ConfigurationRow) -> String {
-    c.draw().to_string()
-}
-
 /// Writes every figure the results allow into `out_dir` (created if needed).
 pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, PlotError> {
     std::fs::create_dir_all(out_dir).map_err(|error| PlotError::Io { path: out_dir.to_path_buf(), error })?;
@@ -255,7 +250,7 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     let sets = distinct(configs.iter().map(|c| c.encounter_set.clone()));
     let scans = ordered_scans(configs);
     let areas = distinct(configs.iter().map(|c| c.area_source.clone()));
-    let draws = distinct(configs.iter().map(draw_of));
+    let draws = distinct(configs.iter().map(|c| c.draw().to_string()));
     // Figures 2–5 (numbered per variant), one per (area source, acquisition draw, set, scan).
     let mut duplicated = false;
     let variants: Vec<(&String, &String)> = areas.iter().flat_map(|a| draws.iter().map(move |d| (a, d))).collect();
@@ -269,7 +264,7 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
                         &c.encounter_set == set
                             && c.scan.name() == scan.as_str()
                             && &c.area_source == area
-                            && &draw_of(c) == draw
+                            && c.draw().name() == draw.as_str()
                     })
                     .collect();
                 if rows.is_empty() {
@@ -331,7 +326,7 @@ pub fn write_figures(results: &ResultsDir, out_dir: &Path) -> Result<FigureSet, 
     let default_draw = ConfigurationRow::default().draw().to_string();
     let draw0 = if draws.contains(&default_draw) { default_draw } else { draws[0].clone() };
     let base: Vec<&ConfigurationRow> =
-        configs.iter().filter(|c| c.area_source == area0 && draw_of(c) == draw0).collect();
+        configs.iter().filter(|c| c.area_source == area0 && c.draw().name() == draw0).collect();
     figure_6(&mut w, results, &base, &sets, &scans)?;
     figure_7(&mut w, results, &base, &sets, &scans)?;
     let pref_scan = if scans.iter().any(|s| s == "weighted") { "weighted".to_string() } else { scans[0].clone() };

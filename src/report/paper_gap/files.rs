@@ -11,7 +11,7 @@ use super::super::ReportError;
 use super::super::results::ResultsDir;
 use super::PaperGap;
 use super::levels::scan_with_reading;
-use super::tables::{draw, inside_text, verdicts_text};
+use super::tables::{inside_text, verdicts_text};
 
 fn f(v: f64) -> String {
     if v.is_finite() { v.to_string() } else { String::new() }
@@ -95,7 +95,15 @@ pub fn write(gap: &PaperGap, results: &ResultsDir, dir: &Path) -> Result<Vec<Pat
                 scan_with_reading(a.scan.name()),
                 scan_with_reading(b.scan.name()),
             ]);
-            r.extend([draw(a), draw(b), f(a.visual_range_nmi), f(a.beta_per_sr_s), f(a.rr), f(b.rr), f(x.delta)]);
+            r.extend([
+                a.draw().to_string(),
+                b.draw().to_string(),
+                f(a.visual_range_nmi),
+                f(a.beta_per_sr_s),
+                f(a.rr),
+                f(b.rr),
+                f(x.delta),
+            ]);
             r.extend(ci(x.ci));
             effects.push(r);
         }

@@ -291,7 +291,7 @@ pub fn cell_table(gap: &PaperGap, results: &ResultsDir) -> TextTable {
                 arrow(&a.encounter_set, &b.encounter_set),
                 arrow(&a.area_source, &b.area_source),
                 arrow(&scan_with_reading(a.scan.name()), &scan_with_reading(b.scan.name())),
-                arrow(&draw(a), &draw(b)),
+                arrow(a.draw().name(), b.draw().name()),
                 num(a.visual_range_nmi),
                 num(a.beta_per_sr_s),
                 ratio(a.rr),
@@ -302,11 +302,6 @@ pub fn cell_table(gap: &PaperGap, results: &ResultsDir) -> TextTable {
         }
     }
     TextTable { id: "paper-gap-cells", header, rows: body }
-}
-
-/// A configuration's draw (results that predate the column drew per step, the default).
-pub fn draw(c: &ConfigurationRow) -> String {
-    c.draw().to_string()
 }
 
 /// Provenance rows of the section: inputs, area sources, scan readings, the paper.
