@@ -185,9 +185,8 @@ impl<'a> ClosedLoop<'a> {
     /// the step.
     fn fly(&mut self, n: usize) -> Result<Cow<'a, [Option<Look>; 2]>, SimError> {
         let m = n + 1;
-        let maneuver = self.agents.iter().any(|a| a.maneuvers_at(m));
         if let Some(t) = self.on_track() {
-            if !maneuver && m < t.len() {
+            if m < t.len() && !self.agents.iter().any(|a| a.maneuvers_at(m)) {
                 return Ok(Cow::Borrowed(t.looks_at(m)));
             }
             // Leaving the track: the states at n are the track's, and so are the shadows.
