@@ -175,4 +175,12 @@ impl Config {
     pub fn alerter(&self, index: usize) -> Option<&Alerter> {
         index.checked_sub(1).and_then(|i| self.alerters.get(i))
     }
+
+    /// This configuration with alerter `index` (1-based) as its only alerter, so that an
+    /// evaluation of alerter 1 (the closed loop's) uses it; DTA logic off, since its alerter
+    /// index no longer holds. `None` when there is no such alerter.
+    pub fn with_only_alerter(&self, index: usize) -> Option<Config> {
+        let alerter = self.alerter(index)?.clone();
+        Some(Config { alerters: vec![alerter], dta_logic: 0, dta_alerter: 0, ..self.clone() })
+    }
 }
