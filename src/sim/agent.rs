@@ -5,10 +5,14 @@
 use std::sync::Arc;
 
 use crate::acquisition::{AcquisitionProcess, ObserverStreams};
+use crate::daa::Config as DaaConfig;
 use crate::daa::alert_filter::AlertFilter;
 use crate::dynamics::{AircraftState, Command, ControlScript, DT_S, PointMass, ScriptCursor, TrigMemo, Vertical};
 use crate::look::{AreaLookup, Look};
-use crate::pilot::{AircraftCommand, CommandFormatter, Guidance, OwnState, PilotInput, PilotKey, PilotModel, Trigger};
+use crate::pilot::{
+    AircraftCommand, CommandFormatter, Guidance, OwnState, PilotConfig, PilotInput, PilotKey, PilotMode, PilotModel,
+    Trigger,
+};
 
 use super::SimError;
 use super::config::{SimConfig, TrackLoss, TriggerMode};
@@ -17,6 +21,8 @@ use super::daa_tick::evaluate;
 use super::encounter::{SimEncounter, row_at};
 use super::flight::{RunSummary, STEPS_PER_TICK};
 use super::records::ObserverStep;
+use super::role::{DaaEquipment, DaaResponse, Role};
+use super::sensor::SensorTrack;
 use super::surveillance::Surveillance;
 use super::track::NominalTrack;
 
@@ -26,7 +32,7 @@ pub(super) enum DaaSource<'t> {
     /// Computed afresh (the reference).
     Fresh,
     /// On the nominal track: the track's raw alert of this tick (`None`: no alerter 1) and
-    /// its guidance memo.
+    /// its guidance memo (never for a [`Role::Daa`] aircraft, whose inputs pass its sensor).
     Track { raw: Option<u8>, memo: &'t GuidanceMemo },
     /// Off the track: the track's answers keyed by their exact inputs.
     Cached(&'t DaaCache),
@@ -49,13 +55,25 @@ struct Observer {
     last: Option<ObserverStep>,
 }
 
+/// The state of a [`Role::Daa`] aircraft's DAA: its sensor's track of the other aircraft and
+/// the tick of its first alert at the response level.
+struct Drone {
+    sensor: SensorTrack,
+    first_alert_s: Option<f64>,
+}
+
 /// One aircraft (index 0 = ownship, 1 = intruder).
 pub(super) struct Agent {
     index: usize,
     /// The operator may maneuver this aircraft (mitigated run, allowed by `SimConfig::see`).
     responds: bool,
     filter: AlertFilter,
+    /// The pilot model's configuration (the drone's own for [`Role::Daa`]).
+    pilot_cfg: PilotConfig,
     pilot: PilotModel,
+    /// `Some` for [`Role::Daa`]: the equipment and its state.
+    equipment: Option<Arc<DaaEquipment>>,
+    drone: Option<Drone>,
     fmt: CommandFormatter,
     triggered: bool,
     /// Per tick k: its decision (only a responding aircraft ticks).
@@ -86,7 +104,8 @@ pub fn to_dynamics(c: &AircraftCommand) -> Command {
 impl Agent {
     /// Aircraft `index` of `enc`; `responds` per the run mode and `cfg.see`.
     pub(super) fn new(cfg: &SimConfig, enc: &SimEncounter, index: usize, responds: bool) -> Result<Self, SimError> {
-        if cfg.trigger == TriggerMode::Visual && responds && cfg.visual[index].is_none() {
+        let pilot_sees = cfg.trigger == TriggerMode::Visual && cfg.roles[index] == Role::Pilot;
+        if pilot_sees && responds && cfg.visual[index].is_none() {
             return Err(SimError::MissingVisualModel { aircraft: index });
         }
         let observer = match &cfg.visual[index] {
@@ -99,11 +118,31 @@ impl Agent {
             None => None,
         };
         let key = PilotKey { seed: cfg.seed, encounter_id: enc.id, aircraft: index as u64 };
+        let equipment = match (cfg.roles[index], &cfg.drone) {
+            (Role::Daa, Some(e)) => Some(e.clone()),
+            (Role::Daa, None) => return Err(SimError::NoDaaEquipment { aircraft: index }),
+            _ => None,
+        };
+        let drone = equipment.as_ref().map(|e| Drone { sensor: SensorTrack::new(e.sensor), first_alert_s: None });
+        // A drone's response starts at its alert plus its delay, the visual trigger's timing.
+        let pilot_cfg = match &equipment {
+            None => cfg.pilot.clone(),
+            Some(e) => {
+                let params = match e.response {
+                    DaaResponse::RemotePilot => cfg.pilot.params.clone(),
+                    DaaResponse::Automatic => PilotMode::Deterministic.params(),
+                };
+                PilotConfig { params, trigger: Trigger::Visual, ..cfg.pilot.clone() }
+            }
+        };
         Ok(Agent {
             index,
             responds,
             filter: AlertFilter::new(cfg.alert_filter),
-            pilot: PilotModel::new(cfg.pilot.clone(), key),
+            pilot: PilotModel::new(pilot_cfg.clone(), key),
+            pilot_cfg,
+            equipment,
+            drone,
             fmt: CommandFormatter::new(),
             triggered: false,
             ticks: Vec::with_capacity(if responds { enc.steps() / STEPS_PER_TICK + 1 } else { 0 }),
@@ -114,6 +153,11 @@ impl Agent {
             observer,
             first_raw_alert_s: None,
         })
+    }
+
+    /// Whether this aircraft has the DAA role.
+    pub(super) fn is_drone(&self) -> bool {
+        self.equipment.is_some()
     }
 
     /// Whether this aircraft has a visual observer.
@@ -215,16 +259,25 @@ impl Agent {
         if !self.responds {
             return Ok(());
         }
-        let (own, other) = (&both[self.index], &both[1 - self.index]);
+        let (own, truth) = (&both[self.index], &both[1 - self.index]);
         let t_s = k as f64;
+        // What this aircraft's DAIDALUS sees of the other, and with which configuration: a
+        // drone through its sensor (`None`: no track), a pilot perfectly.
+        let (daa_cfg, other): (&DaaConfig, Option<Surveillance>) = match (&self.equipment, self.drone.as_mut()) {
+            (Some(e), Some(d)) => (&e.daa, d.sensor.tick(k, own, truth)),
+            _ => (&cfg.daa, Some(*truth)),
+        };
         // Off the track, the answers for these exact inputs come from (or go to) the cache.
         let mut keyed: Option<Arc<KeyedMemo>> = None;
-        let raw = match daa {
-            DaaSource::Track { raw, .. } => raw,
-            DaaSource::Cached(c) => keyed.get_or_insert_with(|| c.entry(own, other)).alert(&cfg.daa, own, other),
-            DaaSource::Fresh => evaluate(&cfg.daa, own, other, false, false).map(|(a, _)| a),
-        }
-        .ok_or(SimError::NoAlerter1)?;
+        let raw = match &other {
+            None => 0,
+            Some(other) => match daa {
+                DaaSource::Track { raw, .. } => raw,
+                DaaSource::Cached(c) => keyed.get_or_insert_with(|| c.entry(own, other)).alert(daa_cfg, own, other),
+                DaaSource::Fresh => evaluate(daa_cfg, own, other, false, false).map(|(a, _)| a),
+            }
+            .ok_or(SimError::NoAlerter1)?,
+        };
         if raw > 0 && self.first_raw_alert_s.is_none() {
             self.first_raw_alert_s = Some(t_s);
         }
@@ -234,18 +287,30 @@ impl Agent {
                 o.process.alert();
             }
         }
-        let first_acq_s = self.observer.as_ref().and_then(|o| o.first_acq_s);
-        let after_s = cfg.delay_reference.trigger_after_acquisition_s(cfg.response_delay_s);
-        let visual_trigger_s = first_acq_s.map(|t| t + after_s);
-        self.triggered |= match cfg.pilot.trigger {
+        // The cue the response is timed from: a drone's first alert at its level, a pilot's
+        // first acquisition; and the delay after it.
+        let (cue_s, delay_s, lost) = match (&self.equipment, self.drone.as_mut()) {
+            (Some(e), Some(d)) => {
+                if f >= e.alert_level && d.first_alert_s.is_none() {
+                    d.first_alert_s = Some(t_s);
+                }
+                (d.first_alert_s, e.response_delay_s(), d.first_alert_s.is_some() && other.is_none())
+            }
+            _ => {
+                let first_acq_s = self.observer.as_ref().and_then(|o| o.first_acq_s);
+                let tracking = self.observer.as_ref().is_some_and(|o| o.process.tracking());
+                let lost = cfg.trigger == TriggerMode::Visual
+                    && cfg.track_loss == TrackLoss::HoldLastManeuver
+                    && first_acq_s.is_some()
+                    && !tracking;
+                (first_acq_s, cfg.response_delay_s, lost)
+            }
+        };
+        let visual_trigger_s = cue_s.map(|t| t + cfg.delay_reference.trigger_after_acquisition_s(delay_s));
+        self.triggered |= match self.pilot_cfg.trigger {
             Trigger::DaaAlert { trigger_level } => f + 1 >= trigger_level,
             Trigger::Visual => visual_trigger_s.is_some_and(|ts| t_s >= ts),
         };
-        let tracking = self.observer.as_ref().is_some_and(|o| o.process.tracking());
-        let lost = cfg.trigger == TriggerMode::Visual
-            && cfg.track_loss == TrackLoss::HoldLastManeuver
-            && first_acq_s.is_some()
-            && !tracking;
         let own_vs_ftps = own.state.vertical_speed_ftps();
         let own_state = OwnState { psi_rad: own.state.psi_rad, h_ft: own.state.h_ft, dh_ftps: own_vs_ftps };
         let base = PilotInput {
@@ -259,22 +324,23 @@ impl Agent {
         // Guidance is read only at decisions (and for the heading-recovery update level), and
         // no decision happens before the first trigger, so it is offered from then on; the
         // pilot evaluates only the stages its tick reads (`PilotModel::tick_with`).
-        let out = if self.triggered {
-            let memo = match daa {
-                DaaSource::Track { memo, .. } => Some(memo),
-                DaaSource::Cached(c) => Some(&keyed.get_or_insert_with(|| c.entry(own, other)).guidance),
-                DaaSource::Fresh => None,
-            };
-            match TickGuidance::new(&cfg.daa, own, other, false, memo) {
-                None => self.pilot.tick(&base),
-                Some(mut g) => self.pilot.tick_with(&base, &mut g),
+        let out = match other.as_ref().filter(|_| self.triggered) {
+            Some(other) => {
+                let memo = match daa {
+                    DaaSource::Track { memo, .. } => Some(memo),
+                    DaaSource::Cached(c) => Some(&keyed.get_or_insert_with(|| c.entry(own, other)).guidance),
+                    DaaSource::Fresh => None,
+                };
+                match TickGuidance::new(daa_cfg, own, other, false, memo) {
+                    None => self.pilot.tick(&base),
+                    Some(mut g) => self.pilot.tick_with(&base, &mut g),
+                }
             }
-        } else {
-            self.pilot.tick(&base)
+            None => self.pilot.tick(&base),
         };
         let row = row_at(script, t_s);
         let nominal = AircraftCommand::nominal_script(row.dh_ftps, row.dpsi_radps, row.dv_ftps2);
-        let cmd = self.fmt.format(&cfg.pilot, &out, &own_state, &nominal, self.shadow.vertical_speed_ftps());
+        let cmd = self.fmt.format(&self.pilot_cfg, &out, &own_state, &nominal, self.shadow.vertical_speed_ftps());
         self.ticks.push(TickOut { cmd: to_dynamics(&cmd), maneuver: out.maneuver_flag, avoid: f > 0 });
         Ok(())
     }

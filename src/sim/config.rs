@@ -15,6 +15,8 @@ use crate::dynamics::PointMass;
 use crate::look::AreaLookup;
 use crate::pilot::{PilotConfig, PilotMode, PilotParams, Trigger};
 
+use super::role::{DaaEquipment, Role};
+
 /// Which aircraft may see (and maneuver): `--see own|int|both|none`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum See {
@@ -126,6 +128,11 @@ pub struct SimConfig {
     pub trigger: TriggerMode,
     /// Who may see and maneuver.
     pub see: See,
+    /// Per aircraft [ownship, intruder]: what starts its response (default: both
+    /// [`Role::Pilot`]). An aircraft responds when `see` allows it and its role is not `Off`.
+    pub roles: [Role; 2],
+    /// The DAA of the aircraft with [`Role::Daa`] (required by that role).
+    pub drone: Option<Arc<DaaEquipment>>,
     /// Visual trigger: response delay after acquisition, s (default 10), counted to
     /// `delay_reference`.
     pub response_delay_s: f64,
@@ -166,6 +173,8 @@ impl SimConfig {
             pilot: PilotConfig::degas_integration_test(),
             trigger: TriggerMode::DaaAlert,
             see: See::Own,
+            roles: [Role::Pilot; 2],
+            drone: None,
             response_delay_s: Self::DEFAULT_RESPONSE_DELAY_S,
             delay_reference: DelayReference::default(),
             track_loss: TrackLoss::default(),
@@ -195,6 +204,11 @@ impl SimConfig {
             ..SimConfig::degas_integration_test(daa)
         }
         .with_pilot(PilotMode::Stochastic.params(), TriggerMode::Visual)
+    }
+
+    /// Whether aircraft `i` may respond in a mitigated run (`see` and its role).
+    pub fn responds(&self, i: usize) -> bool {
+        self.see.allows(i) && self.roles[i] != Role::Off
     }
 
     /// The same configuration with a pilot of `params` and the maneuver trigger `trigger`

@@ -81,7 +81,7 @@ impl<'a> ClosedLoop<'a> {
                 Some(t)
             }
         };
-        let responds = |i: usize| mode == RunMode::Mitigated && cfg.see.allows(i);
+        let responds = |i: usize| mode == RunMode::Mitigated && cfg.responds(i);
         let agents = [Agent::new(cfg, enc, 0, responds(0))?, Agent::new(cfg, enc, 1, responds(1))?];
         let initial = [enc.aircraft[0].initial, enc.aircraft[1].initial];
         for (i, s) in initial.iter().enumerate() {
@@ -136,6 +136,8 @@ impl<'a> ClosedLoop<'a> {
                 a.set_shadow(&states[i].state);
             }
             let daa = match (on_track, self.track) {
+                // A drone's inputs pass its sensor: its answers are keyed by them.
+                (_, Some(t)) if a.is_drone() => DaaSource::Cached(t.drone_cache()),
                 (Some(t), _) => DaaSource::Track { raw: t.raw_alert(k, i), memo: t.guidance_memo(k, i) },
                 (None, Some(t)) => DaaSource::Cached(t.daa_cache()),
                 (None, None) => DaaSource::Fresh,

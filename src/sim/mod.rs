@@ -37,6 +37,8 @@ mod encounter;
 mod flight;
 mod fly_ahead;
 mod records;
+mod role;
+mod sensor;
 mod stop;
 mod surveillance;
 mod track;
@@ -49,6 +51,8 @@ pub use driver::{ClosedLoop, RunMode, RunPlan, run, run_planned};
 pub use encounter::{SimAircraft, SimEncounter, row_at};
 pub use flight::{RunSummary, STEPS_PER_TICK};
 pub use records::{AircraftStep, ObserverStep, StepRecord, StepSink, TrackStep};
+pub use role::{DaaEquipment, DaaResponse, Role};
+pub use sensor::{SensorModel, SensorPreset, SensorTrack};
 pub use stop::{STOP_DH_FT, STOP_RANGE_FT};
 pub use surveillance::Surveillance;
 pub use track::NominalTrack;
@@ -74,6 +78,12 @@ pub enum SimError {
         aircraft: usize,
         /// Why.
         reason: AcquisitionError,
+    },
+    /// An aircraft with the DAA role but no `SimConfig::drone` equipment.
+    #[error("simulation configuration: aircraft {aircraft} has the daa role but no DAA equipment is configured")]
+    NoDaaEquipment {
+        /// 0 = ownship, 1 = intruder.
+        aircraft: usize,
     },
     /// A responding aircraft needs DAIDALUS alerter 1.
     #[error("simulation configuration: DAIDALUS configuration has no alerter 1")]

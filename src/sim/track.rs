@@ -38,6 +38,11 @@ pub struct NominalTrack {
     guidance: Vec<[GuidanceMemo; 2]>,
     /// DAIDALUS answers after runs left the track, keyed by their exact inputs.
     daa_cache: DaaCache,
+    /// The DAIDALUS configuration of `SimConfig::drone`, if any.
+    drone_daa: Option<Arc<DaaConfig>>,
+    /// The answers of [`super::Role::Daa`] aircraft (with `drone_daa`, through their sensors),
+    /// keyed by their exact inputs, on and off the track.
+    drone_cache: DaaCache,
     summary: RunSummary,
 }
 
@@ -63,6 +68,8 @@ impl NominalTrack {
             raw,
             guidance,
             daa_cache: DaaCache::default(),
+            drone_daa: cfg.drone.as_ref().map(|d| d.daa.clone()),
+            drone_cache: DaaCache::default(),
             summary,
         }
     }
@@ -107,6 +114,12 @@ impl NominalTrack {
         &self.daa_cache
     }
 
+    /// DAIDALUS answers of [`super::Role::Daa`] aircraft ([`DaaCache`] with the drone's
+    /// configuration).
+    pub(super) fn drone_cache(&self) -> &DaaCache {
+        &self.drone_cache
+    }
+
     /// The loop summary of the observer-free nominal run.
     pub fn summary(&self) -> &RunSummary {
         &self.summary
@@ -114,7 +127,13 @@ impl NominalTrack {
 
     /// Errors unless the track was flown for `enc` with `cfg`'s dynamics and DAIDALUS setup.
     pub fn check(&self, cfg: &SimConfig, enc: &SimEncounter) -> Result<(), SimError> {
-        let same_daa = Arc::ptr_eq(&self.daa, &cfg.daa) || *self.daa == *cfg.daa;
+        let same = |a: &Arc<DaaConfig>, b: &Arc<DaaConfig>| Arc::ptr_eq(a, b) || **a == **b;
+        let same_drone = match (&self.drone_daa, &cfg.drone) {
+            (None, None) => true,
+            (Some(a), Some(d)) => same(a, &d.daa),
+            _ => false,
+        };
+        let same_daa = same(&self.daa, &cfg.daa) && same_drone;
         let first = self.steps.first().map(|s| [s[0].state, s[1].state]);
         let same_enc = self.id == enc.id && first == Some([enc.aircraft[0].initial, enc.aircraft[1].initial]);
         if !same_enc {
