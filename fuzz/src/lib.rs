@@ -117,6 +117,7 @@ pub fn experiment_toml(data: &[u8]) {
     if let Ok(e) = seebeseen::study::Experiment::parse(&text(data), Path::new("/nonexistent/exp.toml")) {
         let n = e.normalised();
         let airframes = vec![["c172".to_string(), "c172".to_string()]; n.encounter_sets.len()];
-        let _ = seebeseen::study::expand(&n, &airframes);
+        let roles: Vec<_> = n.encounter_sets.iter().map(|s| s.roles.unwrap_or_default()).collect();
+        let _ = seebeseen::study::expand(&n, &airframes, &roles);
     }
 }

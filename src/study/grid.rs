@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::experiment::Experiment;
 use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset};
 use crate::pilot::PilotMode;
-use crate::sim::{DelayReference, See};
+use crate::sim::{DaaEquipment, DelayReference, Role, See};
 
 /// One point of the grid: everything that distinguishes a mitigated run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -44,6 +44,26 @@ pub struct Configuration {
     pub post_acquisition: PostAcquisition,
     /// Acquisition draw (`per-step` or the DEGAS quirk `degas-cumulative`).
     pub acquisition_draw: Draw,
+    /// [ownship, intruder] roles (the set's).
+    #[serde(default, skip_serializing_if = "is_pilots")]
+    pub roles: [Role; 2],
+    /// Drone DAA sensor range, nmi (`None` in a set without a `daa` role: not used).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_range_nmi: Option<f64>,
+    /// Drone remote-pilot delay, s (`None` in a set without a `daa` role: not used).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub daa_delay_s: Option<f64>,
+}
+
+fn is_pilots(r: &[Role; 2]) -> bool {
+    *r == [Role::Pilot; 2]
+}
+
+impl Configuration {
+    /// Whether an aircraft of this configuration has the `daa` role.
+    pub fn has_daa(&self) -> bool {
+        self.roles.contains(&Role::Daa)
+    }
 }
 
 /// The values of one parameter: its axis, else its (normalised) fixed value.
@@ -57,11 +77,45 @@ fn num(v: f64) -> String {
 }
 
 /// Expands the grid. `airframes[i]` are set i's default [ownship, intruder] types (its own keys
-/// or the class defaults); `[fixed]`/`[axes]` airframes override them.
-pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration> {
+/// or the class defaults), `roles[i]` its roles; `[fixed]`/`[axes]` airframes override them, and
+/// a set's own axes replace the experiment's for it. The drone parameters (`sensor_range_nmi`,
+/// `daa_delay_s`) apply to sets with a `daa` role only: other sets run once per remaining point.
+pub fn expand(exp: &Experiment, airframes: &[[String; 2]], roles: &[[Role; 2]]) -> Vec<Configuration> {
     let normalised = exp.normalised();
-    let f = &normalised.fixed;
-    let a = &exp.axes;
+    let mut out = Vec::new();
+    for (si, set) in exp.encounter_sets.iter().enumerate() {
+        if exp.axes.encounter_set.as_ref().is_some_and(|list| !list.contains(&set.name)) {
+            continue;
+        }
+        let axes = exp.axes.overlaid(set.axes.as_ref());
+        expand_set(exp, &normalised.fixed, &axes, si, &airframes[si], roles[si], &mut out);
+    }
+    out
+}
+
+/// The configurations of set `si` with its parameters `f` (fixed) and `a` (axes).
+fn expand_set(
+    exp: &Experiment,
+    f: &super::experiment::Fixed,
+    a: &super::experiment::Axes,
+    si: usize,
+    airframes: &[String; 2],
+    roles: [Role; 2],
+    out: &mut Vec<Configuration>,
+) {
+    let set = &exp.encounter_sets[si];
+    let drone = roles.contains(&Role::Daa);
+    let drone_values = |axis: &Option<Vec<f64>>, fixed: Option<f64>, default: f64| -> Vec<Option<f64>> {
+        match (drone, axis) {
+            (false, _) => vec![None],
+            (true, Some(v)) => v.iter().copied().map(Some).collect(),
+            (true, None) => vec![Some(fixed.unwrap_or(default))],
+        }
+    };
+    let preset_range_nmi = exp.drone_daa().sensor_model().range_nmi;
+    let sensor_ranges = drone_values(&a.sensor_range_nmi, f.sensor_range_nmi, preset_range_nmi);
+    let daa_delays = drone_values(&a.daa_delay_s, f.daa_delay_s, DaaEquipment::DEFAULT_DELAY_S);
+    {
     let ranges = values(&a.visual_range_nmi, &f.visual_range_nmi);
     let betas = values(&a.beta_per_sr_s, &f.beta_per_sr_s);
     let delays = values(&a.delay_s, &f.delay_s);
@@ -73,13 +127,9 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
     let posts = values(&a.post_acquisition, &f.post_acquisition);
     let draws = values(&a.acquisition_draw, &Some(f.acquisition_draw.unwrap_or_default()));
     let refs = values(&a.delay_reference, &f.delay_reference);
-    let mut out = Vec::new();
-    for (si, set) in exp.encounter_sets.iter().enumerate() {
-        if a.encounter_set.as_ref().is_some_and(|list| !list.contains(&set.name)) {
-            continue;
-        }
-        let owns = a.ownship.clone().unwrap_or_else(|| vec![f.ownship.clone().unwrap_or(airframes[si][0].clone())]);
-        let ints = a.intruder.clone().unwrap_or_else(|| vec![f.intruder.clone().unwrap_or(airframes[si][1].clone())]);
+    {
+        let owns = a.ownship.clone().unwrap_or_else(|| vec![f.ownship.clone().unwrap_or(airframes[0].clone())]);
+        let ints = a.intruder.clone().unwrap_or_else(|| vec![f.intruder.clone().unwrap_or(airframes[1].clone())]);
         // Axis order = column order; the last axis varies fastest.
         let dims = [
             sources.len(),
@@ -95,13 +145,17 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
             posts.len(),
             draws.len(),
             refs.len(),
+            sensor_ranges.len(),
+            daa_delays.len(),
         ];
-        let mut k = [0usize; 13];
+        let mut k = [0usize; 15];
         loop {
             let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
             let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], scans[k[5]], fovs[k[6]], delays[k[7]]);
             let (pilot, see, post, draw) = (pilots[k[8]], sees[k[9]], posts[k[10]], draws[k[11]]);
             let delay_reference = refs[k[12]];
+            let (sensor_range_nmi, daa_delay_s) = (sensor_ranges[k[13]], daa_delays[k[14]]);
+            let opt = |v: Option<f64>| v.map_or_else(String::new, num);
             let parts = [
                 format!("area-{src}"),
                 format!("own-{own}"),
@@ -116,6 +170,8 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 post.to_string(),
                 draw.to_string(),
                 format!("dref-{delay_reference}"),
+                format!("s{}", opt(sensor_range_nmi)),
+                format!("dd{}", opt(daa_delay_s)),
             ];
             let mut id = exp.short(si).to_string();
             for (p, n) in parts.iter().zip(dims) {
@@ -141,6 +197,9 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
                 post_acquisition: post,
                 acquisition_draw: draw,
                 delay_reference,
+                roles,
+                sensor_range_nmi,
+                daa_delay_s,
             });
             // Odometer step.
             let mut axis = dims.len();
@@ -160,7 +219,7 @@ pub fn expand(exp: &Experiment, airframes: &[[String; 2]]) -> Vec<Configuration>
             }
         }
     }
-    out
+    }
 }
 
 #[cfg(test)]
@@ -171,7 +230,7 @@ mod tests {
     fn study_grid_has_64_configurations_with_unique_slugs() {
         let exp = Experiment::parse(crate::study::STUDY_TOML, std::path::Path::new("study.toml")).unwrap();
         let af = vec![["c172".to_string(), "c172".to_string()], ["r22".to_string(), "r22".to_string()]];
-        let g = expand(&exp, &af);
+        let g = expand(&exp, &af, &[[Role::Pilot; 2]; 2]);
         assert_eq!(g.len(), 64);
         let ids: std::collections::BTreeSet<_> = g.iter().map(|c| c.id.clone()).collect();
         assert_eq!(ids.len(), 64);
@@ -186,7 +245,7 @@ mod tests {
         let text = include_str!("../../configs/study-degas-draw.toml");
         let exp = Experiment::parse(text, std::path::Path::new("study-degas-draw.toml")).unwrap();
         let af = vec![["c172".to_string(), "c172".to_string()], ["r22".to_string(), "r22".to_string()]];
-        let g = expand(&exp, &af);
+        let g = expand(&exp, &af, &[[Role::Pilot; 2]; 2]);
         assert_eq!(g.len(), 128);
         assert_eq!(g[0].id, "fw-r2-b4250-uniform-per-step");
         assert_eq!(g[1].id, "fw-r2-b4250-uniform-degas-cumulative");

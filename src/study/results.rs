@@ -60,6 +60,10 @@ pub struct Plan {
     pub area_sources: Vec<(String, String)>,
     /// DAIDALUS configuration label (`builtin:noncoop` or the file).
     pub daa_config: String,
+    /// The drones' DAIDALUS configuration label (`builtin:do365a#2`), when a set has a `daa`
+    /// role.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drone_daa_config: Option<String>,
     /// The grid.
     pub configurations: Vec<Configuration>,
 }
@@ -178,6 +182,10 @@ fn configuration_row(
         p_acq_int: p_acq(|f| before_tca(f.int_t_acq_s, f)) + 0.0,
         acquisition_draw: Some(c.acquisition_draw),
         delay_reference: Some(c.delay_reference),
+        own_role: Some(c.roles[0]),
+        int_role: Some(c.roles[1]),
+        sensor_range_nmi: c.sensor_range_nmi,
+        daa_delay_s: c.daa_delay_s,
         extra: Default::default(),
     })
 }

@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Mutex, PoisonError};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Instant;
 
 use super::StudyError;
@@ -15,15 +15,21 @@ use super::experiment::Experiment;
 use super::grid::{Configuration, expand};
 use super::results::{Plan, SetPlan, encounter_row, write_results};
 use super::rows::to_line;
-use super::scenario::{Scenario, daa_config};
+use super::scenario::{Scenario, daa_config, drone_equipment};
+use super::experiment::SetSpec;
 use super::sets::{ResolvedSet, resolve_set};
 use super::sources::AreaSources;
 use super::workdir::{RunStats, assemble, claim_dir, utc_now, work_dir, write_timing};
 use crate::encounter::{Shard, Workspace};
 use crate::io::{Location, atomic_write, sha256_hex, with_path};
 use crate::metrics::WellClearThresholds;
-use crate::sim::{SimConfig, SimEncounter};
+use crate::sim::{Role, SimConfig, SimEncounter};
 use crate::sweep::{run_mitigated, run_nominal};
+
+/// A set's roles: its `roles` key, else pilots.
+fn set_roles(spec: &SetSpec, _resolved: &ResolvedSet) -> [Role; 2] {
+    spec.roles.unwrap_or_default()
+}
 
 /// One encounter's rows (or failure reasons), one per configuration of its set.
 type EncounterResults = Vec<Result<String, String>>;
@@ -61,15 +67,18 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
     let sets: Vec<ResolvedSet> =
         experiment.encounter_sets.iter().map(|s| resolve_set(s, exp_path, &base)).collect::<Result<_, _>>()?;
     let airframes: Vec<[String; 2]> = sets.iter().map(|s| s.airframes.clone()).collect();
-    let configurations = expand(experiment, &airframes);
+    let roles: Vec<[Role; 2]> =
+        experiment.encounter_sets.iter().zip(&sets).map(|(spec, r)| set_roles(spec, r)).collect();
+    let configurations = expand(experiment, &airframes, &roles);
     let (daa, daa_label) = daa_config(experiment, &base)?;
+    let (drone, drone_label) = drone_equipment(experiment, &base)?;
     let mut areas = AreaSources::load(experiment, &configurations, &base)?;
     let mut sims = Vec::with_capacity(configurations.len());
     for c in &configurations {
         let own = areas.lookup(&c.area_source, &c.ownship)?;
         let int = areas.lookup(&c.area_source, &c.intruder)?;
         sims.push(
-            Scenario::of(c, experiment.seed)
+            Scenario::of_with_drone(c, experiment.seed, &drone)
                 .sim_config(daa.clone(), own, int)
                 .map_err(|source| StudyError::Configuration { id: c.id.clone(), source })?,
         );
@@ -78,6 +87,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
     // fly it once per encounter with the shared dynamics and DAIDALUS configuration.
     let mut nominal = SimConfig::degas_integration_test(daa);
     nominal.seed = experiment.seed;
+    nominal.drone = Some(Arc::new(drone));
     let plan = Plan {
         experiment_sha256: hash,
         seed: experiment.seed,
@@ -100,6 +110,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
             .collect(),
         area_sources: areas.labels(),
         daa_config: daa_label,
+        drone_daa_config: configurations.iter().any(Configuration::has_daa).then_some(drone_label),
         configurations,
     };
     Ok(Prepared { experiment: experiment.clone(), toml, plan, sets, sims, nominal })

@@ -17,7 +17,7 @@ use crate::daa::conf_file::{self, ConfError, ConfFileError};
 use crate::io::{Located, Location};
 use crate::look::{AreaLookup, PoleRows};
 use crate::pilot::PilotMode;
-use crate::sim::{DelayReference, See, SimConfig, TriggerMode};
+use crate::sim::{DaaEquipment, DelayReference, Role, See, SimConfig, TriggerMode};
 use crate::tables::{AirframeLibrary, LibraryError};
 
 /// The parameters of one mitigated run (the scenario part of a [`Configuration`], or the
@@ -51,6 +51,10 @@ pub struct Scenario {
     pub trigger: TriggerMode,
     /// Run seed (pilot and acquisition streams).
     pub seed: u64,
+    /// [ownship, intruder] roles.
+    pub roles: [Role; 2],
+    /// The DAA of an aircraft with the `daa` role (required by it).
+    pub drone: Option<DaaEquipment>,
 }
 
 impl Scenario {
@@ -70,7 +74,22 @@ impl Scenario {
             acquisition_draw: c.acquisition_draw,
             trigger: TriggerMode::Visual,
             seed,
+            roles: c.roles,
+            drone: None,
         }
+    }
+
+    /// The scenario of a grid configuration whose drones have the DAA `base` with the
+    /// configuration's sensor range and delay (where it sets them).
+    pub fn of_with_drone(c: &Configuration, seed: u64, base: &DaaEquipment) -> Self {
+        let mut drone = base.clone();
+        if let Some(r) = c.sensor_range_nmi {
+            drone.sensor.range_nmi = r;
+        }
+        if let Some(d) = c.daa_delay_s {
+            drone.delay_s = d;
+        }
+        Scenario { drone: Some(drone), ..Scenario::of(c, seed) }
     }
 
     /// Checks R, β, the alerted β and the delay by their rules (the first value out of range).
@@ -81,6 +100,9 @@ impl Scenario {
             limits::BETA_ALERTED_PER_SR_S.check(b)?;
         }
         SimConfig::RESPONSE_DELAY_S.check(self.delay_s)?;
+        if let Some(d) = &self.drone {
+            d.validate()?;
+        }
         Ok(())
     }
 
@@ -103,8 +125,9 @@ impl Scenario {
     }
 
     /// The validated closed-loop configuration: DAIDALUS `daa`, the ownship observes
-    /// `intruder_area` and the intruder observes `ownship_area`; pilot mode, trigger, who sees,
-    /// delay, alerted search and seed from the scenario.
+    /// `intruder_area` and the intruder observes `ownship_area` (a drone with the `daa` role
+    /// has no visual observer); pilot mode, trigger, who sees, delay, alerted search, seed,
+    /// roles and the drone's DAA from the scenario.
     pub fn sim_config(
         &self,
         daa: Arc<DaaConfig>,
@@ -114,12 +137,21 @@ impl Scenario {
         self.validate()?;
         let cfg = SimConfig::see_and_avoid(daa, self.observer(), [ownship_area, intruder_area])
             .with_pilot(self.pilot.params(), self.trigger);
+        let mut visual = cfg.visual.clone();
+        for (v, role) in visual.iter_mut().zip(self.roles) {
+            if role == Role::Daa {
+                *v = None;
+            }
+        }
         Ok(SimConfig {
             see: self.see,
             response_delay_s: self.delay_s,
             delay_reference: self.delay_reference,
             alerted_search: self.beta_alerted_per_sr_s.is_some(),
             seed: self.seed,
+            roles: self.roles,
+            drone: self.drone.clone().map(Arc::new),
+            visual,
             ..cfg
         })
     }
@@ -163,6 +195,33 @@ pub fn daa_config(exp: &Experiment, base: &Path) -> Result<(Arc<DaaConfig>, Stri
     load_daa_config(path.as_deref()).map_err(|e| StudyError::DaaConfig(Box::new(e)))
 }
 
+/// The DAA of the experiment's drones (`[drone_daa]`, every default filled in) and the label
+/// of its DAIDALUS configuration (`label#alerter`): the configuration reduced to its chosen
+/// alerter, the preset sensor with the section's overrides, the response and alert level;
+/// range and delay are the defaults until a configuration sets them.
+pub fn drone_equipment(exp: &Experiment, base: &Path) -> Result<(DaaEquipment, String), StudyError> {
+    let d = exp.drone_daa();
+    let source = d.daa_config.as_deref().unwrap_or(super::experiment::DEFAULT_DRONE_DAA_CONFIG);
+    let path = if is_builtin_label(source) { std::path::PathBuf::from(source) } else { resolve_path(base, source) };
+    let (full, label) = load_daa_config(Some(&path)).map_err(|e| StudyError::DaaConfig(Box::new(e)))?;
+    let alerter = d.alerter.unwrap_or(super::experiment::DEFAULT_DRONE_ALERTER);
+    let daa = full.with_only_alerter(alerter).ok_or_else(|| StudyError::Invalid {
+        location: Location::file(Path::new(&label)).with_field("drone_daa.alerter".to_string()),
+        message: format!(
+            "alerter {alerter} does not exist (expected 1 ..= {}, the configuration's alerters)",
+            full.alerters.len()
+        ),
+    })?;
+    let equipment = DaaEquipment {
+        daa: Arc::new(daa),
+        sensor: d.sensor_model(),
+        response: d.response.unwrap_or_default(),
+        delay_s: DaaEquipment::DEFAULT_DELAY_S,
+        alert_level: d.alert_level.unwrap_or(DaaEquipment::DEFAULT_ALERT_LEVEL),
+    };
+    Ok((equipment, format!("{label}#{alerter}")))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -182,6 +241,8 @@ mod tests {
             acquisition_draw: Draw::PerStep,
             trigger: TriggerMode::Visual,
             seed: 1,
+            roles: [Role::Pilot; 2],
+            drone: None,
         }
     }
 

@@ -54,6 +54,12 @@ pub struct Experiment {
     /// Named area-table sources beside the built-in `seebeseen`.
     #[serde(default, rename = "area_source", skip_serializing_if = "Vec::is_empty")]
     pub area_sources: Vec<AreaSourceSpec>,
+    /// The DAA of aircraft with the `daa` role (default: [`DroneDaaSpec::default`] normalised).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drone_daa: Option<DroneDaaSpec>,
+    /// Constants of the report's drone requirement (default: [`RequirementSpec::default`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub requirement: Option<RequirementSpec>,
 }
 
 fn default_resamples() -> usize {
@@ -92,8 +98,9 @@ impl Experiment {
     }
 
     /// Every default filled in: `[fixed]` holds each parameter that is not an axis, except
-    /// `acquisition_draw` (left out when not given, so experiments written before the key
-    /// existed keep their hash).
+    /// `acquisition_draw`, `sensor_range_nmi` and `daa_delay_s` (left out when not given, so
+    /// experiments written before the keys existed keep their hash); a given `[drone_daa]` or
+    /// `[requirement]` section is written whole.
     pub fn normalised(&self) -> Experiment {
         fn fill<T>(v: &mut Option<T>, axis: bool, default: Option<T>) {
             if !axis && v.is_none() {
@@ -112,7 +119,18 @@ impl Experiment {
         fill(&mut f.see, a.see.is_some(), d.see);
         fill(&mut f.post_acquisition, a.post_acquisition.is_some(), d.post_acquisition);
         fill(&mut f.delay_reference, a.delay_reference.is_some(), d.delay_reference);
+        e.drone_daa = e.drone_daa.as_ref().map(DroneDaaSpec::normalised);
         e
+    }
+
+    /// The `[drone_daa]` section with every default filled in.
+    pub fn drone_daa(&self) -> DroneDaaSpec {
+        self.drone_daa.clone().unwrap_or_default().normalised()
+    }
+
+    /// The `[requirement]` constants.
+    pub fn requirement(&self) -> RequirementSpec {
+        self.requirement.clone().unwrap_or_default()
     }
 
     /// The normalised TOML text (`DIR/experiment.toml`).

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset, limits};
 use crate::pilot::PilotMode;
-use crate::sim::{DelayReference, See, SimConfig};
+use crate::sim::{DaaEquipment, DaaResponse, DelayReference, Role, See, SensorModel, SensorPreset, SimConfig};
 
 /// Default bootstrap resamples B (avoidance.md §5.4: B ≥ 1000).
 pub const DEFAULT_RESAMPLES: usize = 1000;
@@ -53,6 +53,119 @@ pub struct SetSpec {
     /// Intruder airframe (ICAO); default as for the ownship.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub intruder: Option<String>,
+    /// [ownship, intruder] roles (`pilot|daa|off`); default: `daa` for an aircraft that flies
+    /// the drone model of the encounter config, else `pilot`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roles: Option<[Role; 2]>,
+    /// This set's own axes (`[encounter_set.axes]`): each replaces the experiment's value of
+    /// that parameter for this set (e.g. drone types and sensor ranges for a drone set only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axes: Option<Axes>,
+}
+
+/// `[drone_daa]`: the DAA of every aircraft with the `daa` role (docs/study.md, "Drone DAA").
+/// The swept parts, `sensor_range_nmi` and `daa_delay_s`, are parameters.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DroneDaaSpec {
+    /// DAIDALUS configuration: a built-in label or a `.conf` path. Default `builtin:do365a`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub daa_config: Option<String>,
+    /// Its alerter (1-based). Default 2 (DO-365A's DWC Phase II: 1500 ft, 450 ft, no τ).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alerter: Option<usize>,
+    /// Filtered alert level that starts the response (1–3). Default 2 (corrective).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alert_level: Option<u8>,
+    /// `remote-pilot` (the configuration's pilot model after `daa_delay_s`) or `automatic`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub response: Option<DaaResponse>,
+    /// Sensor preset (`none|adsb|radar`), the defaults of the keys below. Default radar.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<SensorPreset>,
+    /// Field of regard, azimuth half-width off the heading, deg (0–180).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field_of_regard_az_deg: Option<f64>,
+    /// Field of regard, elevation half-width, deg (0–90).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field_of_regard_el_deg: Option<f64>,
+    /// Sensor update period, s (> 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub update_period_s: Option<f64>,
+    /// Sensor latency, s (≥ 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub latency_s: Option<f64>,
+}
+
+/// Default alerter of the drone's DAIDALUS configuration (DO-365A's DWC Phase II).
+pub const DEFAULT_DRONE_ALERTER: usize = 2;
+/// Default DAIDALUS configuration of the drone.
+pub const DEFAULT_DRONE_DAA_CONFIG: &str = "builtin:do365a";
+
+impl DroneDaaSpec {
+    /// Every default filled in (the preset's sensor values where not given).
+    pub fn normalised(&self) -> DroneDaaSpec {
+        let preset = SensorModel::preset(self.sensor.unwrap_or_default());
+        DroneDaaSpec {
+            daa_config: Some(self.daa_config.clone().unwrap_or_else(|| DEFAULT_DRONE_DAA_CONFIG.into())),
+            alerter: Some(self.alerter.unwrap_or(DEFAULT_DRONE_ALERTER)),
+            alert_level: Some(self.alert_level.unwrap_or(DaaEquipment::DEFAULT_ALERT_LEVEL)),
+            response: Some(self.response.unwrap_or_default()),
+            sensor: Some(self.sensor.unwrap_or_default()),
+            field_of_regard_az_deg: Some(self.field_of_regard_az_deg.unwrap_or(preset.field_of_regard_az_deg)),
+            field_of_regard_el_deg: Some(self.field_of_regard_el_deg.unwrap_or(preset.field_of_regard_el_deg)),
+            update_period_s: Some(self.update_period_s.unwrap_or(preset.update_period_s)),
+            latency_s: Some(self.latency_s.unwrap_or(preset.latency_s)),
+        }
+    }
+
+    /// The sensor: the preset's values overridden by the keys given (range: the preset's).
+    pub fn sensor_model(&self) -> SensorModel {
+        let p = SensorModel::preset(self.sensor.unwrap_or_default());
+        SensorModel {
+            range_nmi: p.range_nmi,
+            field_of_regard_az_deg: self.field_of_regard_az_deg.unwrap_or(p.field_of_regard_az_deg),
+            field_of_regard_el_deg: self.field_of_regard_el_deg.unwrap_or(p.field_of_regard_el_deg),
+            update_period_s: self.update_period_s.unwrap_or(p.update_period_s),
+            latency_s: self.latency_s.unwrap_or(p.latency_s),
+        }
+    }
+}
+
+/// `[requirement]`: the constants of the drone requirement (paper §VI, equations 2–3), used by
+/// the report's "Drone DAA requirement" section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RequirementSpec {
+    /// ASTM F3442's NMAC risk-ratio limit (0.30).
+    #[serde(default = "default_rr_limit")]
+    pub rr_limit: f64,
+    /// P(MAC | NMAC) of two crewed aircraft (0.025, the study).
+    #[serde(default = "default_p_crewed")]
+    pub p_mac_given_nmac_crewed: f64,
+    /// P(MAC | NMAC) of a small drone against a crewed aircraft, [high, low] (0.001, 0.0006).
+    #[serde(default = "default_p_drone")]
+    pub p_mac_given_nmac_drone: [f64; 2],
+}
+
+fn default_rr_limit() -> f64 {
+    0.30
+}
+fn default_p_crewed() -> f64 {
+    0.025
+}
+fn default_p_drone() -> [f64; 2] {
+    [0.001, 0.0006]
+}
+
+impl Default for RequirementSpec {
+    fn default() -> Self {
+        RequirementSpec {
+            rr_limit: default_rr_limit(),
+            p_mac_given_nmac_crewed: default_p_crewed(),
+            p_mac_given_nmac_drone: default_p_drone(),
+        }
+    }
 }
 
 /// One `[[area_source]]`: a DEGAS-format table directory (or CSV / areas.bin) under a name.
@@ -110,6 +223,13 @@ pub struct Fixed {
     /// Acquisition draw (`per-step|degas-cumulative`). Default per-step (the correct one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub acquisition_draw: Option<Draw>,
+    /// Drone DAA sensor detection range, nmi (≥ 0, `inf` allowed). Default: the `[drone_daa]`
+    /// sensor preset's. Used by sets with a `daa` role only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_range_nmi: Option<f64>,
+    /// Drone remote-pilot delay from the alert, s (≥ 0). Default 10. Sets with a `daa` role only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub daa_delay_s: Option<f64>,
 }
 
 /// Multi-valued parameters (`[axes]`): the grid is their Cartesian product per set.
@@ -155,6 +275,12 @@ pub struct Axes {
     /// Acquisition draws.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub acquisition_draw: Option<Vec<Draw>>,
+    /// Drone DAA sensor ranges, nmi.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_range_nmi: Option<Vec<f64>>,
+    /// Drone remote-pilot delays, s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub daa_delay_s: Option<Vec<f64>>,
     /// Subset of the declared encounter sets (default: all).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub encounter_set: Option<Vec<String>>,
@@ -178,6 +304,59 @@ impl Fixed {
             see: Some(See::default()),
             post_acquisition: Some(PostAcquisition::default()),
             acquisition_draw: Some(Draw::default()),
+            sensor_range_nmi: None,
+            daa_delay_s: None,
+        }
+    }
+}
+
+impl Axes {
+    /// The keys of the axes given.
+    pub fn keys(&self) -> Vec<&'static str> {
+        let given = [
+            ("visual_range_nmi", self.visual_range_nmi.is_some()),
+            ("beta_per_sr_s", self.beta_per_sr_s.is_some()),
+            ("scan", self.scan.is_some()),
+            ("fov", self.fov.is_some()),
+            ("delay_s", self.delay_s.is_some()),
+            ("delay_reference", self.delay_reference.is_some()),
+            ("ownship", self.ownship.is_some()),
+            ("intruder", self.intruder.is_some()),
+            ("area_source", self.area_source.is_some()),
+            ("pilot", self.pilot.is_some()),
+            ("see", self.see.is_some()),
+            ("post_acquisition", self.post_acquisition.is_some()),
+            ("acquisition_draw", self.acquisition_draw.is_some()),
+            ("sensor_range_nmi", self.sensor_range_nmi.is_some()),
+            ("daa_delay_s", self.daa_delay_s.is_some()),
+            ("encounter_set", self.encounter_set.is_some()),
+        ];
+        given.into_iter().filter(|(_, g)| *g).map(|(k, _)| k).collect()
+    }
+
+    /// These axes with `over`'s axes in their place where `over` has them (a set's axes).
+    pub fn overlaid(&self, over: Option<&Axes>) -> Axes {
+        let Some(o) = over else { return self.clone() };
+        fn pick<T: Clone>(a: &Option<T>, b: &Option<T>) -> Option<T> {
+            b.clone().or_else(|| a.clone())
+        }
+        Axes {
+            visual_range_nmi: pick(&self.visual_range_nmi, &o.visual_range_nmi),
+            beta_per_sr_s: pick(&self.beta_per_sr_s, &o.beta_per_sr_s),
+            scan: pick(&self.scan, &o.scan),
+            fov: pick(&self.fov, &o.fov),
+            delay_s: pick(&self.delay_s, &o.delay_s),
+            delay_reference: pick(&self.delay_reference, &o.delay_reference),
+            ownship: pick(&self.ownship, &o.ownship),
+            intruder: pick(&self.intruder, &o.intruder),
+            area_source: pick(&self.area_source, &o.area_source),
+            pilot: pick(&self.pilot, &o.pilot),
+            see: pick(&self.see, &o.see),
+            post_acquisition: pick(&self.post_acquisition, &o.post_acquisition),
+            acquisition_draw: pick(&self.acquisition_draw, &o.acquisition_draw),
+            sensor_range_nmi: pick(&self.sensor_range_nmi, &o.sensor_range_nmi),
+            daa_delay_s: pick(&self.daa_delay_s, &o.daa_delay_s),
+            encounter_set: self.encounter_set.clone(),
         }
     }
 }

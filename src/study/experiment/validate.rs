@@ -11,10 +11,10 @@ use std::path::Path;
 
 use super::Experiment;
 use super::keys::line_of;
-use super::schema::{BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE, GeneratorKind};
+use super::schema::{Axes, BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE, Fixed, GeneratorKind};
 use crate::acquisition::limits::{self, Rule};
 use crate::io::Location;
-use crate::sim::SimConfig;
+use crate::sim::{DaaEquipment, SensorModel, SimConfig};
 use crate::study::StudyError;
 
 /// One parameter: its key, `[fixed]` value and `[axes]` values.
@@ -24,16 +24,35 @@ struct Param<'a, T> {
     axis: Option<&'a Vec<T>>,
 }
 
+/// The `[fixed]`-like and `[axes]`-like tables of one parameter check.
+struct Tables {
+    fixed: Table,
+    axes: Table,
+}
+
 /// Validation context: file, text, and the error constructor.
 struct Check<'a> {
     path: &'a Path,
     text: &'a str,
 }
 
+/// Where a table's keys are: its header (`fixed`, `encounter_set.axes`), which table of that
+/// header (for the line) and the prefix of its qualified keys (`fixed`, `encounter_set[2].axes`).
+#[derive(Clone)]
+struct Table {
+    header: &'static str,
+    nth: usize,
+    prefix: String,
+}
+
+impl Table {
+    fn named(header: &'static str) -> Self {
+        Table { header, nth: 0, prefix: header.to_string() }
+    }
+}
+
 impl Check<'_> {
     fn err(&self, section: &str, nth: usize, key: &str, message: String) -> StudyError {
-        let mut loc = Location::file(self.path);
-        loc.line = line_of(self.text, section, nth, key);
         let field = if section.is_empty() {
             key.to_string()
         } else if section == "encounter_set" || section == "area_source" {
@@ -41,6 +60,16 @@ impl Check<'_> {
         } else {
             format!("{section}.{key}")
         };
+        self.err_in(section, nth, field, key, message)
+    }
+
+    fn err_at(&self, t: &Table, key: &str, message: String) -> StudyError {
+        self.err_in(t.header, t.nth, format!("{}.{key}", t.prefix), key, message)
+    }
+
+    fn err_in(&self, header: &str, nth: usize, field: String, key: &str, message: String) -> StudyError {
+        let mut loc = Location::file(self.path);
+        loc.line = line_of(self.text, header, nth, key);
         StudyError::Invalid { location: loc.with_field(field), message }
     }
 }
@@ -171,58 +200,131 @@ impl Experiment {
     /// non-empty and distinct (`quote`: values are names, written in backticks).
     fn check_param<T: PartialEq + Display>(
         c: &Check<'_>,
+        at: &Tables,
         p: Param<'_, T>,
         quote: bool,
         check: impl Fn(&T) -> Result<(), String>,
     ) -> Result<(), StudyError> {
         let k = p.key;
         if p.fixed.is_some() && p.axis.is_some() {
-            return Err(c.err(
-                "axes",
-                0,
+            return Err(c.err_at(
+                &at.axes,
                 k,
                 format!("`{k}` is set in both [fixed] and [axes] (contradictory: keep one)"),
             ));
         }
         if let Some(v) = p.fixed {
-            check(v).map_err(|m| c.err("fixed", 0, k, m))?;
+            check(v).map_err(|m| c.err_at(&at.fixed, k, m))?;
         }
         if let Some(vs) = p.axis {
             if vs.is_empty() {
-                return Err(c.err("axes", 0, k, "empty axis (expected at least one value)".into()));
+                return Err(c.err_at(&at.axes, k, "empty axis (expected at least one value)".into()));
             }
             for (i, v) in vs.iter().enumerate() {
-                check(v).map_err(|m| c.err("axes", 0, k, m))?;
+                check(v).map_err(|m| c.err_at(&at.axes, k, m))?;
                 if vs[..i].contains(v) {
                     let v = if quote { format!("`{v}`") } else { v.to_string() };
-                    return Err(c.err("axes", 0, k, format!("duplicate value {v} (expected distinct values)")));
+                    return Err(c.err_at(&at.axes, k, format!("duplicate value {v} (expected distinct values)")));
                 }
             }
         }
         Ok(())
     }
 
+    /// The experiment's parameters, then each set's own axes.
     fn validate_parameters(&self, c: &Check<'_>) -> Result<(), StudyError> {
-        let f = &self.fixed;
-        let a = &self.axes;
+        let global = Tables { fixed: Table::named("fixed"), axes: Table::named("axes") };
+        self.validate_table(c, &self.fixed, &self.axes, &global)?;
+        let mut nth = 0;
+        for (i, s) in self.encounter_sets.iter().enumerate() {
+            let Some(own) = &s.axes else { continue };
+            let axes = Table { header: "encounter_set.axes", nth, prefix: format!("encounter_set[{i}].axes") };
+            nth += 1;
+            if own.encounter_set.is_some() {
+                let m = "`encounter_set` in a set's axes (expected it in [axes] only)".to_string();
+                return Err(c.err_at(&axes, "encounter_set", m));
+            }
+            let both = |g: bool, o: bool, key: &str| (g && o).then(|| key.to_string());
+            let clash = [
+                both(s.ownship.is_some(), own.ownship.is_some(), "ownship"),
+                both(s.intruder.is_some(), own.intruder.is_some(), "intruder"),
+            ]
+            .into_iter()
+            .flatten()
+            .chain(self.axes.keys().into_iter().filter(|k| own.keys().contains(k)).map(str::to_string))
+            .next();
+            if let Some(k) = clash {
+                let m = format!("`{k}` is set in this set's axes and for the set or in [axes] (contradictory: keep one)");
+                return Err(c.err_at(&axes, &k, m));
+            }
+            // A set's axis replaces the [fixed] value for that set.
+            let tables = Tables { fixed: Table::named("fixed"), axes };
+            self.validate_table(c, &Fixed::default(), own, &tables)?;
+        }
+        self.validate_drone(c)
+    }
+
+    /// The `[drone_daa]` and `[requirement]` sections.
+    fn validate_drone(&self, c: &Check<'_>) -> Result<(), StudyError> {
+        if let Some(d) = &self.drone_daa {
+            let t = Table::named("drone_daa");
+            if d.daa_config.as_ref().is_some_and(|p| p.trim().is_empty()) {
+                return Err(c.err_at(&t, "daa_config", "empty (expected a .conf path or builtin:do365a)".into()));
+            }
+            if d.alerter == Some(0) {
+                return Err(c.err_at(&t, "alerter", "0 (expected a 1-based alerter index)".into()));
+            }
+            let sensor = [
+                (SensorModel::AZ_DEG, d.field_of_regard_az_deg),
+                (SensorModel::EL_DEG, d.field_of_regard_el_deg),
+                (SensorModel::UPDATE_PERIOD_S, d.update_period_s),
+                (SensorModel::LATENCY_S, d.latency_s),
+                (DaaEquipment::ALERT_LEVEL, d.alert_level.map(f64::from)),
+            ];
+            for (rule, v) in sensor {
+                if let Some(v) = v {
+                    check_number(rule, v).map_err(|m| c.err_at(&t, rule.key, m))?;
+                }
+            }
+        }
+        if let Some(r) = &self.requirement {
+            let t = Table::named("requirement");
+            let probability = Rule::new("", "a probability in (0, 1]", |v| v > 0.0 && v <= 1.0);
+            let values = [
+                ("rr_limit", r.rr_limit),
+                ("p_mac_given_nmac_crewed", r.p_mac_given_nmac_crewed),
+                ("p_mac_given_nmac_drone", r.p_mac_given_nmac_drone[0]),
+                ("p_mac_given_nmac_drone", r.p_mac_given_nmac_drone[1]),
+            ];
+            for (key, v) in values {
+                check_number(probability, v).map_err(|m| c.err_at(&t, key, m))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The parameters of one `[fixed]` and `[axes]` pair.
+    fn validate_table(&self, c: &Check<'_>, f: &Fixed, a: &Axes, at: &Tables) -> Result<(), StudyError> {
         let numbers = [
             (limits::VISUAL_RANGE_NMI, &f.visual_range_nmi, &a.visual_range_nmi),
             (limits::BETA_PER_SR_S, &f.beta_per_sr_s, &a.beta_per_sr_s),
             (SimConfig::RESPONSE_DELAY_S, &f.delay_s, &a.delay_s),
+            (SensorModel::RANGE_NMI, &f.sensor_range_nmi, &a.sensor_range_nmi),
+            (DaaEquipment::DELAY_S, &f.daa_delay_s, &a.daa_delay_s),
         ];
         for (rule, fixed, axis) in numbers {
             let p = Param { key: rule.key, fixed: fixed.as_ref(), axis: axis.as_ref() };
-            Self::check_param(c, p, false, |v| check_number(rule, *v))?;
+            Self::check_param(c, at, p, false, |v| check_number(rule, *v))?;
         }
-        Self::check_param(c, Param { key: "scan", fixed: f.scan.as_ref(), axis: a.scan.as_ref() }, true, none)?;
-        Self::check_param(c, Param { key: "fov", fixed: f.fov.as_ref(), axis: a.fov.as_ref() }, true, none)?;
+        Self::check_param(c, at, Param { key: "scan", fixed: f.scan.as_ref(), axis: a.scan.as_ref() }, true, none)?;
+        Self::check_param(c, at, Param { key: "fov", fixed: f.fov.as_ref(), axis: a.fov.as_ref() }, true, none)?;
         let names = [("ownship", &f.ownship, &a.ownship), ("intruder", &f.intruder, &a.intruder)];
         for (key, fixed, axis) in names {
             let p = Param { key, fixed: fixed.as_ref(), axis: axis.as_ref() };
-            Self::check_param(c, p, true, |v: &String| check_name(v))?;
+            Self::check_param(c, at, p, true, |v: &String| check_name(v))?;
         }
         let area = Param { key: "area_source", fixed: f.area_source.as_ref(), axis: a.area_source.as_ref() };
-        Self::check_param(c, area, true, |v: &String| {
+        Self::check_param(c, at, area, true, |v: &String| {
             check_name(v)?;
             if v != BUILTIN_AREA_SOURCE && v != DEGAS_AREA_SOURCE && !self.area_sources.iter().any(|s| &s.name == v) {
                 return Err(format!(
@@ -231,17 +333,17 @@ impl Experiment {
             }
             Ok(())
         })?;
-        Self::check_param(c, Param { key: "pilot", fixed: f.pilot.as_ref(), axis: a.pilot.as_ref() }, true, none)?;
-        Self::check_param(c, Param { key: "see", fixed: f.see.as_ref(), axis: a.see.as_ref() }, true, none)?;
+        Self::check_param(c, at, Param { key: "pilot", fixed: f.pilot.as_ref(), axis: a.pilot.as_ref() }, true, none)?;
+        Self::check_param(c, at, Param { key: "see", fixed: f.see.as_ref(), axis: a.see.as_ref() }, true, none)?;
         let post =
             Param { key: "post_acquisition", fixed: f.post_acquisition.as_ref(), axis: a.post_acquisition.as_ref() };
-        Self::check_param(c, post, true, none)?;
+        Self::check_param(c, at, post, true, none)?;
         let draw =
             Param { key: "acquisition_draw", fixed: f.acquisition_draw.as_ref(), axis: a.acquisition_draw.as_ref() };
-        Self::check_param(c, draw, true, none)?;
+        Self::check_param(c, at, draw, true, none)?;
         let dref =
             Param { key: "delay_reference", fixed: f.delay_reference.as_ref(), axis: a.delay_reference.as_ref() };
-        Self::check_param(c, dref, true, none)?;
+        Self::check_param(c, at, dref, true, none)?;
         if let Some(sets) = &a.encounter_set {
             if sets.is_empty() {
                 return Err(c.err("axes", 0, "encounter_set", "empty axis (expected at least one set name)".into()));

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset};
 use crate::pilot::PilotMode;
-use crate::sim::{DelayReference, See};
+use crate::sim::{DelayReference, Role, See};
 
 mod text;
 
@@ -32,12 +32,20 @@ int_t_maneuver_s";
 pub const CONFIGURATION_COLUMNS: &str = "config_id,encounter_set,area_source,ownship,intruder,visual_range_nmi,\
 beta_per_sr_s,scan,fov,delay_s,pilot,see,post_acquisition,n_encounters,n_failed,n_nominal_nmac,n_mitigated_nmac,rr,\
 rr_unresolved,rr_induced,rr_sigma,rr_ci_lo,rr_ci_hi,unresolved_ci_lo,unresolved_ci_hi,induced_ci_lo,induced_ci_hi,\
-lowc_ratio,p_acq_own,p_acq_int,acquisition_draw,delay_reference";
+lowc_ratio,p_acq_own,p_acq_int,acquisition_draw,delay_reference,own_role,int_role,sensor_range_nmi,daa_delay_s";
 
 /// Columns a reader may miss (filled with their default, an empty text): added after the first
 /// results format. Columns added later are appended at the end (`acquisition_draw`,
 /// `delay_reference`), so positional readers of older files keep working.
-pub const OPTIONAL_CONFIGURATION_COLUMNS: &[&str] = &["post_acquisition", "acquisition_draw", "delay_reference"];
+pub const OPTIONAL_CONFIGURATION_COLUMNS: &[&str] = &[
+    "post_acquisition",
+    "acquisition_draw",
+    "delay_reference",
+    "own_role",
+    "int_role",
+    "sensor_range_nmi",
+    "daa_delay_s",
+];
 
 /// `failures.csv` header.
 pub const FAILURE_COLUMNS: &str = "config_id,encounter_id,reason";
@@ -196,6 +204,18 @@ pub struct ConfigurationRow {
     /// column: their runs counted it to the pilot output).
     #[serde(default, with = "later")]
     pub delay_reference: Option<DelayReference>,
+    /// Ownship role (`None`, an empty cell, when the results predate the column: pilots).
+    #[serde(default, with = "later")]
+    pub own_role: Option<Role>,
+    /// Intruder role (as `own_role`).
+    #[serde(default, with = "later")]
+    pub int_role: Option<Role>,
+    /// Drone DAA sensor range, nmi (empty when no aircraft has the `daa` role).
+    #[serde(default, with = "later")]
+    pub sensor_range_nmi: Option<f64>,
+    /// Drone remote-pilot delay, s (empty when no aircraft has the `daa` role).
+    #[serde(default, with = "later")]
+    pub daa_delay_s: Option<f64>,
     /// Unknown columns (extra axes), header → value: filled by readers, never written.
     #[serde(skip)]
     pub extra: BTreeMap<String, String>,
@@ -205,6 +225,21 @@ impl ConfigurationRow {
     /// The acquisition draw (rows that predate the column drew per step, the default).
     pub fn draw(&self) -> Draw {
         self.acquisition_draw.unwrap_or_default()
+    }
+
+    /// [ownship, intruder] roles (rows that predate the columns: pilots).
+    pub fn roles(&self) -> [Role; 2] {
+        [self.own_role.unwrap_or_default(), self.int_role.unwrap_or_default()]
+    }
+
+    /// Whether an aircraft of this configuration has the `daa` role (a drone configuration).
+    pub fn has_daa(&self) -> bool {
+        self.roles().contains(&Role::Daa)
+    }
+
+    /// Whether the ownship has the `daa` role (else the intruder, in a drone configuration).
+    pub fn drone_is_ownship(&self) -> bool {
+        self.own_role == Some(Role::Daa)
     }
 }
 
@@ -225,7 +260,7 @@ mod tests {
         assert_eq!(serde_header::<EncounterRow>(), ENCOUNTER_COLUMNS);
         assert_eq!(serde_header::<ConfigurationRow>(), CONFIGURATION_COLUMNS);
         assert_eq!(ENCOUNTER_COLUMNS.split(',').count(), 18);
-        assert_eq!(CONFIGURATION_COLUMNS.split(',').count(), 32);
+        assert_eq!(CONFIGURATION_COLUMNS.split(',').count(), 36);
     }
 
     #[test]
