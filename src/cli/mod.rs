@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod acquire;
 mod daa;
+mod drone;
 mod encounters;
 mod merge;
 mod models;

@@ -18,6 +18,8 @@ use seebeseen::study::scenario::{Scenario as StudyScenario, area_lookup, load_da
 use seebeseen::sweep::WeightedEncounter;
 use seebeseen::tables::AirframeLibrary;
 
+use super::drone::DroneArgs;
+
 /// A built-in area-table source.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -119,6 +121,10 @@ pub struct Scenario {
     /// Run seed (pilot and acquisition streams, bootstrap).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Roles and the drone's DAA.
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub drone: DroneArgs,
 }
 
 impl Scenario {
@@ -143,6 +149,8 @@ impl Scenario {
             acquisition_draw: self.acquisition_draw,
             trigger: self.trigger,
             seed: self.seed,
+            roles: self.drone.roles(),
+            drone: self.drone.equipment()?,
         };
         if let Err(e) = scenario.validate() {
             // Every rule's key is its flag with `-` for `_`.
