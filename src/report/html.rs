@@ -6,7 +6,8 @@
 
 use std::fmt::Write as _;
 
-use super::figures::{FigureSet, ValueTable, num};
+use super::drone_requirement::DroneRequirement;
+use super::figures::{FigureFile, FigureSet, ValueTable, num};
 use super::paper_gap::{self, PaperGap};
 use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
@@ -112,6 +113,7 @@ pub fn render(
     pngs: &[Vec<u8>],
     safety: &SafetyCaseSummary,
     gap: &PaperGap,
+    drone: Option<(&DroneRequirement, &FigureFile, &[u8])>,
 ) -> String {
     let m = &results.manifest;
     let mut h = String::new();
@@ -169,6 +171,9 @@ pub fn render(
         let _ = writeln!(h, "<p>Timing (<code>timing.json</code>, not deterministic):</p><pre>{}</pre>", escape(t));
     }
     safety_section(&mut h, safety);
+    if let Some((d, fig, png)) = drone {
+        super::drone_requirement::html(&mut h, d, fig, png);
+    }
     paper_gap::render::section(&mut h, gap, results);
     // Figures.
     h.push_str("<h2 id=\"figures\">Figures</h2>\n");

@@ -18,6 +18,7 @@
 
 use std::path::{Path, PathBuf};
 
+pub mod drone_requirement;
 pub mod figures;
 pub mod html;
 pub mod paper_gap;
@@ -68,7 +69,10 @@ pub struct ReportFiles {
 /// Reads the results directory `dir` and writes `report.html`, `summary.md` and `figures/`
 /// into it (atomically, file by file).
 pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
-    let results = ResultsDir::read(dir)?;
+    let all = ResultsDir::read(dir)?;
+    // The study's sections are about crewed–crewed see and be seen; drone configurations have
+    // their own section.
+    let results = ResultsDir { configurations: all.configurations.iter().filter(|c| !c.has_daa()).cloned().collect(), ..all.clone() };
     let figures = figures::write_figures(&results, &dir.join("figures"))?;
     let mut pngs = Vec::with_capacity(figures.figures.len());
     for f in &figures.figures {
@@ -77,12 +81,26 @@ pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
     let safety = safety_case(&results.configurations, SafetyConstants::default());
     let gap = paper_gap::analyse(&results);
     paper_gap::files::write(&gap, &results, &dir.join("figures"))?;
+    let constants = all
+        .experiment_toml
+        .as_deref()
+        .and_then(|t| crate::study::experiment::Experiment::parse(t, &dir.join("experiment.toml")).ok())
+        .map(|e| e.requirement())
+        .unwrap_or_default();
+    let drone = match drone_requirement::analyse(&all.configurations, constants) {
+        Some(d) => {
+            let (fig, png) = drone_requirement::write_figure(&d, &dir.join("figures"))?;
+            Some((d, fig, png))
+        }
+        None => None,
+    };
+    let drone = drone.as_ref().map(|(d, f, p)| (d, f, p.as_slice()));
     let html_path = dir.join("report.html");
-    let page = html::render(&results, &figures, &pngs, &safety, &gap);
+    let page = html::render(&all, &figures, &pngs, &safety, &gap, drone);
     crate::io::atomic_write(&html_path, page.as_bytes())
         .map_err(|error| ReportError::Io { path: html_path.clone(), error })?;
     let summary_path = dir.join("summary.md");
-    let md = summary::render(&results, &figures, &safety, &gap);
+    let md = summary::render(&all, &figures, &safety, &gap, drone.map(|(d, f, _)| (d, f)));
     crate::io::atomic_write(&summary_path, md.as_bytes())
         .map_err(|error| ReportError::Io { path: summary_path.clone(), error })?;
     Ok(ReportFiles { html: html_path, summary: summary_path, figures: figures.figures, notes: figures.notes })

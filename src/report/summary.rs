@@ -7,10 +7,18 @@ use super::figures::{FigureSet, num};
 use super::html::{ci, prob, ratio};
 use super::paper_gap::{self, PaperGap};
 use super::results::ResultsDir;
+use super::drone_requirement::DroneRequirement;
+use super::figures::FigureFile;
 use super::safety_case::SafetyCaseSummary;
 
 /// Renders `summary.md`. Figure paths are relative to the results directory.
-pub fn render(results: &ResultsDir, figures: &FigureSet, safety: &SafetyCaseSummary, gap: &PaperGap) -> String {
+pub fn render(
+    results: &ResultsDir,
+    figures: &FigureSet,
+    safety: &SafetyCaseSummary,
+    gap: &PaperGap,
+    drone: Option<(&DroneRequirement, &FigureFile)>,
+) -> String {
     let m = &results.manifest;
     let mut s = String::from("# seebeseen study summary\n\n");
     paper_gap::markdown::findings_box(&mut s, gap, results);
@@ -73,6 +81,9 @@ pub fn render(results: &ResultsDir, figures: &FigureSet, safety: &SafetyCaseSumm
             );
         }
         s.push('\n');
+    }
+    if let Some((d, fig)) = drone {
+        super::drone_requirement::markdown(&mut s, d, fig);
     }
     paper_gap::markdown::section(&mut s, gap, results);
     s.push_str("## Risk ratios\n\n| configuration | nominal NMACs | mitigated NMACs | RR [95 % CI] | unresolved | induced |\n|---|---|---|---|---|---|\n");
