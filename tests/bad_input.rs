@@ -143,6 +143,23 @@ fn run_cli(d: &Path, extra: &[&str]) -> String {
     cli(d, &args)
 }
 
+/// `seebeseen run` with a drone ownship (`--own-role daa`) and `extra` flags.
+fn drone_cli(d: &Path, extra: &[&str]) -> String {
+    let mut args = vec!["--own-role", "daa"];
+    args.extend_from_slice(extra);
+    run_cli(d, &args)
+}
+
+/// A minimal drone experiment with `[drone_daa]` body `drone` and set keys `set`, parsed.
+fn drone_experiment(d: &Path, drone: &str, set: &str) -> String {
+    let text = format!(
+        "name = \"x\"\nseed = 1\n[drone_daa]\n{drone}\n[[encounter_set]]\nname = \"d\"\ngenerator = \"synthetic\"\n\
+         encounter_config = \"fixed-wing\"\ncount = 2\n{set}\n"
+    );
+    let p = write(d, "exp.toml", text.as_bytes());
+    err(seebeseen::study::experiment::Experiment::read(&p))
+}
+
 #[rustfmt::skip]
 fn cases() -> Vec<Case> {
     vec![
@@ -385,6 +402,43 @@ fn cases() -> Vec<Case> {
                 cli(d, &["encounters", "generate", "--count", "1", "--threads", "1", "--out", e.to_str().unwrap()]);
                 cli(d, &["run", "--encounters", e.to_str().unwrap(), "--daa-config", "builtin:nope", "--out", "out"])
             } },
+        // ---- drone DAA (roles, sensor, response)
+        Case { class: "unknown sensor preset", entry: "run --sensor",
+            expected: "error: invalid value 'sonar' for '--sensor <PRESET>'",
+            run: |d| drone_cli(d, &["--sensor", "sonar"]) },
+        Case { class: "negative sensor range", entry: "run --sensor-range-nmi",
+            expected: "seebeseen: --sensor-range-nmi -1: expected a range ≥ 0 nmi, inf for unlimited",
+            run: |d| drone_cli(d, &["--sensor-range-nmi=-1"]) },
+        Case { class: "non-finite drone response delay", entry: "run --daa-delay-s",
+            expected: "seebeseen: --daa-delay-s inf: expected a finite delay ≥ 0 s",
+            run: |d| drone_cli(d, &["--daa-delay-s", "inf"]) },
+        Case { class: "negative sensor update period", entry: "run --update-period-s",
+            expected: "seebeseen: --update-period-s -1: expected a finite period > 0 s",
+            run: |d| drone_cli(d, &["--update-period-s=-1"]) },
+        Case { class: "role that names no trigger", entry: "run --own-role",
+            expected: "error: invalid value 'drone' for '--own-role <ROLE>'",
+            run: |d| run_cli(d, &["--own-role", "drone"]) },
+        Case { class: "drone type without an area table", entry: "run --ownship",
+            expected: "seebeseen: airframe mavic9: unknown aircraft type \"mavic9\"",
+            run: |d| drone_cli(d, &["--ownship", "mavic9"]) },
+        Case { class: "unknown sensor preset", entry: "experiment [drone_daa]",
+            expected: "{d}/exp.toml: line 4: field drone_daa.sensor: unknown `sonar` (expected one of none, adsb, radar)",
+            run: |d| drone_experiment(d, "sensor = \"sonar\"", "") },
+        Case { class: "non-finite sensor update period", entry: "experiment [drone_daa]",
+            expected: "{d}/exp.toml: line 4: field drone_daa.update_period_s: nan (expected a finite period > 0 s)",
+            run: |d| drone_experiment(d, "update_period_s = nan", "") },
+        Case { class: "negative sensor latency", entry: "experiment [drone_daa]",
+            expected: "{d}/exp.toml: line 4: field drone_daa.latency_s: -1 (expected a finite latency ≥ 0 s)",
+            run: |d| drone_experiment(d, "latency_s = -1.0", "") },
+        Case { class: "negative sensor range axis", entry: "experiment [encounter_set.axes]",
+            expected: "{d}/exp.toml: line 11: field encounter_set[0].axes.sensor_range_nmi: -0.5 (expected a range ≥ 0 nmi, inf for unlimited)",
+            run: |d| drone_experiment(d, "", "roles = [\"daa\", \"pilot\"]\n[encounter_set.axes]\nsensor_range_nmi = [1.0, -0.5]") },
+        Case { class: "non-finite drone response delay", entry: "experiment [fixed]",
+            expected: "{d}/exp.toml: line 11: field fixed.daa_delay_s: inf (expected a finite delay ≥ 0 s)",
+            run: |d| drone_experiment(d, "", "[fixed]\ndaa_delay_s = inf") },
+        Case { class: "role that names no trigger", entry: "experiment roles",
+            expected: "{d}/exp.toml: line 9: field encounter_set[0].roles: unknown `drone` (expected one of pilot, daa, off)",
+            run: |d| drone_experiment(d, "", "roles = [\"drone\", \"pilot\"]") },
         Case { class: "encounter file without encounters", entry: "run --encounters",
             expected: "seebeseen: {d}/e.jsonl: no encounters",
             run: |d| { let e = write(d, "e.jsonl", format!("{HEADER}\n")); cli(d, &["run", "--encounters", e.to_str().unwrap(), "--daa-config", "x.conf", "--out", "out"]) } },

@@ -148,7 +148,8 @@ fn fuzz_corpora_and_regressions_replay_without_panics() {
         if let Ok(e) = seebeseen::study::Experiment::parse(&text(b), Path::new("/nonexistent/exp.toml")) {
             let n = e.normalised();
             let airframes = vec![["c172".to_string(), "c172".to_string()]; n.encounter_sets.len()];
-            let _ = seebeseen::study::expand(&n, &airframes);
+            let roles: Vec<_> = n.encounter_sets.iter().map(|s| s.roles.unwrap_or_default()).collect();
+            let _ = seebeseen::study::expand(&n, &airframes, &roles);
         }
     }));
     // Every target has at least its committed seeds.

@@ -12,6 +12,7 @@ mod daa_cli;
 mod daidalus_scenarios;
 mod daidalus_vectors;
 mod degas_closed_loop;
+mod drone_daa;
 mod degas_dynamics;
 mod degas_guidance;
 mod degas_tables;
