@@ -1,8 +1,9 @@
 //! The model each role is drawn from ([`AircraftModel`]: a model file through
-//! [`BayesSampler`] or the built-in [`SyntheticModel`]); what it draws is an
-//! [`AircraftSample`].
+//! [`BayesSampler`], the built-in [`SyntheticModel`] or the built-in [`DroneModel`]); what it
+//! draws is an [`AircraftSample`].
 
 use super::bayes::BayesSampler;
+use super::drone::DroneModel;
 use super::sample::{AircraftSample, SampleError};
 use super::synthetic::SyntheticModel;
 use crate::math::Real;
@@ -15,6 +16,8 @@ pub enum AircraftModel {
     Bayes(Box<BayesSampler>),
     /// The built-in synthetic model.
     Synthetic(SyntheticModel),
+    /// The built-in drone trajectory model.
+    Drone(DroneModel),
 }
 
 impl AircraftModel {
@@ -23,6 +26,7 @@ impl AircraftModel {
         match self {
             Self::Bayes(b) => b.sample(rng, duration_s),
             Self::Synthetic(s) => s.sample(rng, duration_s),
+            Self::Drone(d) => d.sample(rng, duration_s),
         }
     }
 
@@ -40,11 +44,17 @@ impl AircraftModel {
                 let a = s.sample(rng, duration_s)?;
                 Ok(accept(a.initial.h_ft, a.initial.v_ftps).then_some(a))
             }
+            Self::Drone(d) => d.sample_if(rng, duration_s, accept),
         }
     }
 
     /// True for the synthetic model.
     pub fn is_synthetic(&self) -> bool {
         matches!(self, Self::Synthetic(_))
+    }
+
+    /// True for the drone model.
+    pub fn is_drone(&self) -> bool {
+        matches!(self, Self::Drone(_))
     }
 }

@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use super::bayes::{DbnSemantics, ZeroColumnPolicy};
+use super::drone::{DRONE, DroneModel};
 use super::filter::FilterMode;
 use super::pairing::TcaCheck;
 use super::screen::VmdScreen;
@@ -42,7 +43,8 @@ pub enum ConfigError {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AircraftConfig {
-    /// Model file name (searched in `--model` paths and next to the config), or `"synthetic"`.
+    /// Model file name (searched in `--model` paths and next to the config), `"synthetic"` or
+    /// `"drone"` (the built-in models).
     pub model: String,
     /// Pinned sha256 of the model file (optional).
     #[serde(default)]
@@ -84,6 +86,17 @@ pub struct AircraftConfig {
     /// Parameters of the synthetic model (used when `model = "synthetic"`).
     #[serde(default)]
     pub synthetic: Option<SyntheticModel>,
+    /// Parameters of the drone model (used when `model = "drone"`; default [`DroneModel::default`]).
+    /// Not written when absent, so the echo (and hash) of the other configs is unchanged.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drone: Option<DroneModel>,
+}
+
+impl AircraftConfig {
+    /// True when this role flies the built-in drone model.
+    pub fn is_drone(&self) -> bool {
+        self.model == DRONE
+    }
 }
 
 fn is_default_screen(s: &VmdScreen) -> bool {
@@ -212,6 +225,7 @@ impl EncounterConfig {
             zero_column: ZeroColumnPolicy::Redraw,
             quantize_alt_500: false,
             synthetic: Some(SyntheticModel::default()),
+            drone: None,
         };
         Self {
             name: "builtin-synthetic".into(),
@@ -236,8 +250,20 @@ impl EncounterConfig {
         }
     }
 
-    /// True when both roles use the synthetic model.
+    /// True when any role uses the synthetic model.
     pub fn is_synthetic(&self) -> bool {
         self.ownship.model == SYNTHETIC || self.intruder.model == SYNTHETIC
+    }
+
+    /// The role config of aircraft `aircraft` (0 = ownship, 1 = intruder, as in the encounter
+    /// records); `None` for any other index.
+    pub fn aircraft(&self, aircraft: usize) -> Option<&AircraftConfig> {
+        [&self.ownship, &self.intruder].get(aircraft).copied()
+    }
+
+    /// True when aircraft `aircraft` (0 = ownship, 1 = intruder) flies the built-in drone model;
+    /// false for any other index.
+    pub fn flies_drone(&self, aircraft: usize) -> bool {
+        self.aircraft(aircraft).is_some_and(AircraftConfig::is_drone)
     }
 }

@@ -9,6 +9,7 @@
 use std::io::{BufRead, Write};
 use std::path::Path;
 
+use super::drone::DRONE_PROVENANCE;
 use super::shard::Shard;
 use crate::dynamics::{AircraftState, ControlScript, ScriptError, ScriptRow};
 use crate::io::{Located, Location};
@@ -88,6 +89,15 @@ pub struct FileHeader {
     pub generator: String,
 }
 
+impl FileHeader {
+    /// True when aircraft `aircraft` (0 = ownship, 1 = intruder) of this file was drawn from
+    /// the built-in drone model (its provenance `file` is [`DRONE_PROVENANCE`]).
+    pub fn flies_drone(&self, aircraft: usize) -> bool {
+        let role = ["ownship", "intruder"].get(aircraft);
+        self.models.iter().any(|m| Some(&m.role.as_str()) == role && m.file == DRONE_PROVENANCE)
+    }
+}
+
 /// Which model an aircraft role was drawn from.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModelProvenance {
@@ -95,9 +105,9 @@ pub struct ModelProvenance {
     pub role: String,
     /// Aircraft class label (e.g. "fwse", "rotorcraft", "synthetic").
     pub class: String,
-    /// Model file name, or "builtin-synthetic".
+    /// Model file name, or "builtin-synthetic" / "builtin-drone" for the built-in models.
     pub file: String,
-    /// sha256 of the model file (empty for the synthetic generator).
+    /// sha256 of the model file (empty for the built-in models).
     pub sha256: String,
     /// True when the model was the copy embedded in the binary (no file of that name was
     /// found on disk; `models/encounter/SOURCE.md`). Written only when true.

@@ -42,6 +42,11 @@ impl Generator {
         self.models.iter().any(AircraftModel::is_synthetic)
     }
 
+    /// True when aircraft `aircraft` (0 = ownship, 1 = intruder) flies the drone model.
+    pub fn flies_drone(&self, aircraft: usize) -> bool {
+        self.models.get(aircraft).is_some_and(AircraftModel::is_drone)
+    }
+
     /// The models (ownship, intruder).
     pub fn models(&self) -> &[AircraftModel; 2] {
         &self.models

@@ -6,7 +6,8 @@
 //!    (§1.3), the 1 s dynamic network ([`DbnSemantics::Markov`] by default,
 //!    [`DbnSemantics::HeadCompat`] for v1.4+ behaviour, §1.4), within-bin resampling (§1.5),
 //!    dediscretisation (§1.6) and conversion to initial conditions + a 1 Hz control script (§1.7).
-//!    [`SyntheticModel`] is the built-in, file-free alternative (labelled synthetic).
+//!    [`SyntheticModel`] is the built-in, file-free alternative (labelled synthetic);
+//!    [`DroneModel`] the built-in drone trajectory model (`model = "drone"`).
 //! 3. [`generate_one`] pairs two aircraft (§3): both flown with [`crate::dynamics::PointMass::em_core`]
 //!    at 10 Hz, VMD acceptance, flux-weighted heading, HMD proposal, CPA placement and rigid
 //!    transform, weight `w = vrelnorm·hmd_weight·vmd_weight` ([`EllipticArgument::Exact`] by
@@ -23,6 +24,7 @@
 mod aircraft;
 mod bayes;
 mod config;
+mod drone;
 mod embedded;
 mod fetch;
 mod filter;
@@ -41,6 +43,7 @@ mod weight;
 pub use aircraft::AircraftModel;
 pub use bayes::{BayesSampler, DbnSemantics, ZeroColumnPolicy, quantize_alt_500_ft};
 pub use config::{AircraftConfig, ConfigError, EncounterConfig, SYNTHETIC};
+pub use drone::{DRONE, DRONE_PROVENANCE, DroneError, DroneModel, hover_speed_ftps};
 pub use embedded::{EMBEDDED_MODELS, embedded_label, embedded_model};
 pub use fetch::{
     FetchError, FetchStatus, MODEL_ASSETS, MODEL_COMMIT, MODEL_REPO, ModelAsset, default_base_url, fetch_models,

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use super::aircraft::AircraftModel;
 use super::bayes::BayesSampler;
 use super::config::{ConfigError, EncounterConfig, SYNTHETIC};
+use super::drone::{DRONE, DRONE_PROVENANCE};
 use super::embedded::{EMBEDDED_MODELS, embedded_label, embedded_model};
 use super::filter::AircraftFilter;
 use super::format::ModelProvenance;
@@ -75,7 +76,35 @@ impl EncounterConfig {
                     }
                 }
             }
-            if ac.model == SYNTHETIC {
+            if ac.drone.is_some() && ac.model != DRONE {
+                return Err(bad(
+                    &key("drone"),
+                    format!(
+                        "section given with model = {:?} (expected model = \"drone\", or no [{role}.drone])",
+                        ac.model
+                    ),
+                ));
+            }
+            if ac.model == DRONE {
+                if ac.quantize_alt_500 {
+                    return Err(bad(
+                        &key("quantize_alt_500"),
+                        "true with the drone model (expected false: quantisation applies to model files only)".into(),
+                    ));
+                }
+                let d = ac.drone.clone().unwrap_or_default();
+                let at = |(k, m): (&str, String)| bad(&key(&format!("drone.{k}")), m);
+                d.validate().map_err(at)?;
+                d.check_filter(&f).map_err(at)?;
+                models.push(AircraftModel::Drone(d));
+                provenance.push(ModelProvenance {
+                    role: role.into(),
+                    class: ac.class.clone(),
+                    file: DRONE_PROVENANCE.into(),
+                    sha256: String::new(),
+                    embedded: false,
+                });
+            } else if ac.model == SYNTHETIC {
                 if ac.quantize_alt_500 {
                     return Err(bad(
                         &key("quantize_alt_500"),
