@@ -6,24 +6,63 @@ use std::path::{Path, PathBuf};
 
 use super::StudyError;
 use super::experiment::{GeneratorKind, SetSpec};
-use crate::encounter::{ConfigError, EncounterConfig, Generator, SYNTHETIC, SyntheticModel};
+use crate::encounter::{
+    AircraftConfig, ConfigError, DRONE_PROVENANCE, EncounterConfig, Generator, SYNTHETIC, SyntheticModel,
+};
 use crate::io::Located;
 
-/// Default airframe of fixed-wing classes (anything without "rotor").
+/// Default airframe of fixed-wing classes (anything without "rotor" or "drone").
 pub const DEFAULT_FIXED_WING: &str = "c172";
 /// Default airframe of rotorcraft classes (Robinson R22, a light helicopter).
 pub const DEFAULT_ROTORCRAFT: &str = "r22";
+/// Default airframe of drone classes (DJI Mavic 3, a small quadcopter).
+pub const DEFAULT_DRONE: &str = "mavic3";
 
 /// Built-in geometry configs (`configs/encounters/`), by name.
 pub const BUILTIN_ENCOUNTER_CONFIGS: &[(&str, &str)] = &[
     ("fixed-wing", include_str!("../../configs/encounters/fixed-wing.toml")),
     ("rotary-wing", include_str!("../../configs/encounters/rotary-wing.toml")),
     ("rotary-wing-fw-ownship", include_str!("../../configs/encounters/rotary-wing-fw-ownship.toml")),
+    ("drone-fwse", include_str!("../../configs/encounters/drone-fwse.toml")),
+    ("drone-rotorcraft", include_str!("../../configs/encounters/drone-rotorcraft.toml")),
 ];
 
-/// The airframe implied by an encounter class (`c172`, or `r22` when the class names a rotorcraft).
+/// The airframe implied by an encounter class: `mavic3` when the class names a drone, `r22`
+/// when it names a rotorcraft, else `c172`.
 pub fn default_airframe(class: &str) -> &'static str {
-    if class.to_ascii_lowercase().contains("rotor") { DEFAULT_ROTORCRAFT } else { DEFAULT_FIXED_WING }
+    let class = class.to_ascii_lowercase();
+    if class.contains("drone") {
+        DEFAULT_DRONE
+    } else if class.contains("rotor") {
+        DEFAULT_ROTORCRAFT
+    } else {
+        DEFAULT_FIXED_WING
+    }
+}
+
+/// Source of one role: `drone` (built-in drone model), `synthetic` (built-in synthetic model)
+/// or `mit-ll` (an em-model-manned-bayes model file).
+pub fn role_source(ac: &AircraftConfig) -> &'static str {
+    if ac.is_drone() {
+        "drone"
+    } else if ac.model == SYNTHETIC {
+        "synthetic"
+    } else {
+        "mit-ll"
+    }
+}
+
+/// A set's source label: the one role source when both roles share it (`mit-ll`,
+/// `synthetic`), else `<ownship>/<intruder>` (e.g. `drone/mit-ll`: drone-model ownship, MIT LL
+/// intruder; `drone/synthetic` under `--synthetic`).
+pub fn source_label(cfg: &EncounterConfig) -> String {
+    let (own, int) = (role_source(&cfg.ownship), role_source(&cfg.intruder));
+    if own == int { own.to_string() } else { format!("{own}/{int}") }
+}
+
+/// True when a source label ([`source_label`]) has a synthetic role (not study-grade).
+pub fn source_is_synthetic(label: &str) -> bool {
+    label.split('/').any(|s| s == "synthetic")
 }
 
 /// Why an encounter set cannot be set up (the cause of [`StudyError::EncounterSet`]).
@@ -42,8 +81,9 @@ pub enum SetError {
 pub struct ResolvedSet {
     /// The generator (encounter `id` is a function of (seed, id, config) only).
     pub generator: Generator,
-    /// `synthetic` or `mit-ll`.
-    pub source: &'static str,
+    /// Source label ([`source_label`]): `mit-ll`, `synthetic`, or per role `drone/mit-ll`,
+    /// `drone/synthetic`.
+    pub source: String,
     /// Model files (name, sha256); empty for synthetic sets.
     pub model_files: Vec<(String, String)>,
     /// Names of the model files taken from the copies embedded in the binary (none on disk).
@@ -52,6 +92,16 @@ pub struct ResolvedSet {
     pub config_sha256: String,
     /// Default [ownship, intruder] airframes (the set's keys or the class defaults).
     pub airframes: [String; 2],
+    /// Whether [ownship, intruder] fly the built-in drone model.
+    pub drone: [bool; 2],
+}
+
+impl ResolvedSet {
+    /// True when aircraft `aircraft` (0 = ownship, 1 = intruder) flies the drone model (the
+    /// closed loop gives it a DAA role by default); false for any other index.
+    pub fn flies_drone(&self, aircraft: usize) -> bool {
+        self.drone.get(aircraft).copied().unwrap_or(false)
+    }
 }
 
 /// A path from the experiment file, relative to its directory.
@@ -61,9 +111,11 @@ pub fn resolve_path(base: &Path, p: &str) -> PathBuf {
 }
 
 /// The synthetic aircraft model of a role: the default model, or a slower, more agile one
-/// for rotorcraft classes (speed 65–120 kt, turns up to 6 °/s, ±800 ft/min).
-fn synthetic_for(class: &str) -> SyntheticModel {
-    if default_airframe(class) == DEFAULT_ROTORCRAFT {
+/// for rotorcraft classes (speed 65–120 kt, turns up to 6 °/s, ±800 ft/min). Its initial
+/// height band is cut to the role's altitude filter when the two overlap (the drone sets'
+/// 200–1200 ft crewed roles), so that the whole-encounter filter does not reject most draws.
+fn synthetic_for(ac: &AircraftConfig) -> SyntheticModel {
+    let mut m = if default_airframe(&ac.class) == DEFAULT_ROTORCRAFT {
         SyntheticModel {
             speed_kt: [65.0, 120.0],
             alt_ft: [500.0, 3000.0],
@@ -73,7 +125,13 @@ fn synthetic_for(class: &str) -> SyntheticModel {
         }
     } else {
         SyntheticModel::default()
+    };
+    let lo = ac.min_alt_ft.map_or(m.alt_ft[0], |f| f.max(m.alt_ft[0]));
+    let hi = ac.max_alt_ft.map_or(m.alt_ft[1], |f| f.min(m.alt_ft[1]));
+    if lo <= hi {
+        m.alt_ft = [lo, hi];
     }
+    m
 }
 
 /// Resolves set `spec` (`exp_path` names the experiment in messages; `base` resolves paths).
@@ -100,10 +158,12 @@ pub fn resolve_set(spec: &SetSpec, exp_path: &Path, base: &Path) -> Result<Resol
     let mut model_paths = Vec::new();
     match spec.generator {
         GeneratorKind::Synthetic => {
-            for ac in [&mut cfg.ownship, &mut cfg.intruder] {
+            // A drone role keeps the drone model (it is built in, not a model file); only the
+            // roles drawn from model files become synthetic.
+            for ac in [&mut cfg.ownship, &mut cfg.intruder].into_iter().filter(|ac| !ac.is_drone()) {
                 ac.model = SYNTHETIC.into();
                 ac.model_sha256 = None;
-                ac.synthetic = Some(synthetic_for(&ac.class));
+                ac.synthetic = Some(synthetic_for(ac));
             }
         }
         GeneratorKind::MitLl => {
@@ -121,7 +181,12 @@ pub fn resolve_set(spec: &SetSpec, exp_path: &Path, base: &Path) -> Result<Resol
     let header = generator.header(0, spec.count, None);
     let model_files = match spec.generator {
         GeneratorKind::Synthetic => Vec::new(),
-        GeneratorKind::MitLl => header.models.iter().map(|m| (m.file.clone(), m.sha256.clone())).collect(),
+        GeneratorKind::MitLl => header
+            .models
+            .iter()
+            .filter(|m| m.file != DRONE_PROVENANCE)
+            .map(|m| (m.file.clone(), m.sha256.clone()))
+            .collect(),
     };
     let mut embedded_models: Vec<String> =
         header.models.iter().filter(|m| m.embedded).map(|m| m.file.clone()).collect();
@@ -130,10 +195,11 @@ pub fn resolve_set(spec: &SetSpec, exp_path: &Path, base: &Path) -> Result<Resol
     let int = spec.intruder.clone().unwrap_or_else(|| default_airframe(&cfg.intruder.class).to_string());
     Ok(ResolvedSet {
         generator,
-        source: if spec.generator == GeneratorKind::Synthetic { "synthetic" } else { "mit-ll" },
+        source: source_label(&cfg),
         model_files,
         embedded_models,
         config_sha256: crate::io::sha256_hex(echo.as_bytes()),
         airframes: [own, int],
+        drone: [cfg.flies_drone(0), cfg.flies_drone(1)],
     })
 }

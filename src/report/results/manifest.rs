@@ -10,7 +10,8 @@ use super::{ResultsError, ResultsErrorKind, err};
 pub struct EncounterSetInfo {
     /// Set name (e.g. `fixed-wing`).
     pub name: String,
-    /// `synthetic` (built-in generator) or `mit-ll` (model files).
+    /// `synthetic` (built-in generator), `mit-ll` (model files), or per role
+    /// `<ownship>/<intruder>` such as `drone/mit-ll` (`study::sets::source_label`).
     pub source: String,
     /// Model files with their SHA-256.
     pub model_files: Vec<(String, String)>,
@@ -53,9 +54,9 @@ pub struct Manifest {
 }
 
 impl Manifest {
-    /// `true` when any encounter set comes from the built-in generator.
+    /// `true` when any role of any encounter set comes from the built-in synthetic generator.
     pub fn any_synthetic(&self) -> bool {
-        self.encounter_sets.iter().any(|s| s.source == "synthetic")
+        self.encounter_sets.iter().any(|s| crate::study::sets::source_is_synthetic(&s.source))
     }
 }
 
