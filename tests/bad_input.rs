@@ -98,6 +98,14 @@ fn config(d: &Path, text: &str) -> String {
     }
 }
 
+/// [`CONFIG`] with a drone ownship whose `[ownship.drone]` section holds `section`.
+fn drone(d: &Path, section: &str) -> String {
+    let text = CONFIG
+        .replacen("model = \"synthetic\"", "model = \"drone\"", 1)
+        .replace("[intruder]", &format!("[ownship.drone]\n{section}\n[intruder]"));
+    config(d, &text)
+}
+
 const HEADER: &str = r#"{"format":"seebeseen-encounters","version":1,"synthetic":true,"set_name":"t","seed":1,"count":1,"shard":null,"models":[],"config":null,"generator":"test"}"#;
 
 const AIRCRAFT: &str = r#"{"role":"ownship","v_ftps":170.0,"n_ft":0.0,"e_ft":0.0,"h_ft":3000.0,"heading_rad":0.0,"pitch_rad":0.0,"bank_rad":0.0,"a_ftpss":0.0,"updates":[[0.0,0.0,0.0,0.0]]}"#;
@@ -278,6 +286,21 @@ fn cases() -> Vec<Case> {
         Case { class: "missing required key", entry: "encounter config",
             expected: "{d}/enc.toml: line 1: missing field `name`",
             run: |d| config(d, &CONFIG.replace("name = \"t\"\n", "")) },
+        Case { class: "drone speed range reversed", entry: "encounter config ([ownship.drone])",
+            expected: "{d}/enc.toml: field ownship.drone.speed_kt: [60.0, 20.0] (expected finite kt with 1.007 < lo ≤ hi < 661: the point-mass speed limits)",
+            run: |d| drone(d, "speed_kt = [60.0, 20.0]") },
+        Case { class: "negative drone probability", entry: "encounter config ([ownship.drone])",
+            expected: "{d}/enc.toml: field ownship.drone.p_turn_per_s: -0.1 (expected a probability in [0, 1])",
+            run: |d| drone(d, "p_turn_per_s = -0.1") },
+        Case { class: "non-finite drone value", entry: "encounter config ([ownship.drone])",
+            expected: "{d}/enc.toml: field ownship.drone.turn_rate_deg_s: [3.0, inf] (expected finite deg/s with 0 ≤ lo ≤ hi)",
+            run: |d| drone(d, "turn_rate_deg_s = [3.0, inf]") },
+        Case { class: "unknown drone key", entry: "encounter config ([ownship.drone])",
+            expected: "{d}/enc.toml: line 15: unknown field `speed_kts`, expected one of `speed_kt`, `alt_ft`, `hover_fraction`, `p_turn_per_s`, `turn_rate_deg_s`, `turn_duration_s`, `p_climb_per_s`, `vs_fpm`, `climb_duration_s`",
+            run: |d| drone(d, "speed_kts = [20.0, 60.0]") },
+        Case { class: "drone section without the drone model", entry: "encounter config ([intruder.drone])",
+            expected: "{d}/enc.toml: field intruder.drone: section given with model = \"synthetic\" (expected model = \"drone\", or no [intruder.drone])",
+            run: |d| config(d, &format!("{CONFIG}[intruder.drone]\nspeed_kt = [20.0, 60.0]\n")) },
         // ---- encounter files (JSONL) and DEGAS scripted encounters
         Case { class: "empty file", entry: "encounter file (JSONL)",
             expected: "{d}/e.jsonl: line 1: empty file (expected a header line)",

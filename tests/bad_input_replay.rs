@@ -141,7 +141,13 @@ fn fuzz_corpora_and_regressions_replay_without_panics() {
     counts.push(replay("encounter_toml", |_, b| {
         let path = Path::new("/nonexistent/fuzz.toml");
         if let Ok(c) = EncounterConfig::from_toml(&text(b), path) {
-            let _ = c.resolve(path, &[], None);
+            // As the harness: one aircraft from each built-in (drone, synthetic) model.
+            if let Ok(g) = c.resolve(path, &[], None) {
+                let mut rng = seebeseen::rng::stream(1, 1, seebeseen::rng::Purpose("fuzz/encounter"));
+                for m in g.models().iter().filter(|m| m.is_drone() || m.is_synthetic()) {
+                    let _ = m.sample(&mut rng, g.pairing().duration_s);
+                }
+            }
         }
     }));
     counts.push(replay("experiment_toml", |_, b| {

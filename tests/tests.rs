@@ -17,6 +17,7 @@ mod degas_guidance;
 mod degas_tables;
 mod em_model;
 mod em_pairing;
+mod encounter_drone;
 mod encounter_files;
 mod layering;
 mod models_fetch;

@@ -108,7 +108,18 @@ pub fn scripted_json(data: &[u8]) {
 pub fn encounter_toml(data: &[u8]) {
     let path = Path::new("/nonexistent/fuzz.toml");
     if let Ok(c) = EncounterConfig::from_toml(&text(data), path) {
-        let _ = c.resolve(path, &[], None);
+        if let Ok(g) = c.resolve(path, &[], None) {
+            builtin_samples(&g);
+        }
+    }
+}
+
+/// One aircraft from each built-in (drone or synthetic) model of a resolved set: the validated
+/// parameters must sample without panicking or hanging.
+pub fn builtin_samples(g: &seebeseen::encounter::Generator) {
+    let mut rng = seebeseen::rng::stream(1, 1, seebeseen::rng::Purpose("fuzz/encounter"));
+    for m in g.models().iter().filter(|m| m.is_drone() || m.is_synthetic()) {
+        let _ = m.sample(&mut rng, g.pairing().duration_s);
     }
 }
 
