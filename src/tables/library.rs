@@ -9,6 +9,12 @@
 //!   ([`AirframeLibrary::builtin_degas`], area source `degas`). Their CSV texts are parsed on
 //!   the first lookup of each type, so a run pays only for the types it uses.
 //!
+//! Libraries stack: [`AirframeLibrary::layered_over`] puts a user's tables over a built-in set,
+//! so a type of the user's set overrides the type of the same name and every other type comes
+//! from the set below. Each table remembers its origin ([`AirframeLibrary::origin`]: the CSV
+//! file, the pack, or [`BUILTIN_ORIGIN`] / [`DEGAS_BUILTIN_ORIGIN`]) for the provenance of
+//! `summary.json` and the study manifest.
+//!
 //! Every table passes the V7 checks when it is loaded, an embedded DEGAS table on its first
 //! lookup (`visual-acquisition.md` §5 V7: layout, az = 360 equal to az = 0, finite positive
 //! values; enforced by [`AreaTable::new`]). The antipodal
@@ -28,6 +34,15 @@ include!(concat!(env!("OUT_DIR"), "/degas_tables.rs"));
 
 /// Label of the embedded DEGAS tables (messages, manifests).
 pub const DEGAS_BUILTIN_LABEL: &str = "<embedded area_tables/degas>";
+
+/// Origin of a table of the built-in pack (`area_tables/areas.bin`), in provenance records.
+pub const BUILTIN_ORIGIN: &str = "builtin:seebeseen";
+
+/// Origin of a built-in DEGAS table (`area_tables/degas/`), in provenance records.
+pub const DEGAS_BUILTIN_ORIGIN: &str = "builtin:degas";
+
+/// Joins the labels of a library and the one it is layered over (messages, manifests).
+const LAYERED_OVER: &str = " layered over ";
 
 /// Antipodal deviation above which a loaded table is reported (spec V7: 1 %).
 pub const ANTIPODAL_WARN_FRACTION: f64 = 0.01;
@@ -60,12 +75,13 @@ impl fmt::Display for TableWarning {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum LibraryError {
-    /// The designator is not in the library.
+    /// The designator is not in the library (nor in any library it is layered over).
     #[error("unknown aircraft type {name:?} in {source_label}{}", suggestion_text(.suggestions))]
     UnknownType {
         /// The designator asked for.
         name: String,
-        /// Where the library came from.
+        /// Where the library came from; a layered library names every layer, top first
+        /// (`DIR layered over <embedded areas.bin>`).
         source_label: String,
         /// Close matches (edit distance ≤ 2 or common prefix), best first.
         suggestions: Vec<String>,
@@ -102,7 +118,7 @@ pub enum LibraryError {
     Empty(PathBuf),
     /// This build has no embedded pack.
     #[error(
-        "this build has no built-in area tables (area_tables/areas.bin was missing at build time); pass --area-tables DIR (a directory of DEGAS-format CSVs)"
+        "this build has no built-in area tables (area_tables/areas.bin was missing at build time); use only your own tables: --area-tables DIR --area-tables-only (a directory of DEGAS-format CSVs), or over = \"none\" in an [[area_source]]"
     )]
     NoBuiltin,
     /// This build has no embedded DEGAS tables.
@@ -117,6 +133,21 @@ fn suggestion_text(s: &[String]) -> String {
         " (no close match; designators are ICAO codes such as c172, b738, p28a)".to_string()
     } else {
         format!(" (did you mean {}?)", s.join(", "))
+    }
+}
+
+/// One table of a library and where it came from.
+#[derive(Debug, Clone)]
+struct Slot {
+    entry: Entry,
+    /// The CSV file, the pack label or `builtin:…` ([`AirframeLibrary::origin`]).
+    origin: String,
+}
+
+impl Slot {
+    /// The table, if it is in memory ([`Entry::table`]).
+    fn table(&self) -> Option<&AreaTable> {
+        self.entry.table()
     }
 }
 
@@ -141,14 +172,33 @@ impl Entry {
 #[derive(Debug, Clone)]
 pub struct AirframeLibrary {
     source_label: String,
-    tables: BTreeMap<String, Entry>,
+    tables: BTreeMap<String, Slot>,
 }
 
 impl AirframeLibrary {
-    /// A library from tables already in memory (e.g. built by a test or a tool).
+    /// A library from tables already in memory (e.g. built by a test or a tool); every
+    /// table's origin is `source_label`.
     pub fn from_tables(source_label: impl Into<String>, tables: BTreeMap<String, AreaTable>) -> Self {
-        let tables = tables.into_iter().map(|(k, t)| (k, Entry::Loaded(t))).collect();
-        Self { source_label: source_label.into(), tables }
+        let source_label = source_label.into();
+        let origin = source_label.clone();
+        Self::from_origins(source_label, tables.into_iter().map(|(k, t)| (k, (t, origin.clone()))).collect())
+    }
+
+    /// A library from tables with their origins (file path, pack label, `builtin:…`).
+    fn from_origins(source_label: String, tables: BTreeMap<String, (AreaTable, String)>) -> Self {
+        let tables = tables.into_iter().map(|(k, (t, origin))| (k, Slot { entry: Entry::Loaded(t), origin })).collect();
+        Self { source_label, tables }
+    }
+
+    /// This library over `base`: a type of `self` overrides the type of the same name in
+    /// `base`, every other type is looked up in `base`. The label names both, top first
+    /// (`out layered over <embedded areas.bin>`), so an unknown type says where it was sought;
+    /// [`AirframeLibrary::origin`] says which layer each type came from. Layers stack:
+    /// `a.layered_over(b.layered_over(c))`.
+    pub fn layered_over(self, base: AirframeLibrary) -> AirframeLibrary {
+        let mut tables = base.tables;
+        tables.extend(self.tables);
+        AirframeLibrary { source_label: format!("{}{LAYERED_OVER}{}", self.source_label, base.source_label), tables }
     }
 
     /// The DEGAS projected-area tables (MIT LL `degas-surveillance-jwandrews`, `target_area/`,
@@ -161,18 +211,26 @@ impl AirframeLibrary {
         }
         let tables = DEGAS_TABLES
             .iter()
-            .map(|&(icao, file, text)| (icao.to_string(), Entry::Embedded { file, text, parsed: OnceLock::new() }))
+            .map(|&(icao, file, text)| {
+                let entry = Entry::Embedded { file, text, parsed: OnceLock::new() };
+                (icao.to_string(), Slot { entry, origin: DEGAS_BUILTIN_ORIGIN.to_string() })
+            })
             .collect();
         Ok(Self { source_label: DEGAS_BUILTIN_LABEL.to_string(), tables })
     }
 
     /// The tables embedded in this build (`area_tables/areas.bin`, included at compile time
-    /// when the file exists; see `build.rs`). Decoded and V7-checked on each call.
+    /// when the file exists; see `build.rs`). Decoded and V7-checked on each call. Each
+    /// table's origin is [`BUILTIN_ORIGIN`].
     pub fn builtin() -> Result<Self, LibraryError> {
         #[cfg(seebeseen_builtin_tables)]
         {
             static PACK: &[u8] = include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/area_tables/areas.bin"));
-            Self::from_pack_bytes(PACK, "<embedded areas.bin>")
+            let mut lib = Self::from_pack_bytes(PACK, "<embedded areas.bin>")?;
+            for slot in lib.tables.values_mut() {
+                slot.origin = BUILTIN_ORIGIN.to_string();
+            }
+            Ok(lib)
         }
         #[cfg(not(seebeseen_builtin_tables))]
         {
@@ -191,7 +249,8 @@ impl AirframeLibrary {
 
     /// Loads every `<designator>.csv` in `dir` (DEGAS format). Files whose stem is not a
     /// designator (1–8 letters or digits, e.g. `3ds_encmdl.csv`) are ignored; stems are
-    /// lower-cased. Any malformed table is an error naming its file, line and field.
+    /// lower-cased. Any malformed table is an error naming its file, line and field. Each
+    /// table's origin is its file (`dir/<designator>.csv`).
     pub fn from_dir(dir: &Path) -> Result<Self, LibraryError> {
         let io_err = |error: std::io::Error| LibraryError::Io { path: dir.to_path_buf(), error };
         let mut paths: Vec<(String, PathBuf)> = Vec::new();
@@ -210,9 +269,9 @@ impl AirframeLibrary {
         let mut tables = BTreeMap::new();
         for (icao, p) in paths {
             let text = std::fs::read_to_string(&p).map_err(|error| LibraryError::Io { path: p.clone(), error })?;
-            tables.insert(icao, degas_csv::parse(&text, &p)?);
+            tables.insert(icao, (degas_csv::parse(&text, &p)?, p.display().to_string()));
         }
-        Ok(Self::from_tables(dir.display().to_string(), tables))
+        Ok(Self::from_origins(dir.display().to_string(), tables))
     }
 
     /// A directory of CSVs ([`AirframeLibrary::from_dir`]), a packed `areas.bin` (recognised by
@@ -248,12 +307,12 @@ impl AirframeLibrary {
     /// a malformed one is an error naming `<embedded area_tables/degas/<file>>`, line and field.
     pub fn get(&self, icao: &str) -> Result<&AreaTable, LibraryError> {
         let key = icao.trim().to_ascii_lowercase();
-        let entry = self.tables.get(&key).ok_or_else(|| LibraryError::UnknownType {
+        let slot = self.tables.get(&key).ok_or_else(|| LibraryError::UnknownType {
             name: icao.to_string(),
             source_label: self.source_label.clone(),
             suggestions: self.close_matches(&key),
         })?;
-        match entry {
+        match &slot.entry {
             Entry::Loaded(t) => Ok(t),
             Entry::Embedded { file, text, parsed } => {
                 if let Some(t) = parsed.get() {
@@ -264,6 +323,13 @@ impl AirframeLibrary {
                 Ok(parsed.get_or_init(|| table))
             }
         }
+    }
+
+    /// Where the table of a type comes from (matched case-insensitively; `None` when the type
+    /// is not in the library): its CSV file (`out/glid.csv`), its pack (`tables/areas.bin`),
+    /// [`BUILTIN_ORIGIN`] or [`DEGAS_BUILTIN_ORIGIN`].
+    pub fn origin(&self, icao: &str) -> Option<&str> {
+        self.tables.get(&icao.trim().to_ascii_lowercase()).map(|s| s.origin.as_str())
     }
 
     /// Designators in the library, sorted.
@@ -281,7 +347,7 @@ impl AirframeLibrary {
         self.tables.is_empty()
     }
 
-    /// Where the tables came from.
+    /// Where the tables came from (a layered library: every layer, top first).
     pub fn source_label(&self) -> &str {
         &self.source_label
     }
@@ -289,7 +355,7 @@ impl AirframeLibrary {
     /// Tables whose antipodal deviation exceeds [`ANTIPODAL_WARN_FRACTION`], by designator.
     /// Embedded DEGAS tables count only once they have been looked up.
     pub fn warnings(&self) -> Vec<TableWarning> {
-        self.tables.iter().filter_map(|(k, e)| e.table().and_then(|t| warning_for(k, t, &self.source_label))).collect()
+        self.tables.iter().filter_map(|(k, s)| s.table().and_then(|t| warning_for(k, t, &s.origin))).collect()
     }
 
     /// Up to 5 designators within edit distance 2 of `key` or sharing its first 3 characters.
@@ -438,5 +504,46 @@ mod tests {
         std::fs::write(&bin, pack.to_bytes()).unwrap();
         assert_eq!(AirframeLibrary::from_path(&bin).unwrap().get("b738").unwrap().at(3, 3), 9.0);
         assert!(AirframeLibrary::from_path(&dir.path().join("3ds_encmdl.csv")).is_err());
+    }
+
+    #[test]
+    fn a_layered_library_overrides_by_name_and_remembers_each_origin() {
+        let g = AzElGrid::default();
+        let t = |a: f64| AreaTable::new(g, vec![a; g.len()]).unwrap();
+        let user =
+            AirframeLibrary::from_tables("user", BTreeMap::from([("c172".into(), t(500.0)), ("glid".into(), t(42.0))]));
+        let l = user.layered_over(lib());
+        assert_eq!(l.len(), 5);
+        assert_eq!((l.get("c172").unwrap().at(0, 0), l.get("GLID").unwrap().at(0, 0)), (500.0, 42.0));
+        assert_eq!(l.get("b738").unwrap().at(0, 0), 102.0);
+        assert_eq!(
+            (l.origin("c172"), l.origin("glid"), l.origin("b738"), l.origin("zz")),
+            (Some("user"), Some("user"), Some("test"), None)
+        );
+        assert_eq!(l.source_label(), "user layered over test");
+        let e = l.get("c17z").unwrap_err().to_string();
+        assert_eq!(e, "unknown aircraft type \"c17z\" in user layered over test (did you mean c172, c152?)");
+        // Stacked: the top layer wins, the label names every layer.
+        let top = AirframeLibrary::from_tables("top", BTreeMap::from([("b738".into(), t(7.0))]));
+        let l = top.layered_over(l);
+        assert_eq!((l.get("b738").unwrap().at(0, 0), l.get("c172").unwrap().at(0, 0)), (7.0, 500.0));
+        assert_eq!(l.source_label(), "top layered over user layered over test");
+    }
+
+    #[test]
+    fn origins_name_the_file_or_the_built_in_set() {
+        let dir = tempfile::tempdir().unwrap();
+        let g = AzElGrid::default();
+        std::fs::write(
+            dir.path().join("glid.csv"),
+            degas_csv::to_string(&AreaTable::new(g, vec![5.0; g.len()]).unwrap()),
+        )
+        .unwrap();
+        let user = AirframeLibrary::from_dir(dir.path()).unwrap();
+        let file = dir.path().join("glid.csv").display().to_string();
+        assert_eq!(user.origin("glid"), Some(file.as_str()));
+        let l = user.layered_over(AirframeLibrary::builtin_degas().unwrap());
+        assert_eq!((l.origin("glid"), l.origin("c172")), (Some(file.as_str()), Some(DEGAS_BUILTIN_ORIGIN)));
+        assert_eq!(l.source_label(), format!("{} layered over {DEGAS_BUILTIN_LABEL}", dir.path().display()));
     }
 }

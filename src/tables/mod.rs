@@ -10,7 +10,9 @@
 //! * [`AreaPack`] — all tables with grid, units, per-table mesh hash and tool version, in a
 //!   versioned binary; unknown versions are rejected.
 //! * [`AirframeLibrary`] — designator → table at run time, from a pack (built in) or a
-//!   directory of DEGAS CSVs; V7 checks on load, antipodal deviation as a warning.
+//!   directory of DEGAS CSVs; V7 checks on load, antipodal deviation as a warning. A user's
+//!   set layers over a built-in one ([`AirframeLibrary::layered_over`]: same-named types
+//!   overridden, the rest kept), and each table records its origin for provenance.
 //!
 //! View convention (table metadata and README): the viewer direction is expressed in the
 //! target's body frame (x nose, y right wing, z down); az = atan2(b_y, b_x) in [0, 360),
@@ -36,6 +38,8 @@ mod table;
 
 pub use error::TableError;
 pub use grid::AzElGrid;
-pub use library::{ANTIPODAL_WARN_FRACTION, AirframeLibrary, LibraryError, TableWarning};
+pub use library::{
+    ANTIPODAL_WARN_FRACTION, AirframeLibrary, BUILTIN_ORIGIN, DEGAS_BUILTIN_ORIGIN, LibraryError, TableWarning,
+};
 pub use pack::{AreaPack, PACK_FORMAT_VERSION, PACK_MAGIC, PackedTable, VIEW_CONVENTION};
 pub use table::{AreaTable, quantize_area_ft2};
