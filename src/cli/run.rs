@@ -131,7 +131,8 @@ fn report_json(r: Result<RiskRatioReport, seebeseen::metrics::RiskRatioError>) -
 /// Runs `seebeseen run`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let (encs, classes) = load_encounters(&args.scenario.encounters)?;
-    let Built { cfg, own_type, int_type, daa_label, area_label } = build_config(&args.scenario, &classes)?;
+    let Built { cfg, own_type, int_type, daa_label, area_label, area_origins } =
+        build_config(&args.scenario, &classes)?;
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads).build()?;
     let bar = indicatif::ProgressBar::new(encs.len() as u64);
@@ -158,6 +159,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "ownship_type": own_type,
         "intruder_type": int_type,
         "area_tables": area_label,
+        "airframe_tables": area_origins,
         "daa_config": daa_label,
         "encounters": encs.len(),
         "succeeded": result.outcomes.len(),

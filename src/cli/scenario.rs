@@ -4,6 +4,7 @@
 //! `--beta-per-sr-s`), and the one closed-loop construction ([`build_config`], through the
 //! study's [`StudyScenario`]).
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
@@ -16,7 +17,7 @@ use seebeseen::sim::{DelayReference, See, SimConfig, SimEncounter, TriggerMode};
 use seebeseen::study::default_airframe;
 use seebeseen::study::scenario::{Scenario as StudyScenario, area_lookup, load_daa_config};
 use seebeseen::sweep::WeightedEncounter;
-use seebeseen::tables::AirframeLibrary;
+use seebeseen::tables::{AirframeLibrary, LibraryError};
 
 /// A built-in area-table source.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
@@ -30,7 +31,7 @@ pub enum AreaSourceArg {
 
 impl AreaSourceArg {
     /// The library of this source.
-    pub fn library(self) -> Result<AirframeLibrary, seebeseen::tables::LibraryError> {
+    pub fn library(self) -> Result<AirframeLibrary, LibraryError> {
         match self {
             AreaSourceArg::Seebeseen => AirframeLibrary::builtin(),
             AreaSourceArg::Degas => AirframeLibrary::builtin_degas(),
@@ -109,12 +110,18 @@ pub struct Scenario {
     /// Keep the track only while the target is in the field of view (the study); default: latch.
     #[arg(long)]
     track_while_in_fov: bool,
-    /// Area tables: a directory of <icao>.csv, one CSV or an areas.bin pack; default: the
-    /// built-in --area-source.
+    /// Area tables: a directory of <icao>.csv, one CSV or an areas.bin pack, layered over the
+    /// built-in --area-source: a type in it overrides the built-in type of the same name, every
+    /// other type comes from --area-source (summary.json `airframe_tables` says which).
     #[arg(long, value_name = "DIR")]
     area_tables: Option<PathBuf>,
-    /// Built-in area tables: seebeseen (ours) or degas (the DEGAS tables).
-    #[arg(long, value_enum, default_value_t = AreaSourceArg::Seebeseen, conflicts_with = "area_tables")]
+    /// Use only the --area-tables tables, not layered over a built-in set (a type missing
+    /// there is an error).
+    #[arg(long, requires = "area_tables", conflicts_with = "area_source")]
+    area_tables_only: bool,
+    /// Built-in area tables: seebeseen (ours) or degas (the DEGAS tables); --area-tables
+    /// layers over them.
+    #[arg(long, value_enum, default_value_t = AreaSourceArg::Seebeseen)]
     area_source: AreaSourceArg,
     /// Run seed (pilot and acquisition streams, bootstrap).
     #[arg(long, default_value_t = 1)]
@@ -149,6 +156,16 @@ impl Scenario {
             bail!("--{} {}: expected {}", e.key.replace('_', "-"), e.value, e.expected);
         }
         Ok(scenario)
+    }
+
+    /// The area tables: --area-tables layered over --area-source (or alone with
+    /// --area-tables-only), else the built-in --area-source.
+    fn area_library(&self) -> Result<AirframeLibrary, LibraryError> {
+        match &self.area_tables {
+            Some(p) if self.area_tables_only => AirframeLibrary::from_path(p),
+            Some(p) => Ok(AirframeLibrary::from_path(p)?.layered_over(self.area_source.library()?)),
+            None => self.area_source.library(),
+        }
     }
 }
 
@@ -193,8 +210,11 @@ pub struct Built {
     pub int_type: String,
     /// DAIDALUS configuration (`builtin:noncoop` or the file path).
     pub daa_label: String,
-    /// Area-table source.
+    /// Area-table source (a layered set names every layer, top first).
     pub area_label: String,
+    /// Where each airframe's table came from: designator → CSV file, pack or `builtin:…`
+    /// ([`AirframeLibrary::origin`]).
+    pub area_origins: BTreeMap<String, String>,
 }
 
 /// Builds the [`SimConfig`] of a scenario (airframe defaults from the file's classes).
@@ -204,12 +224,13 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
     let int_type = sc.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
     let (daa, daa_label) = load_daa_config(sc.daa_config.as_deref())?;
-    let lib = match &sc.area_tables {
-        Some(p) => AirframeLibrary::from_path(p)?,
-        None => sc.area_source.library()?,
-    };
+    let lib = sc.area_library()?;
     let lookup = |t: &str| area_lookup(&lib, t).with_context(|| format!("airframe {t}"));
     let int_area = lookup(&int_type)?;
     let cfg = scenario.sim_config(daa, lookup(&own_type)?, int_area)?;
-    Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string() })
+    let area_origins = [&own_type, &int_type]
+        .into_iter()
+        .filter_map(|t| Some((t.trim().to_ascii_lowercase(), lib.origin(t)?.to_string())))
+        .collect();
+    Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string(), area_origins })
 }
