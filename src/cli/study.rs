@@ -1,12 +1,13 @@
 //! `seebeseen study [--quick] [--synthetic | --model-dir DIR] [--area-source NAME,...]
-//! [--area-tables DIR] [--encounters-per-set N] --out DIR [--threads T] [--shard I/N]`: the
+//! [--area-tables DIR [--area-tables-only]] [--encounters-per-set N] --out DIR [--threads T]
+//! [--shard I/N]`: the
 //! embedded `configs/study.toml` (64 configurations; both sets from the MIT LL models embedded
 //! in the binary) run as `seebeseen sweep`, then the report (docs/study.md).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::bail;
-use seebeseen::study::experiment::{BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE};
+use seebeseen::study::experiment::{AreaBase, BUILTIN_AREA_SOURCE, DEGAS_AREA_SOURCE};
 use seebeseen::study::{AreaSourceSpec, Experiment, GeneratorKind, QUICK_ENCOUNTERS_PER_SET, STUDY_TOML};
 
 /// Arguments of `seebeseen study`.
@@ -28,10 +29,15 @@ pub struct Args {
     #[arg(long, value_name = "NAME,...", value_delimiter = ',', value_parser = ["seebeseen", "degas"])]
     area_source: Vec<String>,
     /// One more area-table source (DEGAS-format directory, CSV or areas.bin), run beside the
-    /// --area-source ones; named `degas` when the path contains "degas" (replacing the built-in
-    /// DEGAS tables), else `custom`.
+    /// --area-source ones; named `degas` when the path contains "degas" (a whole DEGAS table
+    /// set replacing the built-in one), else `custom`, layered over the built-in seebeseen
+    /// tables (its types override ours, every other type is ours; manifest `airframe_tables`
+    /// says which).
     #[arg(long, value_name = "DIR")]
     area_tables: Option<PathBuf>,
+    /// Use only the --area-tables tables for its source, not layered over a built-in set.
+    #[arg(long, requires = "area_tables")]
+    area_tables_only: bool,
     /// Encounters per set (default 10000; 200 with --quick).
     #[arg(long, value_name = "N")]
     encounters_per_set: Option<u64>,
@@ -93,7 +99,8 @@ fn experiment(args: &Args) -> anyhow::Result<Experiment> {
     let mut sources: Vec<String> = args.area_source.clone();
     if let Some(t) = &args.area_tables {
         let name = if t.to_string_lossy().contains("degas") { DEGAS_AREA_SOURCE } else { "custom" };
-        exp.area_sources.push(AreaSourceSpec { name: name.into(), path: absolute(t)? });
+        let over = args.area_tables_only.then_some(AreaBase::PathOnly);
+        exp.area_sources.push(AreaSourceSpec { name: name.into(), path: absolute(t)?, over });
         if sources.is_empty() {
             sources.push(BUILTIN_AREA_SOURCE.into());
         }

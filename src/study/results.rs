@@ -4,6 +4,7 @@
 //! (shortest round-trip form), `NaN` when undefined; booleans 0/1. Everything here is
 //! deterministic.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -58,6 +59,10 @@ pub struct Plan {
     pub sets: Vec<SetPlan>,
     /// Area sources (name, label).
     pub area_sources: Vec<(String, String)>,
+    /// Where each airframe's table came from, per area source: name → designator → origin
+    /// (CSV file, pack or `builtin:seebeseen` / `builtin:degas`); manifest `airframe_tables`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub airframe_tables: BTreeMap<String, BTreeMap<String, String>>,
     /// DAIDALUS configuration label (`builtin:noncoop` or the file).
     pub daa_config: String,
     /// The grid.
@@ -248,6 +253,7 @@ pub fn write_results(
             "config_sha256": s.config_sha256,
         })).collect::<Vec<_>>(),
         "area_sources": plan.area_sources.iter().map(|(n, l)| serde_json::json!({"name": n, "label": l})).collect::<Vec<_>>(),
+        "airframe_tables": plan.airframe_tables,
         "daa_config": plan.daa_config,
         "configurations": plan.configurations.len(),
         "nominal_runs": nominal_runs,

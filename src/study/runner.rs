@@ -99,6 +99,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
             })
             .collect(),
         area_sources: areas.labels(),
+        airframe_tables: areas.origins(),
         daa_config: daa_label,
         configurations,
     };

@@ -93,7 +93,8 @@ impl Experiment {
 
     /// Every default filled in: `[fixed]` holds each parameter that is not an axis, except
     /// `acquisition_draw` (left out when not given, so experiments written before the key
-    /// existed keep their hash).
+    /// existed keep their hash); for the same reason an `[[area_source]]`'s `over` is left
+    /// out when it is its default.
     pub fn normalised(&self) -> Experiment {
         fn fill<T>(v: &mut Option<T>, axis: bool, default: Option<T>) {
             if !axis && v.is_none() {
@@ -112,6 +113,11 @@ impl Experiment {
         fill(&mut f.see, a.see.is_some(), d.see);
         fill(&mut f.post_acquisition, a.post_acquisition.is_some(), d.post_acquisition);
         fill(&mut f.delay_reference, a.delay_reference.is_some(), d.delay_reference);
+        for s in &mut e.area_sources {
+            if s.over == Some(s.default_base()) {
+                s.over = None;
+            }
+        }
         e
     }
 

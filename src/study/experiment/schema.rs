@@ -18,6 +18,20 @@ pub const BUILTIN_AREA_SOURCE: &str = "seebeseen";
 /// study paper's own). A declared `[[area_source]]` of this name replaces it.
 pub const DEGAS_AREA_SOURCE: &str = "degas";
 
+/// What the tables of an `[[area_source]]` layer over (its `over` key): a type at `path`
+/// overrides the same type of the built-in set, every other type comes from that set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AreaBase {
+    /// The built-in `seebeseen` tables (`area_tables/areas.bin`).
+    Seebeseen,
+    /// The built-in DEGAS tables (`area_tables/degas/`).
+    Degas,
+    /// Nothing: only the tables at `path` (a type missing there is an error).
+    #[serde(rename = "none")]
+    PathOnly,
+}
+
 /// How a set's encounters are made.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -55,7 +69,8 @@ pub struct SetSpec {
     pub intruder: Option<String>,
 }
 
-/// One `[[area_source]]`: a DEGAS-format table directory (or CSV / areas.bin) under a name.
+/// One `[[area_source]]`: a DEGAS-format table directory (or CSV / areas.bin) under a name,
+/// layered over a built-in set ([`AreaSourceSpec::base`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AreaSourceSpec {
@@ -64,6 +79,25 @@ pub struct AreaSourceSpec {
     pub name: String,
     /// Path (relative to the experiment file).
     pub path: String,
+    /// What the tables at `path` layer over; default [`AreaSourceSpec::default_base`]. Left
+    /// out of the normalised experiment when it is the default (so experiments written
+    /// before the key existed keep their hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub over: Option<AreaBase>,
+}
+
+impl AreaSourceSpec {
+    /// What the tables layer over: `over`, else [`AreaSourceSpec::default_base`].
+    pub fn base(&self) -> AreaBase {
+        self.over.unwrap_or_else(|| self.default_base())
+    }
+
+    /// The default of `over`: nothing for a declared `degas` (a whole DEGAS table set that
+    /// replaces the built-in one, as before the key existed), the built-in `seebeseen` tables
+    /// for any other name.
+    pub fn default_base(&self) -> AreaBase {
+        if self.name == DEGAS_AREA_SOURCE { AreaBase::PathOnly } else { AreaBase::Seebeseen }
+    }
 }
 
 /// Single-valued parameters (`[fixed]`); every key may instead be an axis.
