@@ -143,6 +143,16 @@ fn run_cli(d: &Path, extra: &[&str]) -> String {
     cli(d, &args)
 }
 
+/// A one-encounter sweep of c172 against c172 with the tables of `d` as source `mine`
+/// (`over`: the `over` line, or nothing).
+fn experiment(d: &Path, over: &str) -> String {
+    format!(
+        "name = \"t\"\nseed = 1\n[fixed]\narea_source = \"mine\"\n[[encounter_set]]\nname = \"fw\"\ngenerator = \"synthetic\"\n\
+encounter_config = \"fixed-wing\"\ncount = 1\n[[area_source]]\nname = \"mine\"\npath = \"{}\"\n{over}",
+        d.display()
+    )
+}
+
 #[rustfmt::skip]
 fn cases() -> Vec<Case> {
     vec![
@@ -213,12 +223,31 @@ fn cases() -> Vec<Case> {
                 drop(b.splice(at - 1..at + 4, [5u8, b'C', b'-', b'1', b'7', b'2']));
                 pack(d, &b)
             } },
-        Case { class: "missing aircraft type", entry: "--area-tables DIR, --ownship",
+        Case { class: "missing aircraft type", entry: "--area-tables DIR --area-tables-only, --ownship",
             expected: "unknown aircraft type \"c17z\" in {d} (did you mean c172?)",
             run: |d| { write(d, "c172.csv", table90(|_| "10".into())); err(AirframeLibrary::from_path(d).unwrap().get("c17z")) } },
         Case { class: "directory without tables", entry: "--area-tables DIR",
             expected: "{d}: no area tables found (expected files named <icao>.csv in the DEGAS format)",
             run: |d| { write(d, "notes.txt", "x"); err(AirframeLibrary::from_path(d)) } },
+        Case { class: "type in neither layer (user tables over the built-in set)", entry: "run --area-tables DIR --ownship",
+            expected: "seebeseen: airframe zz99: unknown aircraft type \"zz99\" in {d} layered over <embedded areas.bin> (did you mean be99?)",
+            run: |d| { write(d, "glid.csv", table90(|_| "10".into())); run_cli(d, &["--area-tables", d.to_str().unwrap(), "--ownship", "zz99"]) } },
+        Case { class: "built-in type missing from the directory used alone", entry: "run --area-tables-only",
+            expected: "seebeseen: airframe c172: unknown aircraft type \"c172\" in {d} (no close match; designators are ICAO codes such as c172, b738, p28a)",
+            run: |d| { write(d, "glid.csv", table90(|_| "10".into())); run_cli(d, &["--area-tables", d.to_str().unwrap(), "--area-tables-only", "--ownship", "glid"]) } },
+        Case { class: "directory alone and a built-in set to layer over", entry: "run --area-tables-only --area-source",
+            expected: "error: the argument '--area-tables-only' cannot be used with '--area-source <AREA_SOURCE>'",
+            run: |d| run_cli(d, &["--area-tables", "t", "--area-tables-only", "--area-source", "degas"]) },
+        Case { class: "unknown layering base", entry: "experiment [[area_source]] over",
+            expected: "{d}/exp.toml: line 13: field area_source[0].over: unknown variant `ours`, expected one of `seebeseen`, `degas`, `none`",
+            run: |d| err(seebeseen::study::Experiment::read(&write(d, "exp.toml", experiment(d, "over = \"ours\"\n")))) },
+        Case { class: "type missing from a declared source used alone", entry: "experiment [[area_source]] over = \"none\"",
+            expected: "seebeseen: area source `mine`: unknown aircraft type \"c172\" in {d} (no close match; designators are ICAO codes such as c172, b738, p28a)",
+            run: |d| {
+                write(d, "glid.csv", table90(|_| "10".into()));
+                let e = write(d, "exp.toml", experiment(d, "over = \"none\"\n"));
+                cli(d, &["sweep", e.to_str().unwrap(), "--out", "o", "--quiet", "--no-report"])
+            } },
         // ---- em-model-manned-bayes model files
         Case { class: "missing section", entry: "model file",
             expected: "{d}/m.txt: field resample_rates: missing section `resample_rates` (expected all 10 sections)",

@@ -4,6 +4,7 @@ mod util;
 
 mod acquisition_cli;
 mod acquisition_vectors;
+mod area_layering;
 mod bad_input;
 mod bad_input_faults;
 mod bad_input_replay;
