@@ -109,6 +109,7 @@ pub fn prepare(experiment: &Experiment, exp_path: &Path) -> Result<Prepared, Stu
             })
             .collect(),
         area_sources: areas.labels(),
+        airframe_tables: areas.origins(),
         daa_config: daa_label,
         drone_daa_config: configurations.iter().any(Configuration::has_daa).then_some(drone_label),
         configurations,

@@ -99,8 +99,9 @@ impl Experiment {
 
     /// Every default filled in: `[fixed]` holds each parameter that is not an axis, except
     /// `acquisition_draw`, `sensor_range_nmi` and `daa_delay_s` (left out when not given, so
-    /// experiments written before the keys existed keep their hash); a given `[drone_daa]` or
-    /// `[requirement]` section is written whole.
+    /// experiments written before the keys existed keep their hash; for the same reason an
+    /// `[[area_source]]`'s `over` is left out when it is its default); a given `[drone_daa]`
+    /// or `[requirement]` section is written whole.
     pub fn normalised(&self) -> Experiment {
         fn fill<T>(v: &mut Option<T>, axis: bool, default: Option<T>) {
             if !axis && v.is_none() {
@@ -120,6 +121,11 @@ impl Experiment {
         fill(&mut f.post_acquisition, a.post_acquisition.is_some(), d.post_acquisition);
         fill(&mut f.delay_reference, a.delay_reference.is_some(), d.delay_reference);
         e.drone_daa = e.drone_daa.as_ref().map(DroneDaaSpec::normalised);
+        for s in &mut e.area_sources {
+            if s.over == Some(s.default_base()) {
+                s.over = None;
+            }
+        }
         e
     }
 
