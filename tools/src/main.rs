@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use anyhow::{Context, bail};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use seebeseen::tables::AzElGrid;
-use seebeseen_tools::build::{compare, render, tables, validate};
+use seebeseen_tools::build::{compare, render, tables, validate, validate_uas};
 use seebeseen_tools::mesh::{self, AxisMap, LengthUnit, LoadOptions, Rescale};
 use seebeseen_tools::project::{Method, RasterSettings};
 
@@ -32,7 +32,8 @@ enum Command {
     Render(RenderArgs),
     /// Compare our tables (file or directory) with DEGAS-format tables (file or directory).
     Compare(CompareArgs),
-    /// Validate a type against published figures (only `c172`).
+    /// Validate a table: c172 against published figures, a small UAS (class uas-rotor or
+    /// uas-fixed) against closed-form estimates from its catalogue dimensions.
     Validate(ValidateArgs),
     /// Regenerate models/<icao>.obj from models/catalog.toml (or --check them).
     Models(models_cmd::ModelsArgs),
@@ -157,8 +158,11 @@ struct CompareArgs {
 
 #[derive(Debug, Args)]
 struct ValidateArgs {
-    /// Type to validate (only c172 has published reference figures).
+    /// Type to validate: c172, or a small UAS of the catalogue (mavic3, m300, scaneagl).
     r#type: String,
+    /// Catalogue file (small UAS).
+    #[arg(long, default_value = "models/catalog.toml")]
+    catalog: PathBuf,
     /// Our tables directory.
     #[arg(long, default_value = "area_tables")]
     tables: PathBuf,
@@ -270,6 +274,26 @@ fn run_render(a: &RenderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `areagen validate <small UAS>`: principal views against the catalogue estimates.
+fn run_validate_uas(a: &ValidateArgs) -> anyhow::Result<()> {
+    let cat = seebeseen_tools::airframe::catalog::read(&a.catalog).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let entry = cat.aircraft.iter().find(|e| e.icao == a.r#type);
+    let Some(entry) = entry.filter(|e| e.is_multirotor() || e.is_small_fixed_wing()) else {
+        bail!(
+            "no reference figures for {:?}; expected c172 or a small UAS of {} (class uas-rotor or uas-fixed)",
+            a.r#type,
+            a.catalog.display()
+        );
+    };
+    let ours = tables::read_csv(&a.tables.join(format!("{}.csv", entry.icao)))?;
+    let Some(v) = validate_uas::validate_uas(entry, &ours) else { bail!("{} is not a small UAS", entry.icao) };
+    print!("{}", validate_uas::format_uas_validation(&v));
+    if !v.passes() {
+        bail!("{}: a principal view is outside the band around its estimate", entry.icao);
+    }
+    Ok(())
+}
+
 fn run() -> anyhow::Result<()> {
     match Cli::parse().command {
         Command::Convention => println!("{}", seebeseen::tables::VIEW_CONVENTION),
@@ -280,10 +304,8 @@ fn run() -> anyhow::Result<()> {
             let theirs = a.theirs.unwrap_or_else(degas_dir);
             print!("{}", compare::format_report(&compare::compare_paths(&a.ours, &theirs)?));
         }
+        Command::Validate(a) if a.r#type != "c172" => run_validate_uas(&a)?,
         Command::Validate(a) => {
-            if a.r#type != "c172" {
-                bail!("no published reference figures for {:?} (only c172)", a.r#type);
-            }
             let ours = tables::read_csv(&a.tables.join("c172.csv"))?;
             let degas_path = a.degas.unwrap_or_else(|| degas_dir().join("c172.csv"));
             let degas = tables::read_csv(&degas_path).ok();

@@ -41,8 +41,11 @@ pub fn run(args: &ModelsArgs) -> anyhow::Result<()> {
         }
         if args.verbose {
             let p = c.planform_ft2.map_or("-".to_string(), |(m, e)| format!("{m:.1}/{e:.1}"));
+            let rotors = c.multirotor_ft.map_or(String::new(), |[w, d]| {
+                format!("  wheelbase {:.4}/{:.4}  rotor {:.4}/{:.4} ft", w.0, w.1, d.0, d.1)
+            });
             println!(
-                "{:5} span {:8.2}/{:8.2}  length {:8.2}/{:8.2}  height {:7.2}/{:7.2}  wing {p} ft2",
+                "{:5} span {:8.2}/{:8.2}  length {:8.2}/{:8.2}  height {:7.2}/{:7.2}  wing {p} ft2{rotors}",
                 c.icao, c.span_ft.0, c.span_ft.1, c.length_ft.0, c.length_ft.1, c.height_ft.0, c.height_ft.1
             );
         }

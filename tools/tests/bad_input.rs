@@ -56,6 +56,17 @@ fuselage_height_ft = { value = 4.2, source = \"t\" }\nwing_sweep_deg = { value =
 wing_position = { value = \"high\", source = \"t\" }\ntail_type = { value = \"conventional\", source = \"t\" }\n\
 engine_placement = { value = \"nose\", source = \"t\" }\nlanding_gear = { value = \"fixed\", source = \"t\" }\n";
 
+/// A valid multirotor entry (class uas-rotor, DJI Mavic 3 figures in ft).
+const DRONE: &str = "schema_version = 1\n\n[[aircraft]]\nicao = \"mavic3\"\nclass = \"uas-rotor\"\nmanufacturer = \"DJI\"\n\
+model = \"Mavic 3\"\nconfidence = \"high\"\nengine_type = { value = \"electric\", source = \"t\" }\n\
+num_engines = { value = 4, source = \"t\" }\nlength_ft = { value = 1.1401, source = \"t\" }\n\
+overall_span_ft = { value = 0.9285, source = \"t\" }\nheight_ft = { value = 0.3533, source = \"t\" }\n\
+diagonal_wheelbase_ft = { value = 1.247, source = \"t\" }\nrotor_diameter_ft = { value = 0.7833, source = \"t\" }\n\
+main_rotor_blades = { value = 2, source = \"t\" }\nfuselage_length_ft = { value = 0.7251, source = \"t\" }\n\
+fuselage_width_ft = { value = 0.2369, source = \"t\" }\nfuselage_height_ft = { value = 0.2222, source = \"t\" }\n\
+tail_type = { value = \"none\", source = \"t\" }\nengine_placement = { value = \"arms\", source = \"t\" }\n\
+landing_gear = { value = \"fixed\", source = \"t\" }\n";
+
 fn cat(d: &Path, text: &str) -> String {
     let p = d.join("catalog.toml");
     std::fs::write(&p, text).unwrap();
@@ -119,6 +130,9 @@ fn cases() -> Vec<Case> {
         Case { class: "unknown enum value", entry: "airframe catalogue",
             expected: "{d}/catalog.toml: line 19: field tail_type: entry 1 (c172): unknown variant `v-shaped`, expected one of `conventional`, `T`, `cruciform`, `V`, `twin`, `none`",
             run: |d| cat(d, &ENTRY.replace("\"conventional\"", "\"v-shaped\"")) },
+        Case { class: "multirotor wheelbase that does not fit its box", entry: "airframe catalogue",
+            expected: "{d}/catalog.toml: line 14: field diagonal_wheelbase_ft: entry 1 (mavic3): wheelbase 1.6 ft does not fit the 1.1401 x 0.9285 ft unfolded box; expected a wheelbase between 0.8199 and 1.4704 ft (motor pods inside the box)",
+            run: |d| cat(d, &DRONE.replace("value = 1.247,", "value = 1.6,")) },
         Case { class: "duplicate type", entry: "airframe catalogue",
             expected: "{d}/catalog.toml: line 24: field icao: entry 2 (c172): designator c172 appears twice; expected each type once",
             run: |d| cat(d, &format!("{ENTRY}{}", &ENTRY["schema_version = 1\n".len()..])) },

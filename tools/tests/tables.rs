@@ -6,7 +6,10 @@
 //!   mesh hashes must match the meshes and whose values are spot-checked by recomputation;
 //! * A(d) = A(−d) for every committed mesh (exact reference, all cells), and back-face culling
 //!   agrees with the union of all triangles;
-//! * Cauchy's formula on the convex hulls of committed meshes.
+//! * Cauchy's formula on the convex hulls of committed meshes;
+//! * the small UAS (mavic3, m300, scaneagl): principal views against the closed-form estimates
+//!   from their catalogue dimensions, and the sphere mean of each table against its mesh and
+//!   its convex hull's surface / 4.
 //!
 //! Without meshes in `models/` the checks skip with a message, except under `CI=true`.
 
@@ -75,7 +78,9 @@ fn committed_tables_regenerate_byte_for_byte_and_match_exact() {
         assert_eq!(p.source_mesh_sha256, l.sha256, "{}: exact reference is stale (mesh changed)", b.packed.icao);
         assert_eq!(p.method, "exact");
         for (k, ((r, e), bound)) in b.table.values_ft2().iter().zip(t.values_ft2()).zip(&b.bound_ft2).enumerate() {
-            let dev = (r / e - 1.0).abs();
+            // Relative deviation beyond one 0.001 ft² rounding step (a 0.12 ft² drone view
+            // rounds to 0.8 % steps).
+            let dev = ((r - e).abs() - 1e-3).max(0.0) / e;
             if dev > worst.0 {
                 worst = (dev, format!("{} cell {k}: raster {r} vs exact {e}", b.packed.icao));
             }
@@ -94,8 +99,9 @@ fn committed_tables_regenerate_byte_for_byte_and_match_exact() {
             cells += 1;
         }
     }
-    assert_eq!(cells, 177 * 325, "every cell of the 177 tables");
-    eprintln!("worst raster deviation from exact: {:.4} % ({})", 100.0 * worst.0, worst.1);
+    assert_eq!(built.len(), 180, "the 177 DEGAS types and the 3 small UAS");
+    assert_eq!(cells, 180 * 325, "every cell of the 180 tables");
+    eprintln!("worst raster deviation from exact beyond one rounding step: {:.4} % ({})", 100.0 * worst.0, worst.1);
     eprintln!(
         "worst relative bound: {:.4} % ({}); smallest bound / error: {tightest:.1}",
         100.0 * worst_bound.0,
@@ -146,33 +152,87 @@ fn hull(mesh: &Mesh) -> Mesh {
     }
 }
 
+fn surface_ft2(m: &Mesh) -> f64 {
+    m.triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| m.vertices_ft[i as usize]);
+            0.5 * (b - a).cross(&(c - a)).norm()
+        })
+        .sum()
+}
+
+/// Mean projected area over the sphere by midpoint quadrature (5° cells, cos(el) weights),
+/// exact method, ft².
+fn sphere_mean_ft2(mesh: Mesh) -> f64 {
+    let p = Prepared::new(mesh);
+    let (mut sum, mut wsum) = (0.0, 0.0);
+    for j in 0..36 {
+        let el = -87.5 + 5.0 * j as f64;
+        let w = el.to_radians().cos();
+        for i in 0..72 {
+            sum += w * projected_area(&p, 2.5 + 5.0 * i as f64, el, Method::Exact).a_ft2;
+            wsum += w;
+        }
+    }
+    sum / wsum
+}
+
+/// Cauchy: the mean projected area of a convex body over all directions is its surface / 4.
+/// Checked on the convex hulls of the c172 (with its validation), b738, r22, b2 and the three
+/// small UAS, within 0.5 % (the 5° quadrature).
 #[test]
 fn cauchy_mean_projected_area_on_convex_hulls() {
     let Some((jobs, meshes)) = models() else { return };
-    for want in ["c172", "b738", "r22", "b2"] {
+    for want in ["c172", "b738", "r22", "b2", "mavic3", "m300", "scaneagl"] {
         let Some(k) = jobs.iter().position(|j| j.icao == want) else { continue };
         let h = hull(&meshes[k].mesh);
-        let surface: f64 = h
-            .triangles
-            .iter()
-            .map(|t| {
-                let [a, b, c] = t.map(|i| h.vertices_ft[i as usize]);
-                0.5 * (b - a).cross(&(c - a)).norm()
-            })
-            .sum();
-        // Mean over the sphere by midpoint quadrature (5° cells, cos(el) weights).
-        let p = Prepared::new(h);
+        let surface = surface_ft2(&h);
+        let mean = sphere_mean_ft2(h);
+        eprintln!("{want}: hull mean {mean:.4} ft², S/4 {:.4} ft², ratio {:.5}", surface / 4.0, mean / (surface / 4.0));
+        assert!((mean / (surface / 4.0) - 1.0).abs() < 5e-3, "{want}: mean {mean} vs S/4 {}", surface / 4.0);
+    }
+}
+
+/// The small-UAS validation (docs/area-tables.md, "Small uncrewed aircraft"), on the committed
+/// tables: principal views within the band around the closed-form estimates from the
+/// catalogue; and Cauchy on the table itself: its sphere mean (cos-weighted trapezoid rule on
+/// the 15° grid) within 2 % of the mesh's exact 5° mean, and — the aircraft not being convex —
+/// below its convex hull's surface / 4.
+#[test]
+fn small_uas_tables_match_their_catalogue_dimensions_and_cauchy() {
+    use seebeseen_tools::airframe::catalog;
+    use seebeseen_tools::build::validate_uas;
+    let Some((jobs, meshes)) = models() else { return };
+    let cat = catalog::read(&root().join("models/catalog.toml")).expect("catalogue");
+    for icao in ["mavic3", "m300", "scaneagl"] {
+        let entry = cat.aircraft.iter().find(|e| e.icao == icao).expect("in the catalogue");
+        let table = tables::read_csv(&root().join(format!("area_tables/{icao}.csv"))).expect("committed table");
+        let v = validate_uas::validate_uas(entry, &table).expect("a small UAS");
+        eprint!("{}", validate_uas::format_uas_validation(&v));
+        assert!(v.passes(), "{icao}: {v:?}");
+
+        let g = table.grid();
+        let n_az = g.n_az() - 1;
         let (mut sum, mut wsum) = (0.0, 0.0);
-        for j in 0..36 {
-            let el = -87.5 + 5.0 * j as f64;
-            let w = el.to_radians().cos();
-            for i in 0..72 {
-                sum += w * projected_area(&p, 2.5 + 5.0 * i as f64, el, Method::Exact).a_ft2;
+        for j in 0..g.n_el() {
+            let el = g.el_deg(j).to_radians();
+            let w = el.cos() * if j == 0 || j == g.n_el() - 1 { 0.5 } else { 1.0 };
+            for i in 0..n_az {
+                sum += w * table.at(i, j);
                 wsum += w;
             }
         }
-        let mean = sum / wsum;
-        assert!((mean / (surface / 4.0) - 1.0).abs() < 5e-3, "{want}: mean {mean} vs S/4 {}", surface / 4.0);
+        let table_mean = sum / wsum;
+        let k = jobs.iter().position(|j| j.icao == icao).expect("mesh");
+        let mesh_mean = sphere_mean_ft2(meshes[k].mesh.clone());
+        let hull_quarter = surface_ft2(&hull(&meshes[k].mesh)) / 4.0;
+        eprintln!(
+            "{icao}: table mean {table_mean:.4} ft², mesh mean {mesh_mean:.4} ft², hull S/4 {hull_quarter:.4} ft² (table / hull {:.3})",
+            table_mean / hull_quarter
+        );
+        assert!((table_mean / mesh_mean - 1.0).abs() < 0.02, "{icao}: table mean {table_mean} vs mesh {mesh_mean}");
+        assert!(mesh_mean < hull_quarter, "{icao}: a silhouette is never larger than its hull's");
     }
 }
 

@@ -1,5 +1,7 @@
 //! Catalogue ↔ mesh consistency: bounding box against span, length and height, top-view wing
 //! planform against the reference wing area, rotor-tip radius against the rotor diameter.
+//! Multirotors: the box without the rotor blades (the manufacturers' "without propellers"
+//! dimensions), plus the diagonal wheelbase between hubs and the rotor diameter from the tips.
 //!
 //! Measured on the airframe with the gear extended ([`GearState::Extended`]), because the
 //! catalogue height is a ground height. Wing planform = ½·Σ|A_xy| over the wing triangles (the
@@ -22,6 +24,9 @@ pub struct Consistency {
     pub height_ft: (f64, f64),
     /// (measured, expected) wing planform, ft², when the catalogue has a wing area.
     pub planform_ft2: Option<(f64, f64)>,
+    /// Multirotor: (measured, expected) diagonal wheelbase (largest hub-to-hub distance in the
+    /// rotor plane) and rotor diameter (from the blade tips), ft.
+    pub multirotor_ft: Option<[(f64, f64); 2]>,
 }
 
 fn rel((m, e): (f64, f64)) -> f64 {
@@ -33,9 +38,11 @@ impl Consistency {
     pub fn deviations(&self) -> [f64; 4] {
         [rel(self.span_ft), rel(self.length_ft), rel(self.height_ft), self.planform_ft2.map_or(0.0, rel)]
     }
-    /// Worst absolute deviation of the bounding box (span, length, height).
+    /// Worst absolute deviation of the bounding box (span, length, height) and, for a
+    /// multirotor, of its wheelbase and rotor diameter.
     pub fn worst_box(&self) -> f64 {
-        self.deviations()[..3].iter().fold(0.0, |a, d| a.max(d.abs()))
+        let rotors = self.multirotor_ft.iter().flatten().map(|&p| rel(p));
+        self.deviations()[..3].iter().copied().chain(rotors).fold(0.0, |a, d| a.max(d.abs()))
     }
 }
 
@@ -72,11 +79,22 @@ fn rotor_radius_ft(af: &Airframe) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Largest distance between two hubs in the xy plane, ft (the diagonal wheelbase).
+fn wheelbase_ft(af: &Airframe) -> f64 {
+    let h = &af.rotor_hubs_ft;
+    h.iter().flat_map(|a| h.iter().map(move |b| (a.x - b.x).hypot(a.y - b.y))).fold(0.0, f64::max)
+}
+
 /// Generates the entry's airframe with the gear extended and measures it.
 pub fn measure(e: &Entry) -> Consistency {
     let af = generate(e, GearState::Extended);
+    // A multirotor's box is published without propellers.
+    let mut boxed = crate::mesh::Mesh::default();
+    for p in af.parts.iter().filter(|p| !(e.is_multirotor() && p.role == Role::MainRotor)) {
+        boxed.append(&p.mesh);
+    }
     let (lo, hi) =
-        af.mesh().bounds_ft().map_or(((0.0, 0.0, 0.0), (0.0, 0.0, 0.0)), |(l, h)| ((l.x, l.y, l.z), (h.x, h.y, h.z)));
+        boxed.bounds_ft().map_or(((0.0, 0.0, 0.0), (0.0, 0.0, 0.0)), |(l, h)| ((l.x, l.y, l.z), (h.x, h.y, h.z)));
     let span = if e.is_rotorcraft() { 2.0 * rotor_radius_ft(&af) } else { hi.1 - lo.1 };
     let height_expected = e.overall_height_ft.as_ref().map_or(e.height_ft.value, |h| h.value);
     Consistency {
@@ -85,5 +103,12 @@ pub fn measure(e: &Entry) -> Consistency {
         length_ft: (hi.0 - lo.0, e.length_ft.value),
         height_ft: (hi.2 - lo.2, height_expected),
         planform_ft2: e.wing_area_ft2.as_ref().map(|a| (planform_ft2(&af, Role::Wing), a.value)),
+        multirotor_ft: e.is_multirotor().then(|| {
+            let expected = |v: &Option<super::Sourced<f64>>| v.as_ref().map_or(0.0, |s| s.value);
+            [
+                (wheelbase_ft(&af), expected(&e.diagonal_wheelbase_ft)),
+                (2.0 * rotor_radius_ft(&af), expected(&e.rotor_diameter_ft)),
+            ]
+        }),
     }
 }

@@ -14,6 +14,8 @@
 //! | `gear` | wheels, struts, skids |
 //! | `fixed` | fixed-wing assembly (and the height budget) |
 //! | `rotor` | rotorcraft: cabin, boom, main and tail rotors, skids or wheels, tandem |
+//! | `multirotor` | quadcopter UAS: body, arms, motor pods, rotor blades, legs or skids |
+//! | `small_fixed` | small fixed-wing UAS: tailless swept wing, wingtip fins, pusher, no gear |
 //! | `special` | flying wing (B-2) planform, tiltrotor proprotors |
 //! | `obj` | deterministic OBJ writer |
 //! | `regen` | `areagen models`: regenerate or check `models/*.obj` |
@@ -32,15 +34,17 @@ pub mod catalog;
 pub mod check;
 mod fixed;
 mod fixed_ctx;
-mod fuselage;
+pub mod fuselage;
 mod gear;
 pub mod layout;
+pub mod multirotor;
 mod nacelle;
 pub mod obj;
 mod propeller;
 pub mod regen;
 mod rotor;
 pub mod shapes;
+pub mod small_fixed;
 mod special;
 mod tail;
 pub mod wing;
@@ -59,7 +63,7 @@ use crate::mesh::Mesh;
 pub enum Role {
     /// Main wing (reference planform, tip to tip).
     Wing,
-    /// Main-rotor blade (tip radius check).
+    /// Main-rotor blade, or a multirotor's rotor blade (tip radius check).
     MainRotor,
     /// Any other part.
     Other,
@@ -114,5 +118,13 @@ pub enum GearState {
 
 /// Builds the airframe of one catalogue entry.
 pub fn generate(entry: &Entry, gear: GearState) -> Airframe {
-    if entry.is_rotorcraft() { rotor::build(entry, gear) } else { fixed::build(entry, gear) }
+    if entry.is_rotorcraft() {
+        rotor::build(entry, gear)
+    } else if entry.is_multirotor() {
+        multirotor::build(entry)
+    } else if entry.is_small_fixed_wing() {
+        small_fixed::build(entry)
+    } else {
+        fixed::build(entry, gear)
+    }
 }

@@ -44,7 +44,8 @@ pub(super) fn engines(c: &Ctx, af: &mut Airframe) {
     let (d, l) = jet_nacelle_ft(e, c.area);
     let w = e.fuselage_width_ft.value;
     match e.engine_placement.value {
-        EnginePlacement::Nose | EnginePlacement::None => {}
+        // Arms: multirotor motors, built by `multirotor` (catalogue: class uas-rotor only).
+        EnginePlacement::Nose | EnginePlacement::None | EnginePlacement::Arms => {}
         EnginePlacement::Wing if e.engine_type.value == EngineType::Jet => {
             // Mid-wing nacelles running through the wing (SR-71 style).
             let y = 0.42 * semi;

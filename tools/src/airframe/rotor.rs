@@ -262,6 +262,8 @@ fn add_gear(e: &Entry, af: &mut Airframe, gear_state: GearState, lf: f64, x_hub:
     let hc = e.fuselage_height_ft.value;
     let bottom = 0.5 * hc;
     match e.landing_gear.value {
+        // No gear: UAS classes only (the catalogue rejects it for rotorcraft).
+        LandingGear::None => {}
         LandingGear::Skids => {
             let rs = 0.03 * hc + 0.08;
             let y = 0.5 * w + 0.6;

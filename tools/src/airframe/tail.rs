@@ -96,7 +96,9 @@ pub(super) fn tails(c: &Ctx, z_fin_top: f64) -> Vec<(String, Mesh)> {
     let top_at = |x: f64| c.fus.section(x).top_z();
     let z_root = top_at(x_tail) + 0.25 * c.fus.section(x_tail).hh_ft;
     match e.tail_type.value {
-        TailType::None => {}
+        // Wingtip fins belong to the small fixed-wing UAS builder (the catalogue allows them
+        // only for class uas-fixed).
+        TailType::None | TailType::WingtipFins => {}
         TailType::Conventional | TailType::T | TailType::Cruciform => {
             let f = fin(
                 c,

@@ -1,4 +1,5 @@
-//! Catalogue ↔ mesh consistency over all committed types (issue item 7/10).
+//! Catalogue ↔ mesh consistency over all committed types (issue item 7/10; the small UAS of
+//! issue 19).
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -14,10 +15,17 @@ fn committed() -> catalog::Catalog {
     catalog::read(&models_dir().join("catalog.toml")).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// The small uncrewed types appended after the 177 DEGAS target-area types.
+const SMALL_UAS: [&str; 3] = ["mavic3", "m300", "scaneagl"];
+
 #[test]
-fn catalogue_has_the_177_types_in_dataset_order() {
+fn catalogue_has_the_177_degas_types_in_dataset_order_then_the_small_uas() {
     let cat = committed();
-    assert_eq!(cat.aircraft.len(), 177);
+    assert_eq!(cat.aircraft.len(), 177 + SMALL_UAS.len());
+    let (degas, uas) = cat.aircraft.split_at(177);
+    assert_eq!(uas.iter().map(|e| e.icao.as_str()).collect::<Vec<_>>(), SMALL_UAS);
+    assert!(uas.iter().all(|e| e.is_multirotor() || e.is_small_fixed_wing()));
+    assert!(degas.iter().all(|e| !e.is_multirotor() && !e.is_small_fixed_wing()));
     let reference = std::env::var_os("SEEBESEEN_REFERENCE")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/reference"))
@@ -28,7 +36,7 @@ fn catalogue_has_the_177_types_in_dataset_order() {
         return;
     };
     let icaos: Vec<&str> = text.lines().skip(1).filter_map(|l| l.split(',').next()).collect();
-    let ours: Vec<&str> = cat.aircraft.iter().map(|e| e.icao.as_str()).collect();
+    let ours: Vec<&str> = degas.iter().map(|e| e.icao.as_str()).collect();
     assert_eq!(ours, icaos);
 }
 
@@ -135,6 +143,48 @@ fn rotorcraft_have_blades_not_discs_and_special_types_have_their_parts() {
     assert_eq!(names("b744").iter().filter(|n| n.starts_with("nacelle")).count(), 4);
     assert_eq!(names("b52").iter().filter(|n| n.starts_with("nacelle")).count(), 8);
     assert!(names("e2").contains(&"rotodome".to_string()));
+    // Small UAS: every rotor's blades (never discs), pods, arms and legs; the pusher wing has
+    // its wingtip fins and no gear.
+    for (icao, skids) in [("mavic3", false), ("m300", true)] {
+        let n = names(icao);
+        let count = |p: &str| n.iter().filter(|x| x.starts_with(p)).count();
+        assert_eq!((count("rotor_"), count("motor_"), count("arm_"), count("leg_")), (8, 4, 4, 4), "{icao}");
+        assert_eq!(count("skid_"), if skids { 2 } else { 0 }, "{icao}");
+        let af = get(icao);
+        assert_eq!(af.parts.iter().filter(|p| p.role == super::Role::MainRotor).count(), 8);
+        assert_eq!(af.rotor_hubs_ft.len(), 4);
+    }
+    let se = names("scaneagl");
+    assert!(se.contains(&"fin_left".to_string()) && se.contains(&"fin_right".to_string()));
+    assert_eq!(se.iter().filter(|n| n.starts_with("propeller_blade")).count(), 2);
+    assert!(!se.iter().any(|n| n.contains("wheel") || n.contains("tailplane") || n.contains("leg")));
+}
+
+#[test]
+fn small_uas_meet_the_manufacturer_figures() {
+    // DJI: Mavic 3 347.5 × 283 × 107.7 mm, diagonal 380.1 mm, 9.4 in propellers; Matrice 300 RTK
+    // 810 × 670 × 430 mm, 895 mm, 21 in (all without propellers). Insitu: ScanEagle span 3.11 m,
+    // length 1.55 m.
+    let cat = committed();
+    let mm = |v: f64| v / 304.8;
+    for (icao, box_mm, wheelbase_mm, rotor_in) in
+        [("mavic3", [347.5, 283.0, 107.7], 380.1, 9.4), ("m300", [810.0, 670.0, 430.0], 895.0, 21.0)]
+    {
+        let c = measure(cat.aircraft.iter().find(|e| e.icao == icao).unwrap());
+        eprintln!("{c:?}");
+        let [l, w, h] = box_mm.map(mm);
+        for ((got, _), want) in [(c.length_ft, l), (c.span_ft, w), (c.height_ft, h)] {
+            assert!((got / want - 1.0).abs() < 0.01, "{icao}: {got} ft vs {want} ft");
+        }
+        let [wheelbase, rotor] = c.multirotor_ft.unwrap();
+        assert!((wheelbase.0 / mm(wheelbase_mm) - 1.0).abs() < 1e-3, "{icao} wheelbase {wheelbase:?}");
+        // Blade-tip corners lie half a chord off the radius: ≤ 0.2 % beyond.
+        assert!((rotor.0 / (rotor_in / 12.0) - 1.0).abs() < 3e-3, "{icao} rotor {rotor:?}");
+    }
+    let c = measure(cat.aircraft.iter().find(|e| e.icao == "scaneagl").unwrap());
+    eprintln!("{c:?}");
+    assert!((c.span_ft.0 / mm(3110.0) - 1.0).abs() < 0.01 && (c.length_ft.0 / mm(1550.0) - 1.0).abs() < 0.01, "{c:?}");
+    assert!((c.planform_ft2.unwrap().0 - 9.04).abs() < 0.01, "{c:?}");
 }
 
 #[test]
@@ -199,7 +249,7 @@ mod robustness {
         /// Any entry that passes validation generates without panicking and with finite vertices.
         #[test]
         fn valid_entries_generate_finite_meshes(
-            which in 0usize..177,
+            which in 0usize..180,
             len in 0.5f64..400.0,
             span in 0.5f64..400.0,
             aspect in 1.0f64..40.0,

@@ -10,11 +10,14 @@
 //!   statistics, principal views, correlation.
 //! * [`validate`]: the Cessna 172 check against the study's Table I, the DEGAS table and the
 //!   published planform.
+//! * [`validate_uas`]: the small-UAS check: principal views against closed-form estimates
+//!   from the catalogue dimensions.
 
 pub mod compare;
 pub mod render;
 pub mod tables;
 pub mod validate;
+pub mod validate_uas;
 
 /// Name and version written into every pack (`areagen 0.1.0`).
 pub const TOOL_VERSION: &str = concat!("areagen ", env!("CARGO_PKG_VERSION"));

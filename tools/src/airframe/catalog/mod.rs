@@ -134,6 +134,7 @@ fn validate(catalog: &Catalog) -> Result<(), Problem> {
             ("overall_height_ft", &e.overall_height_ft),
             ("rotodome_diameter_ft", &e.rotodome_diameter_ft),
             ("stub_wing_span_ft", &e.stub_wing_span_ft),
+            ("diagonal_wheelbase_ft", &e.diagonal_wheelbase_ft),
         ] {
             lengths.push((k, v.as_ref().map(|s| s.value)));
         }
@@ -156,13 +157,24 @@ fn validate(catalog: &Catalog) -> Result<(), Problem> {
         if e.num_engines.value == 0 || e.num_engines.value > 8 {
             return err("num_engines", format!("value {} is out of range", e.num_engines.value), "1 to 8");
         }
-        if e.is_rotorcraft() || e.is_tiltrotor() {
+        if let Some((key, problem, expected)) = uas_problem(e) {
+            return err(key, problem, expected);
+        }
+        if e.is_rotorcraft() || e.is_tiltrotor() || e.is_multirotor() {
             if e.rotor_diameter_ft.is_none() {
-                return err("rotor_diameter_ft", "missing".into(), "a rotor diameter for rotorcraft and tiltrotors");
+                return err(
+                    "rotor_diameter_ft",
+                    "missing".into(),
+                    "a rotor diameter for rotorcraft, tiltrotors and multirotors",
+                );
             }
             match &e.main_rotor_blades {
                 None => {
-                    return err("main_rotor_blades", "missing".into(), "a blade count for rotorcraft and tiltrotors");
+                    return err(
+                        "main_rotor_blades",
+                        "missing".into(),
+                        "a blade count for rotorcraft, tiltrotors and multirotors",
+                    );
                 }
                 Some(b) if !(2..=8).contains(&b.value) => {
                     return err("main_rotor_blades", format!("value {} is out of range", b.value), "2 to 8 blades");
@@ -170,9 +182,12 @@ fn validate(catalog: &Catalog) -> Result<(), Problem> {
                 _ => {}
             }
         }
-        if e.is_rotorcraft() {
+        if e.is_rotorcraft() || e.is_multirotor() {
             if e.fuselage_length_ft.is_none() {
-                return err("fuselage_length_ft", "missing".into(), "a fuselage length for rotorcraft");
+                return err("fuselage_length_ft", "missing".into(), "a fuselage length for rotorcraft and multirotors");
+            }
+                if let Some((key, problem, expected)) = e.is_multirotor().then(|| multirotor_geometry_problem(e)).flatten() {
+                return err(key, problem, &expected);
             }
             continue;
         }
@@ -205,6 +220,97 @@ fn validate(catalog: &Catalog) -> Result<(), Problem> {
         }
     }
     Ok(())
+}
+
+/// Keys that only the small uncrewed classes may use, and the layout those classes need:
+/// `(key, problem, expected)` of the first violation.
+fn uas_problem(e: &Entry) -> Option<(&'static str, String, &'static str)> {
+    let uas = e.is_multirotor() || e.is_small_fixed_wing();
+    if e.tail_type.value == TailType::WingtipFins && !e.is_small_fixed_wing() {
+        return Some(("tail_type", "wingtip-fins outside class uas-fixed".into(), "wingtip fins only for class uas-fixed"));
+    }
+    if e.engine_placement.value == EnginePlacement::Arms && !e.is_multirotor() {
+        return Some(("engine_placement", "arms outside class uas-rotor".into(), "arms only for class uas-rotor"));
+    }
+    if e.landing_gear.value == LandingGear::None && !uas {
+        return Some((
+            "landing_gear",
+            "none for a crewed class".into(),
+            "no landing gear only for classes uas-rotor and uas-fixed",
+        ));
+    }
+    if e.diagonal_wheelbase_ft.is_some() && !e.is_multirotor() {
+        return Some(("diagonal_wheelbase_ft", "given outside class uas-rotor".into(), "a wheelbase only for multirotors"));
+    }
+    if e.is_multirotor() {
+        if e.num_engines.value != 4 {
+            return Some(("num_engines", format!("{} rotors", e.num_engines.value), "4 (the quadcopter layout)"));
+        }
+        if e.engine_placement.value != EnginePlacement::Arms {
+            return Some(("engine_placement", "not arms".into(), "arms for class uas-rotor"));
+        }
+        if e.tail_type.value != TailType::None {
+            return Some(("tail_type", "not none".into(), "none for class uas-rotor"));
+        }
+        if !matches!(e.landing_gear.value, LandingGear::Fixed | LandingGear::Skids) {
+            return Some(("landing_gear", "neither fixed nor skids".into(), "fixed (four legs) or skids for class uas-rotor"));
+        }
+        if e.diagonal_wheelbase_ft.is_none() {
+            return Some(("diagonal_wheelbase_ft", "missing".into(), "a diagonal wheelbase for class uas-rotor"));
+        }
+        if e.overall_span_ft.is_none() {
+            return Some(("overall_span_ft", "missing".into(), "the unfolded width without propellers for class uas-rotor"));
+        }
+    }
+    if e.is_small_fixed_wing() {
+        if !matches!(e.tail_type.value, TailType::WingtipFins | TailType::None) {
+            return Some(("tail_type", "a tail this class does not build".into(), "wingtip-fins or none for class uas-fixed"));
+        }
+        if e.landing_gear.value != LandingGear::None {
+            return Some(("landing_gear", "not none".into(), "none for class uas-fixed"));
+        }
+        let pusher = e.engine_placement.value == EnginePlacement::FuselageRear
+            && e.installation() == Some(EngineInstallation::PusherPropeller);
+        if !pusher {
+            return Some((
+                "engine_placement",
+                "not a pusher".into(),
+                "fuselage-rear with engine_installation pusher-propeller for class uas-fixed",
+            ));
+        }
+        if e.fuselage_height_ft.value >= e.height_ft.value {
+            return Some(("height_ft", "not above the fuselage height".into(), "a height > fuselage_height_ft"));
+        }
+    }
+    None
+}
+
+/// The multirotor box, wheelbase and body must fit together (`multirotor::Layout`): motor-pod
+/// radius o from (L/2 − o)² + (W/2 − o)² = (D/2)² in (0, min(L, W)/4), the body inside the box.
+fn multirotor_geometry_problem(e: &Entry) -> Option<(&'static str, String, String)> {
+    let (l, w, h) = (e.length_ft.value, e.overall_span_ft.as_ref()?.value, e.height_ft.value);
+    let d = e.diagonal_wheelbase_ft.as_ref()?.value;
+    let (a, b) = (0.5 * l, 0.5 * w);
+    let m = 0.5 * a.min(b);
+    let (d_min, d_max) = (2.0 * ((a - m).powi(2) + (b - m).powi(2)).sqrt(), 2.0 * a.hypot(b));
+    if !(d > d_min && d < d_max) {
+        return Some((
+            "diagonal_wheelbase_ft",
+            format!("wheelbase {d} ft does not fit the {l} x {w} ft unfolded box"),
+            format!("a wheelbase between {d_min:.4} and {d_max:.4} ft (motor pods inside the box)"),
+        ));
+    }
+    let body = [
+        ("fuselage_length_ft", e.fuselage_length_ft.as_ref().map_or(0.0, |f| f.value), l, "length_ft"),
+        ("fuselage_width_ft", e.fuselage_width_ft.value, w, "overall_span_ft"),
+        ("fuselage_height_ft", e.fuselage_height_ft.value, h, "height_ft"),
+    ];
+    for (key, v, limit, of) in body {
+        if v >= limit {
+            return Some((key, format!("body {v} ft is not inside the box"), format!("less than {of} = {limit} ft")));
+        }
+    }
+    None
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
@@ -280,6 +386,58 @@ tail_type = { value = "conventional", source = "published-spec" }
 engine_placement = { value = "nose", source = "published-spec" }
 landing_gear = { value = "fixed", source = "published-spec" }
 "#;
+
+    const DRONE: &str = r#"schema_version = 1
+
+[[aircraft]]
+icao = "mavic3"
+class = "uas-rotor"
+manufacturer = "DJI"
+model = "Mavic 3"
+confidence = "high"
+engine_type = { value = "electric", source = "dji" }
+num_engines = { value = 4, source = "dji" }
+length_ft = { value = 1.1401, source = "dji" }
+overall_span_ft = { value = 0.9285, source = "dji" }
+height_ft = { value = 0.3533, source = "dji" }
+diagonal_wheelbase_ft = { value = 1.2470, source = "dji" }
+rotor_diameter_ft = { value = 0.7833, source = "dji" }
+main_rotor_blades = { value = 2, source = "dji" }
+fuselage_length_ft = { value = 0.7251, source = "dji" }
+fuselage_width_ft = { value = 0.2369, source = "estimate: rule" }
+fuselage_height_ft = { value = 0.2222, source = "estimate: rule" }
+tail_type = { value = "none", source = "dji" }
+engine_placement = { value = "arms", source = "dji" }
+landing_gear = { value = "fixed", source = "dji" }
+"#;
+
+    #[test]
+    fn multirotor_entries_are_checked_for_their_layout() {
+        let c = parse(DRONE, Path::new("x.toml")).unwrap();
+        assert!(c.aircraft[0].is_multirotor() && !c.aircraft[0].is_rotorcraft());
+        // A wheelbase longer than the box diagonal leaves no room for the motor pods.
+        let msg = err_of(&DRONE.replace("value = 1.2470", "value = 1.60"));
+        assert!(msg.contains("line 14: field diagonal_wheelbase_ft: entry 1 (mavic3)"), "{msg}");
+        assert!(msg.contains("does not fit the 1.1401 x 0.9285 ft unfolded box"), "{msg}");
+        assert!(msg.contains("expected a wheelbase between 0.8199 and 1.4704 ft"), "{msg}");
+        let msg = err_of(&DRONE.replace("value = 4, source", "value = 6, source"));
+        assert!(msg.contains("field num_engines") && msg.contains("4 (the quadcopter layout)"), "{msg}");
+        let msg = err_of(&DRONE.replace("diagonal_wheelbase_ft = { value = 1.2470, source = \"dji\" }\n", ""));
+        assert!(msg.contains("diagonal_wheelbase_ft") && msg.contains("missing"), "{msg}");
+        let msg = err_of(&DRONE.replace("value = 0.2222", "value = 0.5"));
+        assert!(msg.contains("field fuselage_height_ft") && msg.contains("less than height_ft = 0.3533 ft"), "{msg}");
+    }
+
+    #[test]
+    fn uas_only_keys_are_rejected_elsewhere() {
+        let msg = err_of(&GOOD.replace("\"conventional\"", "\"wingtip-fins\""));
+        assert!(msg.contains("field tail_type") && msg.contains("wingtip fins only for class uas-fixed"), "{msg}");
+        let msg = err_of(&GOOD.replace("value = \"fixed\"", "value = \"none\""));
+        assert!(msg.contains("field landing_gear") && msg.contains("only for classes uas-rotor and uas-fixed"), "{msg}");
+        let fixed_wing_drone = GOOD.replace("class = \"fwse\"", "class = \"uas-fixed\"");
+        let msg = err_of(&fixed_wing_drone);
+        assert!(msg.contains("field tail_type") && msg.contains("wingtip-fins or none for class uas-fixed"), "{msg}");
+    }
 
     fn err_of(text: &str) -> String {
         parse(text, Path::new("models/catalog.toml")).unwrap_err().to_string()

@@ -19,7 +19,8 @@ impl<T> Sourced<T> {
     }
 }
 
-/// Encounter-model class (`3ds_encmdl.csv`).
+/// Airframe class: the encounter-model class of `3ds_encmdl.csv` for the 177 DEGAS types, or
+/// one of the small uncrewed classes added here (not in the DEGAS set).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Class {
@@ -29,8 +30,14 @@ pub enum Class {
     Fwme,
     /// Rotorcraft.
     Rotor,
-    /// Unmanned aircraft.
+    /// Unmanned aircraft (DEGAS class: RQ-1, RQ-4A).
     Uas,
+    /// Small multirotor UAS (quadcopter: body, arms, motor pods, legs, rotor blades).
+    #[serde(rename = "uas-rotor")]
+    UasRotor,
+    /// Small fixed-wing UAS (tailless swept wing with wingtip fins, pusher, no gear).
+    #[serde(rename = "uas-fixed")]
+    UasFixed,
 }
 
 /// Engine type.
@@ -45,6 +52,8 @@ pub enum EngineType {
     Jet,
     /// Turboshaft (rotorcraft, tiltrotor).
     Turboshaft,
+    /// Electric motors (multirotor UAS).
+    Electric,
 }
 
 /// Vertical position of the wing on the fuselage.
@@ -82,6 +91,9 @@ pub enum TailType {
     /// No tail surfaces.
     #[serde(rename = "none")]
     None,
+    /// No horizontal tail; a vertical fin on each wing tip (tailless UAS, class `uas-fixed`).
+    #[serde(rename = "wingtip-fins")]
+    WingtipFins,
 }
 
 /// Where the engines sit.
@@ -111,6 +123,9 @@ pub enum EnginePlacement {
     /// No separately placed engine (helicopters).
     #[serde(rename = "none")]
     None,
+    /// One motor at the end of each arm (multirotor, class `uas-rotor`).
+    #[serde(rename = "arms")]
+    Arms,
 }
 
 /// Landing gear kind.
@@ -121,8 +136,10 @@ pub enum LandingGear {
     Fixed,
     /// Retractable wheels, retracted in the default (in-flight) mesh.
     Retractable,
-    /// Skids (rotorcraft).
+    /// Skids (rotorcraft; multirotor: a foot tube joining the two legs of each side).
     Skids,
+    /// No landing gear (catapult-launched, hook-recovered UAS).
+    None,
 }
 
 /// Wheel arrangement.
@@ -189,9 +206,11 @@ pub struct Entry {
     /// Span of the basic wing (without winglets), ft. Required for fixed wing.
     #[serde(default)]
     pub wingspan_ft: Option<Sourced<f64>>,
-    /// Overall length, ft (rotorcraft: rotors turning).
+    /// Overall length, ft (rotorcraft: rotors turning; multirotor: unfolded, without
+    /// propellers).
     pub length_ft: Sourced<f64>,
-    /// Height on the ground with the gear extended, ft (rotorcraft: overall).
+    /// Height on the ground with the gear extended, ft (rotorcraft: overall; multirotor:
+    /// unfolded, without propellers; no landing gear: bounding-box height in flight).
     pub height_ft: Sourced<f64>,
     /// Reference (gross) wing area, trapezoid tip to tip through the fuselage, ft².
     #[serde(default)]
@@ -200,18 +219,24 @@ pub struct Entry {
     pub fuselage_width_ft: Sourced<f64>,
     /// Maximum fuselage (cabin) height, ft.
     pub fuselage_height_ft: Sourced<f64>,
-    /// Fuselage length without rotors, ft (required for rotorcraft).
+    /// Fuselage length without rotors, ft (required for rotorcraft; multirotor: the central
+    /// body).
     #[serde(default)]
     pub fuselage_length_ft: Option<Sourced<f64>>,
     /// Quarter-chord sweep, deg (negative = forward). Required for fixed wing.
     #[serde(default)]
     pub wing_sweep_deg: Option<Sourced<f64>>,
-    /// Main rotor (or proprotor) diameter, ft.
+    /// Main rotor (or proprotor) diameter, ft; multirotor: the diameter of each rotor
+    /// (propeller).
     #[serde(default)]
     pub rotor_diameter_ft: Option<Sourced<f64>>,
-    /// Blades per main rotor (or proprotor).
+    /// Blades per main rotor (or proprotor, or multirotor propeller).
     #[serde(default)]
     pub main_rotor_blades: Option<Sourced<u32>>,
+    /// Multirotor diagonal wheelbase: distance between the axes of two diagonally opposite
+    /// motors, ft (required for class `uas-rotor`).
+    #[serde(default)]
+    pub diagonal_wheelbase_ft: Option<Sourced<f64>>,
     /// Wing position. Required for fixed wing.
     #[serde(default)]
     pub wing_position: Option<Sourced<WingPosition>>,
@@ -224,7 +249,8 @@ pub struct Entry {
     /// Span including winglets, ft.
     #[serde(default)]
     pub wingspan_with_winglets_ft: Option<Sourced<f64>>,
-    /// Overall width when something outside the wing sets it (V-22 proprotors), ft.
+    /// Overall width when something outside the wing sets it (V-22 proprotors), ft;
+    /// multirotor: the unfolded width without propellers (required for class `uas-rotor`).
     #[serde(default)]
     pub overall_span_ft: Option<Sourced<f64>>,
     /// Overall bounding-box height when it differs from `height_ft` (V-22 in airplane mode), ft.
@@ -280,6 +306,14 @@ impl Entry {
     pub fn is_rotorcraft(&self) -> bool {
         self.class == Class::Rotor
     }
+    /// Multirotor UAS (class `uas-rotor`).
+    pub fn is_multirotor(&self) -> bool {
+        self.class == Class::UasRotor
+    }
+    /// Small fixed-wing UAS (class `uas-fixed`).
+    pub fn is_small_fixed_wing(&self) -> bool {
+        self.class == Class::UasFixed
+    }
     /// Tiltrotor flag.
     pub fn is_tiltrotor(&self) -> bool {
         flag(&self.tiltrotor)
@@ -321,7 +355,8 @@ impl Entry {
         self.engine_installation.as_ref().map(|e| e.value)
     }
     /// Expected bounding-box width, ft: `overall_span_ft`, else the winglet span, else the
-    /// wing span; rotorcraft: the rotor diameter.
+    /// wing span; rotorcraft: the rotor diameter; multirotor: `overall_span_ft` (without
+    /// propellers).
     pub fn expected_span_ft(&self) -> f64 {
         if let Some(o) = &self.overall_span_ft {
             return o.value;
