@@ -15,6 +15,7 @@ mod degas_closed_loop;
 mod degas_dynamics;
 mod degas_guidance;
 mod degas_tables;
+mod drone_visibility;
 mod em_model;
 mod em_pairing;
 mod encounter_files;
