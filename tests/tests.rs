@@ -17,6 +17,7 @@ mod drone_daa;
 mod degas_dynamics;
 mod degas_guidance;
 mod degas_tables;
+mod drone_visibility;
 mod em_model;
 mod em_pairing;
 mod encounter_drone;
