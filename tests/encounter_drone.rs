@@ -198,6 +198,8 @@ fn spec(config: &str, generator: GeneratorKind) -> SetSpec {
         model_dir: None,
         ownship: None,
         intruder: None,
+        roles: None,
+        axes: None,
     }
 }
 

@@ -193,7 +193,10 @@ fn infinite_visual_range_and_custom_fov_round_trip_through_the_normalised_file()
     let again = Experiment::parse(&text, Path::new("experiment.toml")).unwrap();
     assert_eq!(again.to_toml().unwrap(), text);
     let af = vec![["c172".to_string(), "c172".to_string()]; 2];
-    let ids: Vec<String> = seebeseen::study::expand(&exp, &af, &vec![[seebeseen::sim::Role::Pilot; 2]; af.len()]).into_iter().map(|c| c.id).collect();
+    let ids: Vec<String> = seebeseen::study::expand(&exp, &af, &vec![[seebeseen::sim::Role::Pilot; 2]; af.len()])
+        .into_iter()
+        .map(|c| c.id)
+        .collect();
     assert_eq!(ids[..4], ["fw-r3-fov-study", "fw-r3-fov-90-90-20-20", "fw-rinf-fov-study", "fw-rinf-fov-90-90-20-20"]);
 }
 

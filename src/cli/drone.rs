@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use seebeseen::sim::{DaaEquipment, DaaResponse, Role, SensorModel, SensorPreset};
 use seebeseen::study::scenario::load_daa_config;
 
-use super::scenario::choice;
+use super::choice::choice;
 
 /// Default DAIDALUS configuration of the drone's DAA.
 const DEFAULT_DRONE_DAA: &str = "builtin:do365a";
@@ -16,11 +16,12 @@ const DEFAULT_DRONE_DAA: &str = "builtin:do365a";
 #[derive(Debug, clap::Args, serde::Serialize)]
 pub struct DroneArgs {
     /// Ownship role: pilot (crewed: --trigger), daa (a drone's detect and avoid), off.
-    #[arg(long, value_name = "ROLE", default_value_t = Role::Pilot, value_parser = choice::<Role>(Role::NAMES))]
-    own_role: Role,
+    /// Default: daa when the encounter file's class for it is a drone, else pilot.
+    #[arg(long, value_name = "ROLE", value_parser = choice::<Role>(Role::NAMES))]
+    own_role: Option<Role>,
     /// Intruder role (as --own-role).
-    #[arg(long, value_name = "ROLE", default_value_t = Role::Pilot, value_parser = choice::<Role>(Role::NAMES))]
-    int_role: Role,
+    #[arg(long, value_name = "ROLE", value_parser = choice::<Role>(Role::NAMES))]
+    int_role: Option<Role>,
     /// The drone DAA's DAIDALUS configuration: a .conf file or a built-in label.
     #[arg(long, value_name = "FILE.conf", default_value = DEFAULT_DRONE_DAA)]
     drone_daa_config: PathBuf,
@@ -57,9 +58,21 @@ pub struct DroneArgs {
 }
 
 impl DroneArgs {
-    /// [ownship, intruder] roles.
-    pub fn roles(&self) -> [Role; 2] {
-        [self.own_role, self.int_role]
+    /// [ownship, intruder] roles: the flags, else `daa` for an aircraft that `drone` marks as
+    /// flying a drone and `pilot` for the others.
+    pub fn roles(&self, drone: [bool; 2]) -> [Role; 2] {
+        let by_class = |i: usize| if drone[i] { Role::Daa } else { Role::Pilot };
+        [self.own_role.unwrap_or_else(|| by_class(0)), self.int_role.unwrap_or_else(|| by_class(1))]
+    }
+
+    /// The drone DAA's `--drone-daa-config` as given.
+    pub fn daa_config_label(&self) -> String {
+        self.drone_daa_config.display().to_string()
+    }
+
+    /// The drone DAA's alerter (1-based).
+    pub fn alerter(&self) -> usize {
+        self.drone_alerter
     }
 
     /// The sensor: the preset with the flags given.
@@ -74,9 +87,10 @@ impl DroneArgs {
         }
     }
 
-    /// The drone's DAA when a role is `daa` (values checked later by the scenario's rules).
-    pub fn equipment(&self) -> anyhow::Result<Option<DaaEquipment>> {
-        if !self.roles().contains(&Role::Daa) {
+    /// The drone's DAA when one of `roles` is `daa` (values checked later by the scenario's
+    /// rules).
+    pub fn equipment(&self, roles: [Role; 2]) -> anyhow::Result<Option<DaaEquipment>> {
+        if !roles.contains(&Role::Daa) {
             return Ok(None);
         }
         let (full, label) = load_daa_config(Some(&self.drone_daa_config))?;

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod acquire;
+mod choice;
 mod daa;
 mod drone;
 mod encounters;

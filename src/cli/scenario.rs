@@ -6,19 +6,18 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::str::FromStr;
 
 use anyhow::{Context, bail};
-use clap::builder::{PossibleValuesParser, TypedValueParser};
-use seebeseen::acquisition::{Draw, Fov, PostAcquisition, ScanPreset, UnknownName, limits};
+use seebeseen::acquisition::{Draw, Fov, PostAcquisition, ScanPreset, limits};
 use seebeseen::encounter::{read_encounter_file, read_scripted};
 use seebeseen::pilot::PilotMode;
 use seebeseen::sim::{DelayReference, See, SimConfig, SimEncounter, TriggerMode};
-use seebeseen::study::default_airframe;
 use seebeseen::study::scenario::{Scenario as StudyScenario, area_lookup, load_daa_config};
+use seebeseen::study::{default_airframe, is_drone_class};
 use seebeseen::sweep::WeightedEncounter;
 use seebeseen::tables::{AirframeLibrary, LibraryError};
 
+use super::choice::choice;
 use super::drone::DroneArgs;
 
 /// A built-in area-table source.
@@ -39,15 +38,6 @@ impl AreaSourceArg {
             AreaSourceArg::Degas => AirframeLibrary::builtin_degas(),
         }
     }
-}
-
-/// The value parser of a named choice: one of `names` (listed by `--help` and in errors),
-/// parsed by the type's `FromStr`.
-pub fn choice<T>(names: &'static [&'static str]) -> impl TypedValueParser<Value = T>
-where
-    T: FromStr<Err = UnknownName> + Clone + Send + Sync + 'static,
-{
-    PossibleValuesParser::new(names).try_map(|s| s.parse::<T>())
 }
 
 /// The scenario flags shared by `seebeseen run` and `seebeseen trace`.
@@ -136,8 +126,10 @@ pub struct Scenario {
 
 impl Scenario {
     /// The flags as a study scenario, validated by each parameter's rule (an error names the
-    /// flag: `--beta-per-sr-s NaN: expected finite β ≥ 0 sr⁻¹·s⁻¹`).
-    pub fn study_scenario(&self) -> anyhow::Result<StudyScenario> {
+    /// flag: `--beta-per-sr-s NaN: expected finite β ≥ 0 sr⁻¹·s⁻¹`). `drone[i]`: aircraft i
+    /// flies a drone (its default role is `daa`).
+    pub fn study_scenario(&self, drone: [bool; 2]) -> anyhow::Result<StudyScenario> {
+        let roles = self.drone.roles(drone);
         let scenario = StudyScenario {
             visual_range_nmi: self.visual_range_nmi,
             beta_per_sr_s: self.beta_per_sr_s,
@@ -156,8 +148,8 @@ impl Scenario {
             acquisition_draw: self.acquisition_draw,
             trigger: self.trigger,
             seed: self.seed,
-            roles: self.drone.roles(),
-            drone: self.drone.equipment()?,
+            roles,
+            drone: self.drone.equipment(roles)?,
         };
         if let Err(e) = scenario.validate() {
             // Every rule's key is its flag with `-` for `_`.
@@ -227,8 +219,8 @@ pub struct Built {
 
 /// Builds the [`SimConfig`] of a scenario (airframe defaults from the file's classes).
 pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
-    let scenario = sc.study_scenario()?;
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
+    let scenario = sc.study_scenario([0, 1].map(|i| class_of(i).is_some_and(is_drone_class)))?;
     let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
     let int_type = sc.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
     let (daa, daa_label) = load_daa_config(sc.daa_config.as_deref())?;

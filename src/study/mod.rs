@@ -40,7 +40,7 @@ pub use results::{Plan, bootstrap_seed};
 pub use rows::{CONFIGURATION_COLUMNS, ConfigurationRow, ENCOUNTER_COLUMNS, EncounterRow, RowError};
 pub use runner::{Prepared, prepare};
 pub use scenario::Scenario;
-pub use sets::{SetError, default_airframe};
+pub use sets::{SetError, default_airframe, is_drone_class};
 pub use workdir::{RunStats, work_dir};
 
 use std::path::PathBuf;

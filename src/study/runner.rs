@@ -12,11 +12,11 @@ use std::time::Instant;
 use super::StudyError;
 use super::chunks::{Chunk, chunk_path, chunk_ranges};
 use super::experiment::Experiment;
+use super::experiment::SetSpec;
 use super::grid::{Configuration, expand};
 use super::results::{Plan, SetPlan, encounter_row, write_results};
 use super::rows::to_line;
 use super::scenario::{Scenario, daa_config, drone_equipment};
-use super::experiment::SetSpec;
 use super::sets::{ResolvedSet, resolve_set};
 use super::sources::AreaSources;
 use super::workdir::{RunStats, assemble, claim_dir, utc_now, work_dir, write_timing};
@@ -26,9 +26,10 @@ use crate::metrics::WellClearThresholds;
 use crate::sim::{Role, SimConfig, SimEncounter};
 use crate::sweep::{run_mitigated, run_nominal};
 
-/// A set's roles: its `roles` key, else pilots.
-fn set_roles(spec: &SetSpec, _resolved: &ResolvedSet) -> [Role; 2] {
-    spec.roles.unwrap_or_default()
+/// A set's roles: its `roles` key, else `daa` for an aircraft flying the drone model and
+/// `pilot` for the others.
+fn set_roles(spec: &SetSpec, resolved: &ResolvedSet) -> [Role; 2] {
+    spec.roles.unwrap_or_else(|| [0, 1].map(|i| if resolved.flies_drone(i) { Role::Daa } else { Role::Pilot }))
 }
 
 /// One encounter's rows (or failure reasons), one per configuration of its set.

@@ -31,13 +31,18 @@ pub const BUILTIN_ENCOUNTER_CONFIGS: &[(&str, &str)] = &[
 /// when it names a rotorcraft, else `c172`.
 pub fn default_airframe(class: &str) -> &'static str {
     let class = class.to_ascii_lowercase();
-    if class.contains("drone") {
+    if is_drone_class(&class) {
         DEFAULT_DRONE
     } else if class.contains("rotor") {
         DEFAULT_ROTORCRAFT
     } else {
         DEFAULT_FIXED_WING
     }
+}
+
+/// True for an encounter-record class that names a drone (contains "drone", any case).
+pub fn is_drone_class(class: &str) -> bool {
+    class.to_ascii_lowercase().contains("drone")
 }
 
 /// Source of one role: `drone` (built-in drone model), `synthetic` (built-in synthetic model)

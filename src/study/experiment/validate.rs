@@ -254,7 +254,8 @@ impl Experiment {
             .chain(self.axes.keys().into_iter().filter(|k| own.keys().contains(k)).map(str::to_string))
             .next();
             if let Some(k) = clash {
-                let m = format!("`{k}` is set in this set's axes and for the set or in [axes] (contradictory: keep one)");
+                let m =
+                    format!("`{k}` is set in this set's axes and for the set or in [axes] (contradictory: keep one)");
                 return Err(c.err_at(&axes, &k, m));
             }
             // A set's axis replaces the [fixed] value for that set.

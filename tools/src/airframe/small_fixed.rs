@@ -92,14 +92,12 @@ impl Layout {
         let planform = wing.planform(x_le_root, z_wing);
         let hub = P3::new(-len + 0.6 * spinner_len, 0.0, 0.0);
         // Lowest point: the fuselage bottom or the lower propeller blade.
-        let blade_bottom = propeller_blades(hub, d)
-            .iter()
-            .filter_map(Mesh::bounds_ft)
-            .map(|(_, hi)| hi.z)
-            .fold(0.5 * h, f64::max);
+        let blade_bottom =
+            propeller_blades(hub, d).iter().filter_map(Mesh::bounds_ft).map(|(_, hi)| hi.z).fold(0.5 * h, f64::max);
         let tip = planform.stations[1];
         let fins = e.tail_type.value == TailType::WingtipFins;
-        let fin_height = if fins { (tip.z_ft - (blade_bottom - e.height_ft.value)).max(0.3 * tip.chord_ft) } else { 0.0 };
+        let fin_height =
+            if fins { (tip.z_ft - (blade_bottom - e.height_ft.value)).max(0.3 * tip.chord_ft) } else { 0.0 };
         Layout { fuselage, wing, planform, propeller_diameter_ft: d, hub, fin_height_ft: fin_height }
     }
 }

@@ -204,7 +204,8 @@ fn multirotor_estimates(e: &Entry) -> [f64; 3] {
             let a = std::f64::consts::TAU * k as f64 / lay.blades as f64;
             let radial = first * a.cos() + axis.cross(&first) * a.sin();
             let chord = axis.cross(&radial) * 0.99 + axis * 0.14;
-            let area = |from: f64, v: V3| blade_area(radial, chord, lay.blade_radii_ft, lay.blade_chords_ft, 0.1, from, v);
+            let area =
+                |from: f64, v: V3| blade_area(radial, chord, lay.blade_radii_ft, lay.blade_chords_ft, 0.1, from, v);
             blades_top += area(o, V3::z());
             if front > 0.0 {
                 blades_front += area(0.0, V3::x());
@@ -255,11 +256,8 @@ fn small_fixed_estimates(e: &Entry) -> [f64; 3] {
     let n = 2000;
     let dx = (tip_le - f.x_rear_ft).max(0.0) / n as f64;
     let fus_behind_fin: f64 = (0..n).map(|k| f.section(f.x_rear_ft + (k as f64 + 0.5) * dx).hh_ft * dx).sum();
-    let behind_fin = if lay.fin_height_ft > 0.0 {
-        fus_behind_fin + 0.5 * spinner_elevation + blade(0, sr, V3::y())
-    } else {
-        0.0
-    };
+    let behind_fin =
+        if lay.fin_height_ft > 0.0 { fus_behind_fin + 0.5 * spinner_elevation + blade(0, sr, V3::y()) } else { 0.0 };
     let side = fus_side + spinner_elevation + fin_planform + blades(sr, V3::y()) - behind_fin;
     let top = s + fus_top - cr * w + spinner_elevation + blades(sr, V3::z());
     [front, side, top]

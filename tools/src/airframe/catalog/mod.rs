@@ -186,7 +186,8 @@ fn validate(catalog: &Catalog) -> Result<(), Problem> {
             if e.fuselage_length_ft.is_none() {
                 return err("fuselage_length_ft", "missing".into(), "a fuselage length for rotorcraft and multirotors");
             }
-                if let Some((key, problem, expected)) = e.is_multirotor().then(|| multirotor_geometry_problem(e)).flatten() {
+            if let Some((key, problem, expected)) = e.is_multirotor().then(|| multirotor_geometry_problem(e)).flatten()
+            {
                 return err(key, problem, &expected);
             }
             continue;
@@ -227,7 +228,11 @@ fn validate(catalog: &Catalog) -> Result<(), Problem> {
 fn uas_problem(e: &Entry) -> Option<(&'static str, String, &'static str)> {
     let uas = e.is_multirotor() || e.is_small_fixed_wing();
     if e.tail_type.value == TailType::WingtipFins && !e.is_small_fixed_wing() {
-        return Some(("tail_type", "wingtip-fins outside class uas-fixed".into(), "wingtip fins only for class uas-fixed"));
+        return Some((
+            "tail_type",
+            "wingtip-fins outside class uas-fixed".into(),
+            "wingtip fins only for class uas-fixed",
+        ));
     }
     if e.engine_placement.value == EnginePlacement::Arms && !e.is_multirotor() {
         return Some(("engine_placement", "arms outside class uas-rotor".into(), "arms only for class uas-rotor"));
@@ -240,7 +245,11 @@ fn uas_problem(e: &Entry) -> Option<(&'static str, String, &'static str)> {
         ));
     }
     if e.diagonal_wheelbase_ft.is_some() && !e.is_multirotor() {
-        return Some(("diagonal_wheelbase_ft", "given outside class uas-rotor".into(), "a wheelbase only for multirotors"));
+        return Some((
+            "diagonal_wheelbase_ft",
+            "given outside class uas-rotor".into(),
+            "a wheelbase only for multirotors",
+        ));
     }
     if e.is_multirotor() {
         if e.num_engines.value != 4 {
@@ -253,18 +262,30 @@ fn uas_problem(e: &Entry) -> Option<(&'static str, String, &'static str)> {
             return Some(("tail_type", "not none".into(), "none for class uas-rotor"));
         }
         if !matches!(e.landing_gear.value, LandingGear::Fixed | LandingGear::Skids) {
-            return Some(("landing_gear", "neither fixed nor skids".into(), "fixed (four legs) or skids for class uas-rotor"));
+            return Some((
+                "landing_gear",
+                "neither fixed nor skids".into(),
+                "fixed (four legs) or skids for class uas-rotor",
+            ));
         }
         if e.diagonal_wheelbase_ft.is_none() {
             return Some(("diagonal_wheelbase_ft", "missing".into(), "a diagonal wheelbase for class uas-rotor"));
         }
         if e.overall_span_ft.is_none() {
-            return Some(("overall_span_ft", "missing".into(), "the unfolded width without propellers for class uas-rotor"));
+            return Some((
+                "overall_span_ft",
+                "missing".into(),
+                "the unfolded width without propellers for class uas-rotor",
+            ));
         }
     }
     if e.is_small_fixed_wing() {
         if !matches!(e.tail_type.value, TailType::WingtipFins | TailType::None) {
-            return Some(("tail_type", "a tail this class does not build".into(), "wingtip-fins or none for class uas-fixed"));
+            return Some((
+                "tail_type",
+                "a tail this class does not build".into(),
+                "wingtip-fins or none for class uas-fixed",
+            ));
         }
         if e.landing_gear.value != LandingGear::None {
             return Some(("landing_gear", "not none".into(), "none for class uas-fixed"));
@@ -433,7 +454,10 @@ landing_gear = { value = "fixed", source = "dji" }
         let msg = err_of(&GOOD.replace("\"conventional\"", "\"wingtip-fins\""));
         assert!(msg.contains("field tail_type") && msg.contains("wingtip fins only for class uas-fixed"), "{msg}");
         let msg = err_of(&GOOD.replace("value = \"fixed\"", "value = \"none\""));
-        assert!(msg.contains("field landing_gear") && msg.contains("only for classes uas-rotor and uas-fixed"), "{msg}");
+        assert!(
+            msg.contains("field landing_gear") && msg.contains("only for classes uas-rotor and uas-fixed"),
+            "{msg}"
+        );
         let fixed_wing_drone = GOOD.replace("class = \"fwse\"", "class = \"uas-fixed\"");
         let msg = err_of(&fixed_wing_drone);
         assert!(msg.contains("field tail_type") && msg.contains("wingtip-fins or none for class uas-fixed"), "{msg}");
