@@ -134,7 +134,7 @@ fn trace_cli_writes_both_runs_at_10_hz() {
     assert_eq!(
         header,
         "run,t_s,own_n_ft,own_e_ft,own_h_ft,own_psi_deg,int_n_ft,int_e_ft,int_h_ft,int_psi_deg,range_ft,\
-         own_in_view,int_in_view,own_acquired,int_acquired,own_maneuvering,int_maneuvering"
+         own_in_view,int_in_view,own_acquired,int_acquired,own_maneuvering,int_maneuvering,own_alerting,int_alerting"
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     let nominal = rows.iter().filter(|r| r[0] == "nominal").count();

@@ -28,7 +28,7 @@ pub struct Args {
 
 /// Columns of `trace.csv` (docs/simulation.md, "CLI: `seebeseen trace`").
 pub const TRACE_COLUMNS: &str = "run,t_s,own_n_ft,own_e_ft,own_h_ft,own_psi_deg,int_n_ft,int_e_ft,int_h_ft,int_psi_deg,\
-range_ft,own_in_view,int_in_view,own_acquired,int_acquired,own_maneuvering,int_maneuvering";
+range_ft,own_in_view,int_in_view,own_acquired,int_acquired,own_maneuvering,int_maneuvering,own_alerting,int_alerting";
 
 fn row(out: &mut String, run: &str, r: &StepRecord) {
     let [o, i] = &r.aircraft;
@@ -38,7 +38,7 @@ fn row(out: &mut String, run: &str, r: &StepRecord) {
     let obs = |a: &seebeseen::sim::AircraftStep| a.observer.unwrap_or_default();
     let _ = writeln!(
         out,
-        "{run},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        "{run},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
         r.t_s,
         o.state.n_ft,
         o.state.e_ft,
@@ -55,6 +55,8 @@ fn row(out: &mut String, run: &str, r: &StepRecord) {
         b(obs(i).tracking),
         b(o.maneuver_flag),
         b(i.maneuver_flag),
+        b(o.avoid_flag),
+        b(i.avoid_flag),
     );
 }
 

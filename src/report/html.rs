@@ -8,58 +8,10 @@ use std::fmt::Write as _;
 
 use super::drone_requirement::DroneRequirement;
 use super::figures::{FigureFile, FigureSet, ValueTable, num};
+use super::markup::{base64, ci, escape, prob, ratio};
 use super::paper_gap::{self, PaperGap};
 use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
-
-/// Escapes text for HTML element content and attribute values.
-pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            _ => out.push(c),
-        }
-    }
-    out
-}
-
-/// Standard base64 (RFC 4648 §4, with `=` padding).
-pub fn base64(bytes: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = [chunk[0], *chunk.get(1).unwrap_or(&0), *chunk.get(2).unwrap_or(&0)];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        for k in 0..4 {
-            if k <= chunk.len() {
-                out.push(A[((n >> (18 - 6 * k)) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
-}
-
-/// A ratio with 4 significant decimals, `–` when undefined.
-pub fn ratio(v: f64) -> String {
-    if v.is_finite() { format!("{v:.4}") } else { "–".into() }
-}
-
-/// A small probability in scientific notation, `–` when undefined.
-pub fn prob(v: f64) -> String {
-    if v.is_finite() { format!("{v:.3e}") } else { "–".into() }
-}
-
-/// `[lo, hi]` with [`ratio`].
-pub fn ci(lo: f64, hi: f64) -> String {
-    format!("[{}, {}]", ratio(lo), ratio(hi))
-}
 
 const STYLE: &str = "body{font-family:'DejaVu Sans',Verdana,sans-serif;max-width:1560px;margin:1.5em auto;\
 padding:0 1em;color:#222}h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}\

@@ -21,6 +21,7 @@ use std::path::{Path, PathBuf};
 pub mod drone_requirement;
 pub mod figures;
 pub mod html;
+pub mod markup;
 pub mod paper_gap;
 pub mod plot;
 pub mod results;
@@ -72,7 +73,10 @@ pub fn write_report(dir: &Path) -> Result<ReportFiles, ReportError> {
     let all = ResultsDir::read(dir)?;
     // The study's sections are about crewed–crewed see and be seen; drone configurations have
     // their own section.
-    let results = ResultsDir { configurations: all.configurations.iter().filter(|c| !c.has_daa()).cloned().collect(), ..all.clone() };
+    let results = ResultsDir {
+        configurations: all.configurations.iter().filter(|c| !c.has_daa()).cloned().collect(),
+        ..all.clone()
+    };
     let figures = figures::write_figures(&results, &dir.join("figures"))?;
     let mut pngs = Vec::with_capacity(figures.figures.len());
     for f in &figures.figures {

@@ -3,12 +3,12 @@
 
 use std::fmt::Write as _;
 
-use super::figures::{FigureSet, num};
-use super::html::{ci, prob, ratio};
-use super::paper_gap::{self, PaperGap};
-use super::results::ResultsDir;
 use super::drone_requirement::DroneRequirement;
 use super::figures::FigureFile;
+use super::figures::{FigureSet, num};
+use super::markup::{ci, prob, ratio};
+use super::paper_gap::{self, PaperGap};
+use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
 
 /// Renders `summary.md`. Figure paths are relative to the results directory.

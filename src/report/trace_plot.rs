@@ -2,7 +2,8 @@
 //! rows then mitigated rows) as a two-panel PNG: plan view (east ft → x, north ft → y, equal scale)
 //! with both tracks, and altitude (ft) vs time (s). Nominal runs dashed, mitigated solid; ownship
 //! blue, intruder vermillion; markers at each pilot's first acquisition, each aircraft's first
-//! maneuver (mitigated run) and the closest point of approach of each run.
+//! DAIDALUS alert and first maneuver (mitigated run) and the closest point of approach of each
+//! run.
 
 use std::path::Path;
 
@@ -42,9 +43,15 @@ pub struct TraceRow {
     pub own_maneuvering: bool,
     /// Intruder flies an avoidance maneuver.
     pub int_maneuvering: bool,
+    /// Ownship's filtered DAIDALUS alert is above 0 (a drone's: on its sensor's track); false
+    /// when the file has no `own_alerting` column.
+    pub own_alerting: bool,
+    /// Intruder's, as `own_alerting`.
+    pub int_alerting: bool,
 }
 
-/// Reads `trace.csv` (columns by name; `run` ∈ {nominal, mitigated}).
+/// Reads `trace.csv` (columns by name; `run` ∈ {nominal, mitigated}; `own_alerting` and
+/// `int_alerting` optional).
 pub fn read(trace_csv: &Path) -> Result<Vec<TraceRow>, ResultsError> {
     let t = Table::read(trace_csv)?;
     let names = [
@@ -63,6 +70,7 @@ pub fn read(trace_csv: &Path) -> Result<Vec<TraceRow>, ResultsError> {
         "int_maneuvering",
     ];
     let c: Vec<usize> = names.iter().map(|n| t.col(n)).collect::<Result<_, _>>()?;
+    let alerting = [t.col("own_alerting").ok(), t.col("int_alerting").ok()];
     let mut out = Vec::with_capacity(t.rows.len());
     for (line, row) in &t.rows {
         let l = *line;
@@ -85,6 +93,8 @@ pub fn read(trace_csv: &Path) -> Result<Vec<TraceRow>, ResultsError> {
             int_acquired: t.bool_at(l, row, c[10])?,
             own_maneuvering: t.bool_at(l, row, c[11])?,
             int_maneuvering: t.bool_at(l, row, c[12])?,
+            own_alerting: alerting[0].map_or(Ok(false), |k| t.bool_at(l, row, k))?,
+            int_alerting: alerting[1].map_or(Ok(false), |k| t.bool_at(l, row, k))?,
         });
     }
     Ok(out)
@@ -110,8 +120,8 @@ pub fn write(trace_csv: &Path, png: &Path) -> Result<(), TracePlotError> {
 pub fn figure(rows: &[TraceRow], source: &str) -> Figure {
     let mut plan = Vec::new();
     let mut alt = Vec::new();
-    let mut events_plan: [Vec<(f64, f64)>; 3] = Default::default();
-    let mut events_alt: [Vec<(f64, f64)>; 3] = Default::default();
+    let mut events_plan: [Vec<(f64, f64)>; 4] = Default::default();
+    let mut events_alt: [Vec<(f64, f64)>; 4] = Default::default();
     for mitigated in [false, true] {
         let run: Vec<&TraceRow> = rows.iter().filter(|r| r.mitigated == mitigated).collect();
         if run.is_empty() {
@@ -132,6 +142,7 @@ pub fn figure(rows: &[TraceRow], source: &str) -> Figure {
             alt.push(series(run.iter().map(|r| (r.t_s, pos(r)[2])).collect()));
             let acquired = |r: &TraceRow| if k == 0 { r.own_acquired } else { r.int_acquired };
             let maneuver = |r: &TraceRow| if k == 0 { r.own_maneuvering } else { r.int_maneuvering };
+            let alerting = |r: &TraceRow| if k == 0 { r.own_alerting } else { r.int_alerting };
             // Acquisition is shared by both runs until the first maneuver: mark it on the nominal
             // run only when the mitigated run is absent.
             let has_mitigated = rows.iter().any(|r| r.mitigated);
@@ -142,9 +153,11 @@ pub fn figure(rows: &[TraceRow], source: &str) -> Figure {
                 }
             }
             if mitigated {
-                if let Some(r) = run.iter().find(|r| maneuver(r)) {
-                    events_plan[1].push((pos(r)[1], pos(r)[0]));
-                    events_alt[1].push((r.t_s, pos(r)[2]));
+                for (e, hit) in [(1, &maneuver as &dyn Fn(&TraceRow) -> bool), (3, &alerting)] {
+                    if let Some(r) = run.iter().find(|r| hit(r)) {
+                        events_plan[e].push((pos(r)[1], pos(r)[0]));
+                        events_alt[e].push((r.t_s, pos(r)[2]));
+                    }
                 }
             }
         }
@@ -157,8 +170,12 @@ pub fn figure(rows: &[TraceRow], source: &str) -> Figure {
             }
         }
     }
-    let markers =
-        [("first acquisition", Marker::Triangle, 2), ("first maneuver", Marker::Square, 3), ("CPA", Marker::Cross, 7)];
+    let markers = [
+        ("first acquisition", Marker::Triangle, 2),
+        ("first maneuver", Marker::Square, 3),
+        ("CPA", Marker::Cross, 7),
+        ("first alert", Marker::Circle, 4),
+    ];
     for (k, (name, marker, color)) in markers.iter().enumerate() {
         plan.push(XySeries::scatter(*name, std::mem::take(&mut events_plan[k]), *marker, *color));
         alt.push(XySeries::scatter(*name, std::mem::take(&mut events_alt[k]), *marker, *color));

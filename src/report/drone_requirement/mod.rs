@@ -114,8 +114,11 @@ pub fn analyse(configs: &[ConfigurationRow], constants: RequirementSpec) -> Opti
         .iter()
         .filter(|r| r.has_daa())
         .map(|r| {
-            let (drone, crewed) =
-                if r.drone_is_ownship() { (r.ownship.clone(), r.intruder.clone()) } else { (r.intruder.clone(), r.ownship.clone()) };
+            let (drone, crewed) = if r.drone_is_ownship() {
+                (r.ownship.clone(), r.intruder.clone())
+            } else {
+                (r.intruder.clone(), r.ownship.clone())
+            };
             let baseline = configs
                 .iter()
                 .find(|b| {
@@ -137,9 +140,8 @@ pub fn analyse(configs: &[ConfigurationRow], constants: RequirementSpec) -> Opti
             let p = c.p_mac_given_nmac_drone;
             let p_mac = p.map(|q| (r.rr * q, r.rr_ci_lo * q, r.rr_ci_hi * q));
             let high = p[0].max(p[1]);
-            let meets_sbs = baseline.as_ref().map_or([false; 2], |b| {
-                [r.rr * high <= b.p_mac.0, r.rr_ci_hi * high <= b.p_mac.1]
-            });
+            let meets_sbs =
+                baseline.as_ref().map_or([false; 2], |b| [r.rr * high <= b.p_mac.0, r.rr_ci_hi * high <= b.p_mac.1]);
             DroneRow {
                 config_id: r.config_id.clone(),
                 encounter_set: r.encounter_set.clone(),
@@ -164,6 +166,9 @@ pub fn analyse(configs: &[ConfigurationRow], constants: RequirementSpec) -> Opti
     Some(DroneRequirement { constants, rows, smallest_range, largest_delay })
 }
 
+/// Whether a row meets a criterion: [by the point estimate, by the bounds].
+type Meets = fn(&DroneRow) -> [bool; 2];
+
 /// The requirements: per (set, drone, delay) the smallest range, per (set, drone, range) the
 /// largest delay, that meet each criterion (NaN comparisons never meet).
 fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
@@ -171,8 +176,7 @@ fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
     let (mut by_range, mut by_delay) = (Vec::new(), Vec::new());
     for (set, drone) in groups {
         let of: Vec<&DroneRow> = rows.iter().filter(|r| r.encounter_set == set && r.drone == drone).collect();
-        let criteria: [(&'static str, fn(&DroneRow) -> [bool; 2]); 2] =
-            [("astm", |r| r.meets_astm), ("sbs", |r| r.meets_sbs)];
+        let criteria: [(&'static str, Meets); 2] = [("astm", |r| r.meets_astm), ("sbs", |r| r.meets_sbs)];
         for (criterion, meets) in criteria {
             let pick = |rows: &[&&DroneRow], key: fn(&DroneRow) -> f64, largest: bool, which: usize| {
                 let ok = rows.iter().filter(|r| meets(r)[which]).map(|r| key(r)).filter(|v| !v.is_nan());
@@ -239,10 +243,10 @@ pub fn figure(req: &DroneRequirement) -> Figure {
                 vec![(x0, req.constants.rr_limit), (x1, req.constants.rr_limit)],
             ));
             if let Some(b) = rows.iter().find_map(|r| r.baseline.as_ref()) {
-                series.push(XySeries::reference(format!("see and be seen RR 95 % CI ({})", b.config_id), vec![
-                    (x0, b.rr.1),
-                    (x1, b.rr.1),
-                ]));
+                series.push(XySeries::reference(
+                    format!("see and be seen RR 95 % CI ({})", b.config_id),
+                    vec![(x0, b.rr.1), (x1, b.rr.1)],
+                ));
                 series.push(XySeries::reference(String::new(), vec![(x0, b.rr.2), (x1, b.rr.2)]));
             }
             Chart::Xy(XyChart {

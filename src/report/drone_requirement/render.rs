@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use super::{DroneRequirement, Threshold};
 use crate::report::figures::{FigureFile, num};
-use crate::report::html::{base64, ci, escape, prob, ratio};
+use crate::report::markup::{base64, ci, escape, prob, ratio};
 
 fn yes_no(b: bool) -> &'static str {
     if b { "yes" } else { "no" }
@@ -83,13 +83,14 @@ pub fn html(h: &mut String, d: &DroneRequirement, fig: &FigureFile, png: &[u8]) 
          <th>(b) point / bounds</th></tr>"
     );
     for r in &d.rows {
-        let (base_id, base_rr, base_p) = r.baseline.as_ref().map_or(("–".to_string(), "–".into(), "–".into()), |b| {
-            (
-                escape(&b.config_id),
-                format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)),
-                format!("{} {}", prob(b.p_mac.0), ci(b.p_mac.1, b.p_mac.2)),
-            )
-        });
+        let (base_id, base_rr, base_p) =
+            r.baseline.as_ref().map_or(("–".to_string(), "–".into(), "–".into()), |b| {
+                (
+                    escape(&b.config_id),
+                    format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)),
+                    format!("{} {}", prob(b.p_mac.0), ci(b.p_mac.1, b.p_mac.2)),
+                )
+            });
         let _ = writeln!(
             h,
             "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td><td>{}</td><td>{}</td><td>{}</td>\
@@ -142,10 +143,13 @@ pub fn markdown(s: &mut String, d: &DroneRequirement, fig: &FigureFile) {
         s.push('\n');
     }
     let _ = writeln!(s, "![{}](figures/{}.png)\n", fig.title, fig.id);
-    s.push_str("| configuration | sensor range (nmi) | delay (s) | RR | RR 95 % CI | P(MAC) | baseline RR | (a) | (b) |\n");
+    s.push_str(
+        "| configuration | sensor range (nmi) | delay (s) | RR | RR 95 % CI | P(MAC) | baseline RR | (a) | (b) |\n",
+    );
     s.push_str("|---|---|---|---|---|---|---|---|---|\n");
     for r in &d.rows {
-        let base = r.baseline.as_ref().map_or("–".to_string(), |b| format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)));
+        let base =
+            r.baseline.as_ref().map_or("–".to_string(), |b| format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)));
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {} | {base} | {} / {} | {} / {} |",

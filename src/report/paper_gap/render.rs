@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::super::html::escape;
+use super::super::markup::escape;
 use super::super::results::ResultsDir;
 use super::tables::{self, TextTable};
 use super::{PAPER_GAP_SWEEP, PaperGap};

@@ -3,7 +3,7 @@
 //! Text in backticks is code (the HTML writer turns it into `<code>`).
 
 use super::super::figures::{distinct, num};
-use super::super::html::ratio;
+use super::super::markup::ratio;
 use super::super::results::{ConfigurationRow, ResultsDir};
 use super::combos::{Combination, Inside, Verdict, mean_text};
 use super::effects::Effect;
