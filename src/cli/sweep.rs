@@ -1,4 +1,5 @@
-//! `seebeseen sweep EXPERIMENT.toml --out DIR [--shard I/N] [--threads T] [--no-report] [--quiet]`:
+//! `seebeseen sweep EXPERIMENT.toml --out DIR [--shard I/N] [--threads T] [--no-report] [--quiet]
+//! [--encounters-per-set N]`:
 //! runs (or resumes) an experiment into a results directory (docs/study.md, "Results directory";
 //! sharding: docs/cluster.md, "The contract").
 
@@ -30,6 +31,9 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Encounters per set, replacing every set's `count` (a first look at a large experiment).
+    #[arg(long, value_name = "N")]
+    encounters_per_set: Option<u64>,
 }
 
 /// Parses `--shard I/N` (0-based, [`Shard::parse`]); shared by `sweep`, `study` and
@@ -104,7 +108,12 @@ pub fn execute(
 
 /// Runs `seebeseen sweep`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let exp = Experiment::read(&args.experiment)?;
+    let mut exp = Experiment::read(&args.experiment)?;
+    match args.encounters_per_set {
+        Some(0) => anyhow::bail!("--encounters-per-set 0: expected at least 1 encounter per set"),
+        Some(n) => exp.encounter_sets.iter_mut().for_each(|s| s.count = n),
+        None => {}
+    }
     let shard = shard_or_slurm(args.shard.as_deref())?;
     execute(&exp, &args.experiment, &args.out, shard, args.threads, args.no_report, args.quiet)
 }
