@@ -16,6 +16,10 @@
 //!   `nominal_observers` (+ two Andrews observers), `nominal_track` (dynamics + looks + raw
 //!   alerts of both aircraft), `mitigated_scratch` (the full mitigated loop), `mitigated_on_track`
 //!   (the mitigated run reusing the track).
+//! * drone against crewed on the same encounters: `sweep_drone` (1 / 2 threads, as `sweep`) and
+//!   `mitigated_drone_scratch` (as `mitigated_scratch`) with the ownship a `mavic3` drone with
+//!   the default DAA (`builtin:do365a` alerter 2, radar sensor 2 nmi, remote pilot 10 s) and
+//!   the intruder a crewed pilot looking at the drone's table.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -28,8 +32,8 @@ use seebeseen::look::{AreaLookup, PoleRows};
 use seebeseen::metrics::WellClearThresholds;
 use seebeseen::pilot::{PilotConfig, PilotParams, Trigger};
 use seebeseen::sim::{
-    NominalTrack, RunMode, RunPlan, See, SimConfig, SimEncounter, StepRecord, TriggerMode, VisualSetup, run,
-    run_planned,
+    DaaEquipment, NominalTrack, Role, RunMode, RunPlan, See, SensorModel, SensorPreset, SimConfig, SimEncounter,
+    StepRecord, TriggerMode, VisualSetup, run, run_planned,
 };
 use seebeseen::sweep::{WeightedEncounter, run_all, run_encounter_unshared, run_mitigated, run_nominal};
 use seebeseen::tables::{AirframeLibrary, AreaTable, AzElGrid};
@@ -41,11 +45,16 @@ fn main() {
 }
 
 fn area() -> Arc<AreaLookup> {
-    match AirframeLibrary::builtin().ok().and_then(|lib| lib.get("c172").ok().cloned()) {
+    area_of("c172", 150.0)
+}
+
+/// The built-in table of `icao`, or a uniform table of `fallback_ft2` without the library.
+fn area_of(icao: &str, fallback_ft2: f64) -> Arc<AreaLookup> {
+    match AirframeLibrary::builtin().ok().and_then(|lib| lib.get(icao).ok().cloned()) {
         Some(t) => Arc::new(AreaLookup::new(&t, PoleRows::RowMean)),
         None => {
             let g = AzElGrid::default();
-            let t = AreaTable::new(g, g.cells().map(|_| 150.0).collect()).expect("table");
+            let t = AreaTable::new(g, g.cells().map(|_| fallback_ft2).collect()).expect("table");
             Arc::new(AreaLookup::new(&t, PoleRows::RowMean))
         }
     }
@@ -68,6 +77,20 @@ fn study_config(r_nmi: f64, beta: f64, scan: &str, visual: bool) -> SimConfig {
             Some(VisualSetup { observer: observer.clone(), target_area: a.clone() }),
             Some(VisualSetup { observer, target_area: a }),
         ];
+    }
+    cfg
+}
+
+/// [`study_config`] with the ownship a `mavic3` drone with the default DAA and the intruder
+/// a crewed pilot who looks at the drone.
+fn drone_config() -> SimConfig {
+    let mut cfg = study_config(3.0, 8500.0, "weighted", true);
+    let daa = DaaConfig::builtin_do365a().with_only_alerter(2).expect("alerter 2");
+    cfg.roles = [Role::Daa, Role::Pilot];
+    cfg.drone = Some(Arc::new(DaaEquipment::remote_pilot(Arc::new(daa), SensorModel::preset(SensorPreset::Radar))));
+    cfg.visual[0] = None;
+    if let Some(v) = cfg.visual[1].as_mut() {
+        v.target_area = area_of("mavic3", 0.3);
     }
     cfg
 }
@@ -197,4 +220,18 @@ fn mitigated_on_fresh_track(b: divan::Bencher) {
     b.counter(ItemsCount::new(N))
         .with_inputs(|| tracks.clone())
         .bench_local_values(|tracks| mitigated_steps(&cfg, &encs, &tracks));
+}
+
+#[divan::bench(args = [1, 2], sample_count = 5)]
+fn sweep_drone(b: divan::Bencher, threads: usize) {
+    let (cfg, encs) = (drone_config(), encounters());
+    let pool = pool(threads);
+    b.counter(ItemsCount::new(N))
+        .bench(|| pool.install(|| run_all(&cfg, &encs, WellClearThresholds::DEFAULT, || {})).outcomes.len());
+}
+
+#[divan::bench(sample_count = 5)]
+fn mitigated_drone_scratch(b: divan::Bencher) {
+    let (cfg, encs) = (drone_config(), encounters());
+    b.counter(ItemsCount::new(N)).bench(|| fly_all(&cfg, &encs, RunMode::Mitigated));
 }
