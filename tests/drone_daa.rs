@@ -68,7 +68,11 @@ fn rr(cfg: &SimConfig, encs: &[WeightedEncounter]) -> (f64, f64, usize) {
         .iter()
         .map(|e| {
             let o = run_encounter(cfg, e, th).expect("run");
-            PairedOutcome { weight: o.weight, mitigated: o.mitigated.outcome.common.nmac, nominal: o.nominal.outcome.common.nmac }
+            PairedOutcome {
+                weight: o.weight,
+                mitigated: o.mitigated.outcome.common.nmac,
+                nominal: o.nominal.outcome.common.nmac,
+            }
         })
         .collect();
     let r = risk_ratio(&pairs).expect("some NMACs");
@@ -146,4 +150,3 @@ fn a_daa_role_without_equipment_is_an_error() {
     let err = run_encounter(&cfg, e, WellClearThresholds::DEFAULT).unwrap_err();
     assert_eq!(err, SimError::NoDaaEquipment { aircraft: 0 });
 }
-

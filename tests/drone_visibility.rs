@@ -52,7 +52,8 @@ fn approach() -> (Vec<(Look, f64)>, f64) {
     let drone = AreaLookup::new(lib.get("mavic3").expect("mavic3 in the built-in library"), PoleRows::RowMean);
     let (v_own, v_drone) = (OWN_KT * FTPS_PER_KT, DRONE_KT * FTPS_PER_KT);
     let v = v_own + v_drone;
-    // Whole steps from the start to τ = 12 s: the start is the first step boundary beyond 6 nmi.
+    // Whole steps from the start to τ = 12 s: the start is the first step boundary at or beyond
+    // 6 nmi (6 nmi itself, to rounding, at 120 kt).
     let steps = ((START_NMI * FT_PER_NMI / v - TAU_END_S) / DT_S).ceil() as usize;
     let r0 = v * (TAU_END_S + DT_S * steps as f64);
     let z = -1000.0;
@@ -94,10 +95,13 @@ fn probabilities(looks: &[(Look, f64)], dlim_arcmin: f64) -> (f64, f64, u64) {
 #[test]
 fn a_pilot_does_not_see_a_mavic_head_on_by_12_s_to_go() {
     let lib = AirframeLibrary::builtin().expect("built-in tables");
-    assert!(lib.get("mavic3").is_ok() && lib.get("c172").is_ok(), "both tables of `run --ownship mavic3 --intruder c172`");
+    assert!(
+        lib.get("mavic3").is_ok() && lib.get("c172").is_ok(),
+        "both tables of `run --ownship mavic3 --intruder c172`"
+    );
     assert_eq!(lib.len(), 180, "the 177 DEGAS types and the 3 small UAS");
     let (looks, r0) = approach();
-    assert!(r0 > START_NMI * FT_PER_NMI && r0 < START_NMI * FT_PER_NMI + 25.0);
+    assert!(r0 > START_NMI * FT_PER_NMI - 1e-6 && r0 < START_NMI * FT_PER_NMI + 25.0, "start range {r0} ft");
     // Nose-on and dead ahead at every step; the table's front cell.
     let v = (OWN_KT + DRONE_KT) * FTPS_PER_KT;
     for (look, a) in &looks {
@@ -112,7 +116,10 @@ fn a_pilot_does_not_see_a_mavic_head_on_by_12_s_to_go() {
 
     // Full model: the drone stays beyond RLIM until well inside 12 s to go.
     let rlim_ft = Hazard::new(config(1.0).hazard).unwrap().rlim_ft(a_ft2);
-    eprintln!("mavic3 head-on: A = {a_ft2} ft², RLIM = {rlim_ft:.0} ft = {:.1} s before collision at 120 kt", rlim_ft / v);
+    eprintln!(
+        "mavic3 head-on: A = {a_ft2} ft², RLIM = {rlim_ft:.0} ft = {:.1} s before collision at 120 kt",
+        rlim_ft / v
+    );
     assert!(rlim_ft < v * TAU_END_S);
     let (closed, sim, hits) = probabilities(&looks, 1.0);
     eprintln!("DLIM 1′ (Andrews): P(12 s) closed form {closed:.6}, simulation {sim:.6} ({hits} of {RUNS} runs)");
