@@ -91,6 +91,10 @@ pub struct Threshold {
     pub by_point: Option<f64>,
     /// The value meeting it by the 95 % bounds.
     pub by_bounds: Option<f64>,
+    /// The grid's end on the easy side: the smallest range run (a range requirement) or the
+    /// largest delay run (a delay requirement). A threshold there is only a bound: the true
+    /// requirement may lie beyond the grid.
+    pub grid_edge: f64,
 }
 
 /// Everything the section shows.
@@ -185,6 +189,7 @@ fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
             for delay in sorted_values(of.iter().map(|r| r.daa_delay_s)) {
                 let at: Vec<&&DroneRow> = of.iter().filter(|r| r.daa_delay_s == delay).collect();
                 let range = |r: &DroneRow| r.sensor_range_nmi;
+                let grid_edge = at.iter().map(|r| range(r)).fold(f64::INFINITY, f64::min);
                 by_range.push(Threshold {
                     encounter_set: set.clone(),
                     drone: drone.clone(),
@@ -192,11 +197,13 @@ fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
                     criterion,
                     by_point: pick(&at, range, false, 0),
                     by_bounds: pick(&at, range, false, 1),
+                    grid_edge,
                 });
             }
             for range_nmi in sorted_values(of.iter().map(|r| r.sensor_range_nmi)) {
                 let at: Vec<&&DroneRow> = of.iter().filter(|r| r.sensor_range_nmi == range_nmi).collect();
                 let delay = |r: &DroneRow| r.daa_delay_s;
+                let grid_edge = at.iter().map(|r| delay(r)).fold(f64::NEG_INFINITY, f64::max);
                 by_delay.push(Threshold {
                     encounter_set: set.clone(),
                     drone: drone.clone(),
@@ -204,6 +211,7 @@ fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
                     criterion,
                     by_point: pick(&at, delay, true, 0),
                     by_bounds: pick(&at, delay, true, 1),
+                    grid_edge,
                 });
             }
         }

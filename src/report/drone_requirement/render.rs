@@ -10,8 +10,16 @@ fn yes_no(b: bool) -> &'static str {
     if b { "yes" } else { "no" }
 }
 
-fn value(v: Option<f64>, unit: &str) -> String {
-    v.map_or_else(|| "none run".to_string(), |v| format!("{} {unit}", num(v)))
+/// A threshold of `t` as shown: "not met" when no value run meets it; at the grid's end a
+/// bound (`≤ 0.5 nmi`, `≥ 15 s`), and a zero range as "no DAA surveillance".
+fn value(t: &Threshold, v: Option<f64>, unit: &str) -> String {
+    let range = unit == "nmi";
+    match v {
+        None => "not met in the grid".into(),
+        Some(v) if range && v == 0.0 => "0 nmi (no DAA surveillance)".into(),
+        Some(v) if v == t.grid_edge => format!("{} {} {unit} (grid end)", if range { "≤" } else { "≥" }, num(v)),
+        Some(v) => format!("{} {unit}", num(v)),
+    }
 }
 
 fn criterion(c: &str) -> &'static str {
@@ -27,7 +35,8 @@ fn intro(d: &DroneRequirement) -> String {
          (a) ASTM F3442: RR ≤ {rr}. (b) See-and-be-seen equivalence: RR × P(MAC|NMAC)<sub>drone</sub> ≤ \
          RR<sub>sbs</sub> × {pc}, with P(MAC|NMAC)<sub>drone</sub> = {p0} (the larger of {p0} and {p1}). Each is judged by \
          the point estimates and by the 95 % bounds (drone upper bound against baseline lower bound); \
-         the thresholds are the smallest sensor range and the largest delay that pass.",
+         the thresholds are the smallest sensor range and the largest delay run that pass (at the \
+         grid's end only a bound: the requirement may lie beyond it).",
         rr = c.rr_limit,
         pc = c.p_mac_given_nmac_crewed,
         p0 = c.p_mac_given_nmac_drone[0].max(c.p_mac_given_nmac_drone[1]),
@@ -45,8 +54,8 @@ fn threshold_rows(h: &mut String, ts: &[Threshold], at_unit: &str, unit: &str) {
             escape(&t.drone),
             num(t.at),
             criterion(t.criterion),
-            value(t.by_point, unit),
-            value(t.by_bounds, unit)
+            value(t, t.by_point, unit),
+            value(t, t.by_bounds, unit)
         );
     }
 }
@@ -136,8 +145,8 @@ pub fn markdown(s: &mut String, d: &DroneRequirement, fig: &FigureFile) {
                 t.drone,
                 num(t.at),
                 criterion(t.criterion),
-                value(t.by_point, unit),
-                value(t.by_bounds, unit)
+                value(t, t.by_point, unit),
+                value(t, t.by_bounds, unit)
             );
         }
         s.push('\n');
