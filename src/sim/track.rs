@@ -20,6 +20,7 @@ use super::daa_memo::{DaaCache, GuidanceMemo};
 use super::daa_tick::evaluate;
 use super::encounter::SimEncounter;
 use super::flight::{RunSummary, STEPS_PER_TICK, pose};
+use super::role::Role;
 use super::surveillance::Surveillance;
 
 /// See the module documentation.
@@ -32,8 +33,12 @@ pub struct NominalTrack {
     steps: Vec<[Surveillance; 2]>,
     /// Per step m ≥ 1: the observers' looks over (n − 1, n]; index 0 unused.
     looks: Vec<[Option<Look>; 2]>,
-    /// Per tick k: both aircraft's raw alert (`None`: no alerter 1).
+    /// Per tick k: both aircraft's raw alert (`None`: no alerter 1; left `None` for an
+    /// aircraft that `raw_for` leaves out).
     raw: Vec<[Option<u8>; 2]>,
+    /// Which aircraft have raw alerts: the `pilot` roles of the track's configuration (a `daa`
+    /// aircraft's alerts come through its sensor, an `off` one never asks).
+    raw_for: [bool; 2],
     /// Per tick k: both aircraft's guidance, filled by the first run that needs it.
     guidance: Vec<[GuidanceMemo; 2]>,
     /// DAIDALUS answers after runs left the track, keyed by their exact inputs.
@@ -53,10 +58,15 @@ impl NominalTrack {
         let mut looks = Vec::with_capacity(steps.len());
         looks.push([None, None]);
         step_pair_looks_by(steps.len(), |n| steps[n].each_ref().map(|a| pose(&a.state, &a.rates)), &mut looks);
+        let raw_for = cfg.roles.map(|r| r == Role::Pilot);
         let raw: Vec<[Option<u8>; 2]> = steps
             .iter()
             .step_by(STEPS_PER_TICK)
-            .map(|s| [0, 1].map(|i| evaluate(&cfg.daa, &s[i], &s[1 - i], false, false).map(|(a, _)| a)))
+            .map(|s| {
+                [0, 1].map(|i| {
+                    if raw_for[i] { evaluate(&cfg.daa, &s[i], &s[1 - i], false, false).map(|(a, _)| a) } else { None }
+                })
+            })
             .collect();
         let guidance = raw.iter().map(|_| Default::default()).collect();
         NominalTrack {
@@ -66,6 +76,7 @@ impl NominalTrack {
             steps,
             looks,
             raw,
+            raw_for,
             guidance,
             daa_cache: DaaCache::default(),
             drone_daa: cfg.drone.as_ref().map(|d| d.daa.clone()),
@@ -125,7 +136,8 @@ impl NominalTrack {
         &self.summary
     }
 
-    /// Errors unless the track was flown for `enc` with `cfg`'s dynamics and DAIDALUS setup.
+    /// Errors unless the track was flown for `enc` with `cfg`'s dynamics and DAIDALUS setup,
+    /// with raw alerts for every `pilot` aircraft of `cfg`.
     pub fn check(&self, cfg: &SimConfig, enc: &SimEncounter) -> Result<(), SimError> {
         let same = |a: &Arc<DaaConfig>, b: &Arc<DaaConfig>| Arc::ptr_eq(a, b) || **a == **b;
         let same_drone = match (&self.drone_daa, &cfg.drone) {
@@ -133,7 +145,8 @@ impl NominalTrack {
             (Some(a), Some(d)) => same(a, &d.daa),
             _ => false,
         };
-        let same_daa = same(&self.daa, &cfg.daa) && same_drone;
+        let has_raw = (0..2).all(|i| self.raw_for[i] || cfg.roles[i] != Role::Pilot);
+        let same_daa = same(&self.daa, &cfg.daa) && same_drone && has_raw;
         let first = self.steps.first().map(|s| [s[0].state, s[1].state]);
         let same_enc = self.id == enc.id && first == Some([enc.aircraft[0].initial, enc.aircraft[1].initial]);
         if !same_enc {
@@ -185,5 +198,17 @@ mod tests {
         daa.turn_rate *= 2.0;
         let changed = SimConfig { daa: Arc::new(daa), ..cfg.clone() };
         assert!(matches!(t.check(&changed, &encs[0]), Err(SimError::TrackOfOtherSetup { .. })));
+        // A track flown for a drone ownship holds no pilot alerts for it: a run whose ownship
+        // is a pilot cannot use it, a drone or `off` run can.
+        let equipment = super::super::DaaEquipment::remote_pilot(
+            cfg.daa.clone(),
+            super::super::SensorModel::preset(super::super::SensorPreset::Radar),
+        );
+        let drone = SimConfig { roles: [Role::Daa, Role::Pilot], drone: Some(Arc::new(equipment)), ..cfg.clone() };
+        let t = NominalTrack::fly(&drone, &encs[0]).expect("track");
+        assert!((0..t.raw.len()).all(|k| t.raw_alert(k, 0).is_none()));
+        assert!(matches!(t.check(&cfg, &encs[0]), Err(SimError::TrackOfOtherSetup { .. })));
+        assert!(t.check(&drone, &encs[0]).is_ok());
+        assert!(t.check(&SimConfig { roles: [Role::Off, Role::Pilot], ..drone.clone() }, &encs[0]).is_ok());
     }
 }
