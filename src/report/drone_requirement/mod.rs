@@ -230,22 +230,35 @@ pub fn figure(req: &DroneRequirement) -> Figure {
             let ranges = sorted_values(rows.iter().map(|r| r.sensor_range_nmi));
             let (x0, x1) = (ranges.first().copied().unwrap_or(0.0), ranges.last().copied().unwrap_or(1.0));
             let lines = distinct(rows.iter().map(|r| (r.drone.clone(), r.daa_delay_s.to_bits())));
+            // Colour by delay, marker by drone: the drones' lines nearly coincide (the crewed
+            // pilot seldom sees any of them in time), the delays' do not.
+            let drones = distinct(rows.iter().map(|r| r.drone.clone()));
+            let delays = distinct(rows.iter().map(|r| r.daa_delay_s.to_bits()));
+            let markers = [Marker::Circle, Marker::Square, Marker::Triangle, Marker::Cross];
             let mut series: Vec<XySeries> = lines
                 .iter()
-                .enumerate()
-                .map(|(i, (drone, delay_bits))| {
-                    let delay = f64::from_bits(*delay_bits);
+                .map(|(drone, delay_bits)| {
+                    let color = delays.iter().position(|d| d == delay_bits).unwrap_or(0);
+                    let marker = markers[drones.iter().position(|d| d == drone).unwrap_or(0) % markers.len()];
                     let mut pts: Vec<(f64, f64)> = rows
                         .iter()
                         .filter(|r| &r.drone == drone && r.daa_delay_s.to_bits() == *delay_bits)
                         .map(|r| (r.sensor_range_nmi, r.rr.0))
                         .collect();
                     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    let mut s = XySeries::line(format!("{drone}, delay {delay} s"), pts, i);
-                    s.marker = Marker::Circle;
+                    let mut s = XySeries::line(String::new(), pts, color);
+                    s.marker = marker;
                     s
                 })
                 .collect();
+            // The legend names each colour and each marker once (legend-only entries).
+            let hidden = Vec::new();
+            for (k, bits) in delays.iter().enumerate() {
+                series.push(XySeries::line(format!("delay {} s", f64::from_bits(*bits)), hidden.clone(), k));
+            }
+            for (k, drone) in drones.iter().enumerate() {
+                series.push(XySeries::scatter(drone.clone(), hidden.clone(), markers[k % markers.len()], 7));
+            }
             series.push(XySeries::reference(
                 format!("ASTM F3442 RR = {}", req.constants.rr_limit),
                 vec![(x0, req.constants.rr_limit), (x1, req.constants.rr_limit)],
@@ -264,7 +277,7 @@ pub fn figure(req: &DroneRequirement) -> Figure {
                 series,
                 x_range: None,
                 y_range: Some((0.0, 1.05)),
-                legend: LegendCorner::UpperRight,
+                legend: LegendCorner::LowerLeft,
             })
         })
         .collect();
@@ -285,7 +298,7 @@ pub fn write_figure(req: &DroneRequirement, out_dir: &Path) -> Result<(FigureFil
         title: "Drone DAA: risk ratio against sensor range".into(),
         caption: format!(
             "NMAC risk ratio of the drone configurations against the DAA sensor's detection range (nmi), one \
-             line per drone airframe and remote-pilot delay; dashed: ASTM F3442's RR = {} and the 95 % CI of \
+             line per drone airframe (marker) and remote-pilot delay (colour); dashed: ASTM F3442's RR = {} and the 95 % CI of \
              the see-and-be-seen baseline (crewed–crewed, same intruder airframe, R, β, scan).",
             req.constants.rr_limit
         ),

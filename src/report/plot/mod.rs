@@ -141,7 +141,8 @@ pub enum Marker {
 pub struct XySeries {
     /// Legend entry (empty = not in the legend).
     pub name: String,
-    /// Points (x, y); non-finite points are skipped (a line breaks there).
+    /// Points (x, y); non-finite points are skipped (a line breaks there). None with a name:
+    /// a legend-only entry.
     pub points: Vec<(f64, f64)>,
     /// Line style.
     pub line: LineKind,

@@ -51,6 +51,16 @@ pub(super) fn draw_xy<'a, DB: DrawingBackend + 'a>(
         let runs = finite_runs(&s.points);
         let mut legend_drawn = false;
         let named = !s.name.is_empty();
+        if s.points.is_empty() && named {
+            // A legend-only entry: one legend row, nothing drawn.
+            let (line, marker) = (s.line, s.marker);
+            ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(draw_err(what))?
+                .label(s.name.as_str())
+                .legend(move |(x, y)| legend_glyph(x, y, color, line, marker));
+            any_legend = true;
+            continue;
+        }
         match s.line {
             LineKind::None => {}
             LineKind::Solid | LineKind::Dashed => {
