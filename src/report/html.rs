@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 
 use super::drone_requirement::DroneRequirement;
 use super::figures::{FigureFile, FigureSet, ValueTable, num};
-use super::markup::{base64, ci, escape, prob, ratio};
+use super::markup::{ci, escape, figure_html, prob, ratio};
 use super::paper_gap::{self, PaperGap};
 use super::results::ResultsDir;
 use super::safety_case::SafetyCaseSummary;
@@ -130,18 +130,7 @@ pub fn render(
     // Figures.
     h.push_str("<h2 id=\"figures\">Figures</h2>\n");
     for (f, png) in figures.figures.iter().zip(pngs) {
-        let _ = writeln!(
-            h,
-            "<figure id=\"{id}\">\n<img data-figure=\"{id}\" src=\"data:image/png;base64,{b64}\" width=\"{w}\" \
-             height=\"{ht}\" alt=\"{t}\">\n<figcaption><b>{t}.</b> {c} <a href=\"figures/{id}.svg\">SVG</a> · \
-             <a href=\"figures/{id}.png\">PNG</a></figcaption>\n</figure>",
-            id = escape(&f.id),
-            b64 = base64(png),
-            w = f.size_px.0,
-            ht = f.size_px.1,
-            t = escape(&f.title),
-            c = escape(&f.caption)
-        );
+        let _ = writeln!(h, "{}", figure_html(&f.id, &f.title, &f.caption, f.size_px, png));
         if let Some(v) = &f.values {
             value_table(&mut h, &f.id, v);
         }
@@ -300,25 +289,5 @@ fn failures_section(h: &mut String, results: &ResultsDir) {
     h.push_str("</table>\n");
     if n > SHOWN {
         let _ = writeln!(h, "<p>… and {} more in <code>failures.csv</code>.</p>", n - SHOWN);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn base64_matches_rfc4648_vectors() {
-        let cases =
-            [("", ""), ("f", "Zg=="), ("fo", "Zm8="), ("foo", "Zm9v"), ("foob", "Zm9vYg=="), ("fooba", "Zm9vYmE=")];
-        for (i, o) in cases {
-            assert_eq!(base64(i.as_bytes()), o, "{i:?}");
-        }
-        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
-    }
-
-    #[test]
-    fn escape_covers_markup() {
-        assert_eq!(escape("a<b & \"c\">'"), "a&lt;b &amp; &quot;c&quot;&gt;&#39;");
     }
 }

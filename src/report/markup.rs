@@ -49,3 +49,39 @@ pub fn prob(v: f64) -> String {
 pub fn ci(lo: f64, hi: f64) -> String {
     format!("[{}, {}]", ratio(lo), ratio(hi))
 }
+
+/// A `<figure>` with its PNG inline (base64) and links to its SVG and PNG files under
+/// `figures/`; the headless-browser check finds it by `data-figure`.
+pub fn figure_html(id: &str, title: &str, caption: &str, size_px: (u32, u32), png: &[u8]) -> String {
+    format!(
+        "<figure id=\"{id}\">\n<img data-figure=\"{id}\" src=\"data:image/png;base64,{b64}\" width=\"{w}\" \
+         height=\"{ht}\" alt=\"{t}\">\n<figcaption><b>{t}.</b> {c} <a href=\"figures/{id}.svg\">SVG</a> · \
+         <a href=\"figures/{id}.png\">PNG</a></figcaption>\n</figure>",
+        id = escape(id),
+        b64 = base64(png),
+        w = size_px.0,
+        ht = size_px.1,
+        t = escape(title),
+        c = escape(caption)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_matches_rfc4648_vectors() {
+        let cases =
+            [("", ""), ("f", "Zg=="), ("fo", "Zm8="), ("foo", "Zm9v"), ("foob", "Zm9vYg=="), ("fooba", "Zm9vYmE=")];
+        for (i, o) in cases {
+            assert_eq!(base64(i.as_bytes()), o, "{i:?}");
+        }
+        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
+    }
+
+    #[test]
+    fn escape_covers_markup() {
+        assert_eq!(escape("a<b & \"c\">'"), "a&lt;b &amp; &quot;c&quot;&gt;&#39;");
+    }
+}

@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use super::{DroneRequirement, Threshold};
 use crate::report::figures::{FigureFile, num};
-use crate::report::markup::{base64, ci, escape, prob, ratio};
+use crate::report::markup::{ci, escape, figure_html, prob, ratio};
 
 fn yes_no(b: bool) -> &'static str {
     if b { "yes" } else { "no" }
@@ -70,18 +70,7 @@ pub fn html(h: &mut String, d: &DroneRequirement, fig: &FigureFile, png: &[u8]) 
     let _ = writeln!(h, "</table>\n<h3>Largest response delay</h3>\n<table id=\"drone-largest-delay\">\n{head}");
     threshold_rows(h, &d.largest_delay, "nmi range", "s");
     h.push_str("</table>\n");
-    let _ = writeln!(
-        h,
-        "<figure id=\"{id}\">\n<img data-figure=\"{id}\" src=\"data:image/png;base64,{b64}\" width=\"{w}\" \
-         height=\"{ht}\" alt=\"{t}\">\n<figcaption><b>{t}.</b> {c} <a href=\"figures/{id}.svg\">SVG</a> · \
-         <a href=\"figures/{id}.png\">PNG</a></figcaption>\n</figure>",
-        id = escape(&fig.id),
-        b64 = base64(png),
-        w = fig.size_px.0,
-        ht = fig.size_px.1,
-        t = escape(&fig.title),
-        c = escape(&fig.caption)
-    );
+    let _ = writeln!(h, "{}", figure_html(&fig.id, &fig.title, &fig.caption, fig.size_px, png));
     let (q0, q1) = (d.constants.p_mac_given_nmac_drone[0], d.constants.p_mac_given_nmac_drone[1]);
     let _ = writeln!(
         h,
@@ -153,20 +142,25 @@ pub fn markdown(s: &mut String, d: &DroneRequirement, fig: &FigureFile) {
     }
     let _ = writeln!(s, "![{}](figures/{}.png)\n", fig.title, fig.id);
     s.push_str(
-        "| configuration | sensor range (nmi) | delay (s) | RR | RR 95 % CI | P(MAC) | baseline RR | (a) | (b) |\n",
+        "| configuration | sensor range (nmi) | delay (s) | RR | RR 95 % CI | unresolved (CI) | induced (CI) | P(MAC) \
+         | baseline RR | (a) | (b) |\n",
     );
-    s.push_str("|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in &d.rows {
         let base =
             r.baseline.as_ref().map_or("–".to_string(), |b| format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)));
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {base} | {} / {} | {} / {} |",
+            "| {} | {} | {} | {} | {} | {} {} | {} {} | {} | {base} | {} / {} | {} / {} |",
             r.config_id,
             num(r.sensor_range_nmi),
             num(r.daa_delay_s),
             ratio(r.rr.0),
             ci(r.rr.1, r.rr.2),
+            ratio(r.unresolved.0),
+            ci(r.unresolved.1, r.unresolved.2),
+            ratio(r.induced.0),
+            ci(r.induced.1, r.induced.2),
             prob(r.p_mac[0].0),
             yes_no(r.meets_astm[0]),
             yes_no(r.meets_astm[1]),
