@@ -22,6 +22,8 @@ pub const DEFAULT_DRONE: &str = "mavic3";
 pub const BUILTIN_ENCOUNTER_CONFIGS: &[(&str, &str)] = &[
     ("fixed-wing", include_str!("../../configs/encounters/fixed-wing.toml")),
     ("rotary-wing", include_str!("../../configs/encounters/rotary-wing.toml")),
+    ("fixed-wing-low", include_str!("../../configs/encounters/fixed-wing-low.toml")),
+    ("rotary-wing-low", include_str!("../../configs/encounters/rotary-wing-low.toml")),
     ("rotary-wing-fw-ownship", include_str!("../../configs/encounters/rotary-wing-fw-ownship.toml")),
     ("drone-fwse", include_str!("../../configs/encounters/drone-fwse.toml")),
     ("drone-rotorcraft", include_str!("../../configs/encounters/drone-rotorcraft.toml")),
