@@ -1,4 +1,4 @@
-//! A drone's detect and avoid in the closed loop (issue 19; docs/simulation.md "Drone DAA"):
+//! A drone's detect and avoid in the closed loop (docs/simulation.md "Drone DAA"):
 //! per-aircraft roles, the sensor model and the remote-pilot / automatic response. Runs on
 //! built-in synthetic encounters (aircraft 0 plays the drone: the loop's behaviour, not the
 //! drone's trajectory model, is under test), so it needs no reference data.

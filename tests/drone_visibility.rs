@@ -1,5 +1,5 @@
-//! Acceptance test of issue 19: a crewed pilot is unlikely to see a Mavic-class drone head-on
-//! in time.
+//! A crewed pilot is unlikely to see a Mavic-class drone head-on in time (docs/area-tables.md,
+//! "Small uncrewed aircraft").
 //!
 //! Crewed aircraft at 100 kt flying north, a DJI Mavic 3 (`mavic3`, built-in table) at 20 kt
 //! flying south straight at it at the same altitude: 120 kt closing, the drone seen nose-on

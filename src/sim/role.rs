@@ -1,4 +1,4 @@
-//! Per-aircraft roles in the closed loop (issue 19): who decides to maneuver and on what cue.
+//! Per-aircraft roles in the closed loop (docs/simulation.md "Drone DAA"): who decides to maneuver and on what cue.
 //! A crewed [`Role::Pilot`] follows the configuration's trigger (visual acquisition in the
 //! study); a drone with [`Role::Daa`] responds to its own DAIDALUS alerts through its sensor
 //! ([`DaaEquipment`]); [`Role::Off`] never responds.

@@ -1,4 +1,4 @@
-//! A drone's DAA surveillance sensor (issue 19; docs/simulation.md "Drone DAA"): what the
+//! A drone's DAA surveillance sensor (docs/simulation.md "Drone DAA"): what the
 //! drone's DAIDALUS sees of the intruder, [`SensorModel`], with its presets [`SensorPreset`],
 //! and the 1 Hz track it produces, [`SensorTrack`].
 //!

@@ -1,4 +1,4 @@
-//! The section "Drone DAA requirement" (issue 19; paper §VI, equations 2–3): what DAA a drone
+//! The section "Drone DAA requirement" (docs/report.md; paper §VI, equations 2–3): what DAA a drone
 //! needs for its risk to be no worse than see and be seen.
 //!
 //! A drone configuration is one with a `daa` role. Its **baseline** is the crewed–crewed

@@ -1,5 +1,5 @@
-//! Catalogue ↔ mesh consistency over all committed types (issue item 7/10; the small UAS of
-//! issue 19).
+//! Catalogue ↔ mesh consistency over all committed types (issue item 7/10).
+//! The small UAS are among them (docs/airframes.md, "Small uncrewed aircraft").
 
 use std::collections::HashMap;
 use std::path::PathBuf;
