@@ -4,8 +4,8 @@
 
 use std::path::PathBuf;
 
-use seebeseen::sim::{DaaEquipment, DaaResponse, Role, SensorModel, SensorPreset};
-use seebeseen::study::scenario::load_daa_config;
+use seebeseen::sim::{DaaEquipment, DaaResponse, Role, SensorModel, SensorOverrides, SensorPreset};
+use seebeseen::study::scenario::{DroneDaaError, load_drone_daa_config};
 
 use super::choice::choice;
 
@@ -65,48 +65,37 @@ impl DroneArgs {
         [self.own_role.unwrap_or_else(|| by_class(0)), self.int_role.unwrap_or_else(|| by_class(1))]
     }
 
-    /// The drone DAA's `--drone-daa-config` as given.
-    pub fn daa_config_label(&self) -> String {
-        self.drone_daa_config.display().to_string()
-    }
-
-    /// The drone DAA's alerter (1-based).
-    pub fn alerter(&self) -> usize {
-        self.drone_alerter
-    }
-
     /// The sensor: the preset with the flags given.
     fn sensor_model(&self) -> SensorModel {
-        let p = SensorModel::preset(self.sensor);
-        SensorModel {
-            range_nmi: self.sensor_range_nmi.unwrap_or(p.range_nmi),
-            field_of_regard_az_deg: self.field_of_regard_az_deg.unwrap_or(p.field_of_regard_az_deg),
-            field_of_regard_el_deg: self.field_of_regard_el_deg.unwrap_or(p.field_of_regard_el_deg),
-            update_period_s: self.update_period_s.unwrap_or(p.update_period_s),
-            latency_s: self.latency_s.unwrap_or(p.latency_s),
-        }
+        let overrides = SensorOverrides {
+            range_nmi: self.sensor_range_nmi,
+            field_of_regard_az_deg: self.field_of_regard_az_deg,
+            field_of_regard_el_deg: self.field_of_regard_el_deg,
+            update_period_s: self.update_period_s,
+            latency_s: self.latency_s,
+        };
+        SensorModel::preset_with(self.sensor, &overrides)
     }
 
-    /// The drone's DAA when one of `roles` is `daa` (values checked later by the scenario's
-    /// rules).
-    pub fn equipment(&self, roles: [Role; 2]) -> anyhow::Result<Option<DaaEquipment>> {
+    /// The drone's DAA and its configuration's label (`<config>#<alerter>`) when one of
+    /// `roles` is `daa` (values checked later by the scenario's rules).
+    pub fn equipment(&self, roles: [Role; 2]) -> anyhow::Result<Option<(DaaEquipment, String)>> {
         if !roles.contains(&Role::Daa) {
             return Ok(None);
         }
-        let (full, label) = load_daa_config(Some(&self.drone_daa_config))?;
-        let Some(daa) = full.with_only_alerter(self.drone_alerter) else {
-            anyhow::bail!(
-                "--drone-alerter {}: {label} has no such alerter (expected 1 ..= {})",
-                self.drone_alerter,
-                full.alerters.len()
-            );
-        };
-        Ok(Some(DaaEquipment {
-            daa: std::sync::Arc::new(daa),
+        let (daa, label) = load_drone_daa_config(&self.drone_daa_config, self.drone_alerter).map_err(|e| match e {
+            DroneDaaError::Conf(e) => anyhow::Error::new(e),
+            DroneDaaError::NoSuchAlerter { label, alerter, alerters } => {
+                anyhow::anyhow!("--drone-alerter {alerter}: {label} has no such alerter (expected 1 ..= {alerters})")
+            }
+        })?;
+        let equipment = DaaEquipment {
+            daa,
             sensor: self.sensor_model(),
             response: self.daa_response,
             delay_s: self.daa_delay_s,
             alert_level: self.alert_level,
-        }))
+        };
+        Ok(Some((equipment, label)))
     }
 }

@@ -131,7 +131,7 @@ fn report_json(r: Result<RiskRatioReport, seebeseen::metrics::RiskRatioError>) -
 /// Runs `seebeseen run`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let (encs, classes) = load_encounters(&args.scenario.encounters)?;
-    let Built { cfg, own_type, int_type, daa_label, area_label, area_origins } =
+    let Built { cfg, own_type, int_type, daa_label, drone_label, area_label, area_origins } =
         build_config(&args.scenario, &classes)?;
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads).build()?;
@@ -163,7 +163,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "daa_config": daa_label,
         "roles": cfg.roles.map(|r| r.to_string()),
         "drone_daa": cfg.drone.as_deref().map(|e| json!({
-            "daa_config": format!("{}#{}", args.scenario.drone.daa_config_label(), args.scenario.drone.alerter()),
+            "daa_config": drone_label,
             "alert_level": e.alert_level,
             "response": e.response.to_string(),
             "response_delay_s": e.response_delay_s(),

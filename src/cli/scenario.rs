@@ -126,10 +126,12 @@ pub struct Scenario {
 
 impl Scenario {
     /// The flags as a study scenario, validated by each parameter's rule (an error names the
-    /// flag: `--beta-per-sr-s NaN: expected finite β ≥ 0 sr⁻¹·s⁻¹`). `drone[i]`: aircraft i
-    /// flies a drone (its default role is `daa`).
-    pub fn study_scenario(&self, drone: [bool; 2]) -> anyhow::Result<StudyScenario> {
+    /// flag: `--beta-per-sr-s NaN: expected finite β ≥ 0 sr⁻¹·s⁻¹`), and the label of the
+    /// drone's DAIDALUS configuration when an aircraft has the `daa` role. `drone[i]`:
+    /// aircraft i flies a drone (its default role is `daa`).
+    pub fn study_scenario(&self, drone: [bool; 2]) -> anyhow::Result<(StudyScenario, Option<String>)> {
         let roles = self.drone.roles(drone);
+        let (equipment, drone_label) = self.drone.equipment(roles)?.unzip();
         let scenario = StudyScenario {
             visual_range_nmi: self.visual_range_nmi,
             beta_per_sr_s: self.beta_per_sr_s,
@@ -149,13 +151,13 @@ impl Scenario {
             trigger: self.trigger,
             seed: self.seed,
             roles,
-            drone: self.drone.equipment(roles)?,
+            drone: equipment,
         };
         if let Err(e) = scenario.validate() {
             // Every rule's key is its flag with `-` for `_`.
             bail!("--{} {}: expected {}", e.key.replace('_', "-"), e.value, e.expected);
         }
-        Ok(scenario)
+        Ok((scenario, drone_label))
     }
 
     /// The area tables: --area-tables layered over --area-source (or alone with
@@ -210,6 +212,8 @@ pub struct Built {
     pub int_type: String,
     /// DAIDALUS configuration (`builtin:noncoop` or the file path).
     pub daa_label: String,
+    /// The drone DAA's configuration (`<config>#<alerter>`) when an aircraft has the `daa` role.
+    pub drone_label: Option<String>,
     /// Area-table source (a layered set names every layer, top first).
     pub area_label: String,
     /// Where each airframe's table came from: designator → CSV file, pack or `builtin:…`
@@ -220,7 +224,7 @@ pub struct Built {
 /// Builds the [`SimConfig`] of a scenario (airframe defaults from the file's classes).
 pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
     let class_of = |i: usize| classes.iter().find_map(|c| c[i].as_deref());
-    let scenario = sc.study_scenario([0, 1].map(|i| class_of(i).is_some_and(is_drone_class)))?;
+    let (scenario, drone_label) = sc.study_scenario([0, 1].map(|i| class_of(i).is_some_and(is_drone_class)))?;
     let own_type = sc.ownship.clone().unwrap_or_else(|| default_type(class_of(0)).to_string());
     let int_type = sc.intruder.clone().unwrap_or_else(|| default_type(class_of(1)).to_string());
     let (daa, daa_label) = load_daa_config(sc.daa_config.as_deref())?;
@@ -232,5 +236,6 @@ pub fn build_config(sc: &Scenario, classes: &Classes) -> anyhow::Result<Built> {
         .into_iter()
         .filter_map(|t| Some((t.trim().to_ascii_lowercase(), lib.origin(t)?.to_string())))
         .collect();
-    Ok(Built { cfg, own_type, int_type, daa_label, area_label: lib.source_label().to_string(), area_origins })
+    let area_label = lib.source_label().to_string();
+    Ok(Built { cfg, own_type, int_type, daa_label, drone_label, area_label, area_origins })
 }

@@ -52,7 +52,7 @@ pub use encounter::{SimAircraft, SimEncounter, row_at};
 pub use flight::{RunSummary, STEPS_PER_TICK};
 pub use records::{AircraftStep, ObserverStep, StepRecord, StepSink, TrackStep};
 pub use role::{DaaEquipment, DaaResponse, Role};
-pub use sensor::{SensorModel, SensorPreset, SensorTrack};
+pub use sensor::{SensorModel, SensorOverrides, SensorPreset, SensorTrack};
 pub use stop::{STOP_DH_FT, STOP_RANGE_FT};
 pub use surveillance::Surveillance;
 pub use track::NominalTrack;

@@ -51,7 +51,35 @@ pub struct SensorModel {
     pub latency_s: f64,
 }
 
+/// Values that replace a preset's ([`SensorModel::preset_with`]; `None` keeps the preset's): the
+/// experiment's `[drone_daa]` keys and the `--sensor-*` flags.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SensorOverrides {
+    /// Detection range, nmi.
+    pub range_nmi: Option<f64>,
+    /// Field of regard, azimuth half-width, deg.
+    pub field_of_regard_az_deg: Option<f64>,
+    /// Field of regard, elevation half-width, deg.
+    pub field_of_regard_el_deg: Option<f64>,
+    /// Update period, s.
+    pub update_period_s: Option<f64>,
+    /// Latency, s.
+    pub latency_s: Option<f64>,
+}
+
 impl SensorModel {
+    /// The preset's values with the given overrides (not yet validated).
+    pub fn preset_with(p: SensorPreset, o: &SensorOverrides) -> Self {
+        let d = Self::preset(p);
+        SensorModel {
+            range_nmi: o.range_nmi.unwrap_or(d.range_nmi),
+            field_of_regard_az_deg: o.field_of_regard_az_deg.unwrap_or(d.field_of_regard_az_deg),
+            field_of_regard_el_deg: o.field_of_regard_el_deg.unwrap_or(d.field_of_regard_el_deg),
+            update_period_s: o.update_period_s.unwrap_or(d.update_period_s),
+            latency_s: o.latency_s.unwrap_or(d.latency_s),
+        }
+    }
+
     /// The preset's values. Sources and assumptions:
     ///
     /// | preset | range | field of regard | update | latency | basis |

@@ -203,23 +203,50 @@ pub fn drone_equipment(exp: &Experiment, base: &Path) -> Result<(DaaEquipment, S
     let d = exp.drone_daa();
     let source = d.daa_config.as_deref().unwrap_or(super::experiment::DEFAULT_DRONE_DAA_CONFIG);
     let path = if is_builtin_label(source) { std::path::PathBuf::from(source) } else { resolve_path(base, source) };
-    let (full, label) = load_daa_config(Some(&path)).map_err(|e| StudyError::DaaConfig(Box::new(e)))?;
     let alerter = d.alerter.unwrap_or(super::experiment::DEFAULT_DRONE_ALERTER);
-    let daa = full.with_only_alerter(alerter).ok_or_else(|| StudyError::Invalid {
-        location: Location::file(Path::new(&label)).with_field("drone_daa.alerter".to_string()),
-        message: format!(
-            "alerter {alerter} does not exist (expected 1 ..= {}, the configuration's alerters)",
-            full.alerters.len()
-        ),
+    let (daa, label) = load_drone_daa_config(&path, alerter).map_err(|e| match e {
+        DroneDaaError::Conf(e) => StudyError::DaaConfig(Box::new(e)),
+        DroneDaaError::NoSuchAlerter { label, alerters, .. } => StudyError::Invalid {
+            location: Location::file(Path::new(&label)).with_field("drone_daa.alerter".to_string()),
+            message: format!(
+                "alerter {alerter} does not exist (expected 1 ..= {alerters}, the configuration's alerters)"
+            ),
+        },
     })?;
     let equipment = DaaEquipment {
-        daa: Arc::new(daa),
+        daa,
         sensor: d.sensor_model(),
         response: d.response.unwrap_or_default(),
         delay_s: DaaEquipment::DEFAULT_DELAY_S,
         alert_level: d.alert_level.unwrap_or(DaaEquipment::DEFAULT_ALERT_LEVEL),
     };
-    Ok((equipment, format!("{label}#{alerter}")))
+    Ok((equipment, label))
+}
+
+/// Why [`load_drone_daa_config`] failed.
+#[derive(Debug)]
+pub enum DroneDaaError {
+    /// The configuration could not be loaded.
+    Conf(ConfFileError),
+    /// It has no alerter `alerter` (1-based; it has `alerters`).
+    NoSuchAlerter {
+        /// The configuration's label.
+        label: String,
+        /// The alerter asked for.
+        alerter: usize,
+        /// How many it has.
+        alerters: usize,
+    },
+}
+
+/// A drone DAA's DAIDALUS configuration: the file or built-in label `path` reduced to its
+/// alerter `alerter` ([`DaaConfig::with_only_alerter`]), and its label `<config>#<alerter>`.
+pub fn load_drone_daa_config(path: &Path, alerter: usize) -> Result<(Arc<DaaConfig>, String), DroneDaaError> {
+    let (full, label) = load_daa_config(Some(path)).map_err(DroneDaaError::Conf)?;
+    match full.with_only_alerter(alerter) {
+        Some(daa) => Ok((Arc::new(daa), format!("{label}#{alerter}"))),
+        None => Err(DroneDaaError::NoSuchAlerter { label, alerter, alerters: full.alerters.len() }),
+    }
 }
 
 #[cfg(test)]

@@ -173,48 +173,56 @@ pub fn analyse(configs: &[ConfigurationRow], constants: RequirementSpec) -> Opti
 /// Whether a row meets a criterion: [by the point estimate, by the bounds].
 type Meets = fn(&DroneRow) -> [bool; 2];
 
-/// The requirements: per (set, drone, delay) the smallest range, per (set, drone, range) the
-/// largest delay, that meet each criterion (NaN comparisons never meet).
-fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
-    let groups = distinct(rows.iter().map(|r| (r.encounter_set.clone(), r.drone.clone())));
-    let (mut by_range, mut by_delay) = (Vec::new(), Vec::new());
-    for (set, drone) in groups {
-        let of: Vec<&DroneRow> = rows.iter().filter(|r| r.encounter_set == set && r.drone == drone).collect();
+/// A row's value of a grid parameter (sensor range, nmi, or delay, s).
+type Key = fn(&DroneRow) -> f64;
+
+/// One requirement search: hold `held`, and per value of it find the extreme of `varied` that
+/// meets the criterion (`largest`: the largest, else the smallest).
+struct Search {
+    held: Key,
+    varied: Key,
+    largest: bool,
+}
+
+impl Search {
+    /// The thresholds of one (set, drone) group `of`, for every value of `held` and criterion.
+    fn run(&self, of: &[&DroneRow], out: &mut Vec<Threshold>) {
         let criteria: [(&'static str, Meets); 2] = [("astm", |r| r.meets_astm), ("sbs", |r| r.meets_sbs)];
+        let extreme = |vs: &mut dyn Iterator<Item = f64>| {
+            if self.largest { vs.reduce(f64::max) } else { vs.reduce(f64::min) }
+        };
         for (criterion, meets) in criteria {
-            let pick = |rows: &[&&DroneRow], key: fn(&DroneRow) -> f64, largest: bool, which: usize| {
-                let ok = rows.iter().filter(|r| meets(r)[which]).map(|r| key(r)).filter(|v| !v.is_nan());
-                if largest { ok.reduce(f64::max) } else { ok.reduce(f64::min) }
-            };
-            for delay in sorted_values(of.iter().map(|r| r.daa_delay_s)) {
-                let at: Vec<&&DroneRow> = of.iter().filter(|r| r.daa_delay_s == delay).collect();
-                let range = |r: &DroneRow| r.sensor_range_nmi;
-                let grid_edge = at.iter().map(|r| range(r)).fold(f64::INFINITY, f64::min);
-                by_range.push(Threshold {
-                    encounter_set: set.clone(),
-                    drone: drone.clone(),
-                    at: delay,
+            for held in sorted_values(of.iter().map(|r| (self.held)(r))) {
+                let at: Vec<&DroneRow> = of.iter().copied().filter(|r| (self.held)(r) == held).collect();
+                let pick = |which: usize| {
+                    extreme(
+                        &mut at.iter().filter(|r| meets(r)[which]).map(|r| (self.varied)(r)).filter(|v| !v.is_nan()),
+                    )
+                };
+                out.push(Threshold {
+                    encounter_set: of[0].encounter_set.clone(),
+                    drone: of[0].drone.clone(),
+                    at: held,
                     criterion,
-                    by_point: pick(&at, range, false, 0),
-                    by_bounds: pick(&at, range, false, 1),
-                    grid_edge,
-                });
-            }
-            for range_nmi in sorted_values(of.iter().map(|r| r.sensor_range_nmi)) {
-                let at: Vec<&&DroneRow> = of.iter().filter(|r| r.sensor_range_nmi == range_nmi).collect();
-                let delay = |r: &DroneRow| r.daa_delay_s;
-                let grid_edge = at.iter().map(|r| delay(r)).fold(f64::NEG_INFINITY, f64::max);
-                by_delay.push(Threshold {
-                    encounter_set: set.clone(),
-                    drone: drone.clone(),
-                    at: range_nmi,
-                    criterion,
-                    by_point: pick(&at, delay, true, 0),
-                    by_bounds: pick(&at, delay, true, 1),
-                    grid_edge,
+                    by_point: pick(0),
+                    by_bounds: pick(1),
+                    grid_edge: extreme(&mut at.iter().map(|r| (self.varied)(r))).unwrap_or(f64::NAN),
                 });
             }
         }
+    }
+}
+
+/// The requirements: per (set, drone, delay) the smallest range, per (set, drone, range) the
+/// largest delay, that meet each criterion (NaN comparisons never meet).
+fn thresholds(rows: &[DroneRow]) -> (Vec<Threshold>, Vec<Threshold>) {
+    let range = Search { held: |r| r.daa_delay_s, varied: |r| r.sensor_range_nmi, largest: false };
+    let delay = Search { held: |r| r.sensor_range_nmi, varied: |r| r.daa_delay_s, largest: true };
+    let (mut by_range, mut by_delay) = (Vec::new(), Vec::new());
+    for (set, drone) in distinct(rows.iter().map(|r| (r.encounter_set.clone(), r.drone.clone()))) {
+        let of: Vec<&DroneRow> = rows.iter().filter(|r| r.encounter_set == set && r.drone == drone).collect();
+        range.run(&of, &mut by_range);
+        delay.run(&of, &mut by_delay);
     }
     (by_range, by_delay)
 }

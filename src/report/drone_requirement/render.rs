@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::{DroneRequirement, Threshold};
+use super::{DroneRequirement, DroneRow, Threshold};
 use crate::report::figures::{FigureFile, num};
 use crate::report::markup::{ci, escape, figure_html, prob, ratio};
 
@@ -44,129 +44,152 @@ fn intro(d: &DroneRequirement) -> String {
     )
 }
 
-fn threshold_rows(h: &mut String, ts: &[Threshold], at_unit: &str, unit: &str) {
-    for t in ts {
-        let _ = writeln!(
-            h,
-            "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td><td>{} {at_unit}</td><td class=\"t\">{}</td>\
-             <td>{}</td><td>{}</td></tr>",
-            escape(&t.encounter_set),
-            escape(&t.drone),
-            num(t.at),
-            criterion(t.criterion),
-            value(t, t.by_point, unit),
-            value(t, t.by_bounds, unit)
-        );
+/// The two requirement tables: (title, element id, thresholds, unit of the held value, unit of
+/// the threshold).
+fn threshold_tables(
+    d: &DroneRequirement,
+) -> [(&'static str, &'static str, &[Threshold], &'static str, &'static str); 2] {
+    [
+        ("Smallest sensor range", "drone-smallest-range", &d.smallest_range, "s delay", "nmi"),
+        ("Largest response delay", "drone-largest-delay", &d.largest_delay, "nmi range", "s"),
+    ]
+}
+
+/// Header of a requirement table; its cells are [`threshold_cells`].
+const THRESHOLD_HEAD: [&str; 6] = ["set", "drone", "at", "criterion", "by point estimate", "by 95 % bounds"];
+/// Left-aligned (text) columns of a requirement table.
+const THRESHOLD_TEXT: [bool; 6] = [true, true, false, true, false, false];
+
+fn threshold_cells(t: &Threshold, at_unit: &str, unit: &str) -> Vec<String> {
+    vec![
+        t.encounter_set.clone(),
+        t.drone.clone(),
+        format!("{} {at_unit}", num(t.at)),
+        criterion(t.criterion).into(),
+        value(t, t.by_point, unit),
+        value(t, t.by_bounds, unit),
+    ]
+}
+
+/// Header of the per-configuration table (the drone scalars name the P(MAC) columns); its
+/// cells are [`configuration_cells`].
+fn configuration_head(d: &DroneRequirement) -> Vec<String> {
+    let [q0, q1] = d.constants.p_mac_given_nmac_drone;
+    [
+        "configuration",
+        "drone",
+        "crewed",
+        "sensor range (nmi)",
+        "delay (s)",
+        "RR",
+        "RR 95 % CI",
+        "unresolved (CI)",
+        "induced (CI)",
+        &format!("P(MAC), {q0}"),
+        &format!("P(MAC), {q1}"),
+        "baseline",
+        "baseline RR (CI)",
+        "baseline P(MAC)",
+        "(a) point / bounds",
+        "(b) point / bounds",
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// Left-aligned (text) columns of the per-configuration table.
+const CONFIGURATION_TEXT: [bool; 16] =
+    [true, true, true, false, false, false, false, false, false, false, false, true, false, false, false, false];
+
+fn configuration_cells(r: &DroneRow) -> Vec<String> {
+    let (base_id, base_rr, base_p) = r.baseline.as_ref().map_or(("–".into(), "–".into(), "–".into()), |b| {
+        (
+            b.config_id.clone(),
+            format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)),
+            format!("{} {}", prob(b.p_mac.0), ci(b.p_mac.1, b.p_mac.2)),
+        )
+    });
+    let with_ci = |v: (f64, f64, f64)| format!("{} {}", ratio(v.0), ci(v.1, v.2));
+    let both = |m: [bool; 2]| format!("{} / {}", yes_no(m[0]), yes_no(m[1]));
+    vec![
+        r.config_id.clone(),
+        r.drone.clone(),
+        r.crewed.clone(),
+        num(r.sensor_range_nmi),
+        num(r.daa_delay_s),
+        ratio(r.rr.0),
+        ci(r.rr.1, r.rr.2),
+        with_ci(r.unresolved),
+        with_ci(r.induced),
+        prob(r.p_mac[0].0),
+        prob(r.p_mac[1].0),
+        base_id,
+        base_rr,
+        base_p,
+        both(r.meets_astm),
+        both(r.meets_sbs),
+    ]
+}
+
+/// An HTML table row: `th` or `td` cells, escaped, text columns left-aligned.
+fn html_row(h: &mut String, cell: &str, cells: &[String], text: &[bool]) {
+    h.push_str("<tr>");
+    for (c, &t) in cells.iter().zip(text) {
+        let class = if t { " class=\"t\"" } else { "" };
+        let _ = write!(h, "<{cell}{class}>{}</{cell}>", escape(c));
     }
+    h.push_str("</tr>\n");
+}
+
+/// A Markdown table row.
+fn md_row(s: &mut String, cells: &[String]) {
+    let _ = writeln!(s, "| {} |", cells.join(" | "));
+}
+
+/// A Markdown header and its rule.
+fn md_head(s: &mut String, cells: &[String]) {
+    md_row(s, cells);
+    let _ = writeln!(s, "|{}", "---|".repeat(cells.len()));
 }
 
 /// The HTML section, with the figure `fig` (its PNG bytes embedded).
 pub fn html(h: &mut String, d: &DroneRequirement, fig: &FigureFile, png: &[u8]) {
     let _ = writeln!(h, "<h2 id=\"drone-requirement\">Drone DAA requirement</h2>\n<p>{}</p>", intro(d));
-    let head = "<tr><th class=\"t\">set</th><th class=\"t\">drone</th><th>at</th><th class=\"t\">criterion</th>\
-                <th>by point estimate</th><th>by 95 % bounds</th></tr>";
-    let _ = writeln!(h, "<h3>Smallest sensor range</h3>\n<table id=\"drone-smallest-range\">\n{head}");
-    threshold_rows(h, &d.smallest_range, "s delay", "nmi");
-    let _ = writeln!(h, "</table>\n<h3>Largest response delay</h3>\n<table id=\"drone-largest-delay\">\n{head}");
-    threshold_rows(h, &d.largest_delay, "nmi range", "s");
-    h.push_str("</table>\n");
+    let head = THRESHOLD_HEAD.map(String::from);
+    for (title, id, ts, at_unit, unit) in threshold_tables(d) {
+        let _ = writeln!(h, "<h3>{title}</h3>\n<table id=\"{id}\">");
+        html_row(h, "th", &head, &THRESHOLD_TEXT);
+        for t in ts {
+            html_row(h, "td", &threshold_cells(t, at_unit, unit), &THRESHOLD_TEXT);
+        }
+        h.push_str("</table>\n");
+    }
     let _ = writeln!(h, "{}", figure_html(&fig.id, &fig.title, &fig.caption, fig.size_px, png));
-    let (q0, q1) = (d.constants.p_mac_given_nmac_drone[0], d.constants.p_mac_given_nmac_drone[1]);
-    let _ = writeln!(
-        h,
-        "<table id=\"drone-requirement-table\">\n<tr><th class=\"t\">configuration</th><th class=\"t\">drone</th>\
-         <th class=\"t\">crewed</th><th>sensor range (nmi)</th><th>delay (s)</th><th>RR</th><th>RR 95 % CI</th>\
-         <th>unresolved (CI)</th><th>induced (CI)</th><th>P(MAC), {q0}</th><th>P(MAC), {q1}</th>\
-         <th class=\"t\">baseline</th><th>baseline RR (CI)</th><th>baseline P(MAC)</th><th>(a) point / bounds</th>\
-         <th>(b) point / bounds</th></tr>"
-    );
+    h.push_str("<table id=\"drone-requirement-table\">\n");
+    html_row(h, "th", &configuration_head(d), &CONFIGURATION_TEXT);
     for r in &d.rows {
-        let (base_id, base_rr, base_p) =
-            r.baseline.as_ref().map_or(("–".to_string(), "–".into(), "–".into()), |b| {
-                (
-                    escape(&b.config_id),
-                    format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)),
-                    format!("{} {}", prob(b.p_mac.0), ci(b.p_mac.1, b.p_mac.2)),
-                )
-            });
-        let _ = writeln!(
-            h,
-            "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td><td class=\"t\">{}</td><td>{}</td><td>{}</td><td>{}</td>\
-             <td>{}</td><td>{} {}</td><td>{} {}</td><td>{}</td><td>{}</td><td class=\"t\">{base_id}</td>\
-             <td>{base_rr}</td><td>{base_p}</td><td>{} / {}</td><td>{} / {}</td></tr>",
-            escape(&r.config_id),
-            escape(&r.drone),
-            escape(&r.crewed),
-            num(r.sensor_range_nmi),
-            num(r.daa_delay_s),
-            ratio(r.rr.0),
-            ci(r.rr.1, r.rr.2),
-            ratio(r.unresolved.0),
-            ci(r.unresolved.1, r.unresolved.2),
-            ratio(r.induced.0),
-            ci(r.induced.1, r.induced.2),
-            prob(r.p_mac[0].0),
-            prob(r.p_mac[1].0),
-            yes_no(r.meets_astm[0]),
-            yes_no(r.meets_astm[1]),
-            yes_no(r.meets_sbs[0]),
-            yes_no(r.meets_sbs[1]),
-        );
+        html_row(h, "td", &configuration_cells(r), &CONFIGURATION_TEXT);
     }
     h.push_str("</table>\n");
 }
 
-/// The Markdown section (figure linked by its path relative to the results directory).
+/// The Markdown section (figure linked by its path relative to the results directory), with
+/// the tables of the HTML section.
 pub fn markdown(s: &mut String, d: &DroneRequirement, fig: &FigureFile) {
     let intro = intro(d).replace("<code>", "`").replace("</code>", "`").replace("<sub>", "_").replace("</sub>", "");
     let _ = writeln!(s, "\n## Drone DAA requirement\n\n{intro}\n");
-    for (title, ts, at_unit, unit) in [
-        ("Smallest sensor range", &d.smallest_range, "s delay", "nmi"),
-        ("Largest response delay", &d.largest_delay, "nmi range", "s"),
-    ] {
-        let _ = writeln!(s, "### {title}\n\n| set | drone | at | criterion | by point estimate | by 95 % bounds |");
-        s.push_str("|---|---|---|---|---|---|\n");
+    for (title, _, ts, at_unit, unit) in threshold_tables(d) {
+        let _ = writeln!(s, "### {title}\n");
+        md_head(s, &THRESHOLD_HEAD.map(String::from));
         for t in ts {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} {at_unit} | {} | {} | {} |",
-                t.encounter_set,
-                t.drone,
-                num(t.at),
-                criterion(t.criterion),
-                value(t, t.by_point, unit),
-                value(t, t.by_bounds, unit)
-            );
+            md_row(s, &threshold_cells(t, at_unit, unit));
         }
         s.push('\n');
     }
     let _ = writeln!(s, "![{}](figures/{}.png)\n", fig.title, fig.id);
-    s.push_str(
-        "| configuration | sensor range (nmi) | delay (s) | RR | RR 95 % CI | unresolved (CI) | induced (CI) | P(MAC) \
-         | baseline RR | (a) | (b) |\n",
-    );
-    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    md_head(s, &configuration_head(d));
     for r in &d.rows {
-        let base =
-            r.baseline.as_ref().map_or("–".to_string(), |b| format!("{} {}", ratio(b.rr.0), ci(b.rr.1, b.rr.2)));
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} | {} {} | {} {} | {} | {base} | {} / {} | {} / {} |",
-            r.config_id,
-            num(r.sensor_range_nmi),
-            num(r.daa_delay_s),
-            ratio(r.rr.0),
-            ci(r.rr.1, r.rr.2),
-            ratio(r.unresolved.0),
-            ci(r.unresolved.1, r.unresolved.2),
-            ratio(r.induced.0),
-            ci(r.induced.1, r.induced.2),
-            prob(r.p_mac[0].0),
-            yes_no(r.meets_astm[0]),
-            yes_no(r.meets_astm[1]),
-            yes_no(r.meets_sbs[0]),
-            yes_no(r.meets_sbs[1]),
-        );
+        md_row(s, &configuration_cells(r));
     }
     s.push('\n');
 }

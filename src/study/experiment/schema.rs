@@ -6,7 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::acquisition::{Draw, Fov, PostAcquisition, ScanPreset, limits};
 use crate::pilot::PilotMode;
-use crate::sim::{DaaEquipment, DaaResponse, DelayReference, Role, See, SensorModel, SensorPreset, SimConfig};
+use crate::sim::{
+    DaaEquipment, DaaResponse, DelayReference, Role, See, SensorModel, SensorOverrides, SensorPreset, SimConfig,
+};
 
 /// Default bootstrap resamples B (avoidance.md §5.4: B ≥ 1000).
 pub const DEFAULT_RESAMPLES: usize = 1000;
@@ -119,7 +121,7 @@ pub const DEFAULT_DRONE_DAA_CONFIG: &str = "builtin:do365a";
 impl DroneDaaSpec {
     /// Every default filled in (the preset's sensor values where not given).
     pub fn normalised(&self) -> DroneDaaSpec {
-        let preset = SensorModel::preset(self.sensor.unwrap_or_default());
+        let preset = self.sensor_model();
         DroneDaaSpec {
             daa_config: Some(self.daa_config.clone().unwrap_or_else(|| DEFAULT_DRONE_DAA_CONFIG.into())),
             alerter: Some(self.alerter.unwrap_or(DEFAULT_DRONE_ALERTER)),
@@ -135,14 +137,14 @@ impl DroneDaaSpec {
 
     /// The sensor: the preset's values overridden by the keys given (range: the preset's).
     pub fn sensor_model(&self) -> SensorModel {
-        let p = SensorModel::preset(self.sensor.unwrap_or_default());
-        SensorModel {
-            range_nmi: p.range_nmi,
-            field_of_regard_az_deg: self.field_of_regard_az_deg.unwrap_or(p.field_of_regard_az_deg),
-            field_of_regard_el_deg: self.field_of_regard_el_deg.unwrap_or(p.field_of_regard_el_deg),
-            update_period_s: self.update_period_s.unwrap_or(p.update_period_s),
-            latency_s: self.latency_s.unwrap_or(p.latency_s),
-        }
+        let overrides = SensorOverrides {
+            range_nmi: None,
+            field_of_regard_az_deg: self.field_of_regard_az_deg,
+            field_of_regard_el_deg: self.field_of_regard_el_deg,
+            update_period_s: self.update_period_s,
+            latency_s: self.latency_s,
+        };
+        SensorModel::preset_with(self.sensor.unwrap_or_default(), &overrides)
     }
 }
 
