@@ -55,9 +55,10 @@ struct Observer {
     last: Option<ObserverStep>,
 }
 
-/// The state of a [`Role::Daa`] aircraft's DAA: its sensor's track of the other aircraft and
+/// A [`Role::Daa`] aircraft's DAA: its equipment, its sensor's track of the other aircraft and
 /// the tick of its first alert at the response level.
 struct Drone {
+    equipment: Arc<DaaEquipment>,
     sensor: SensorTrack,
     first_alert_s: Option<f64>,
 }
@@ -71,8 +72,7 @@ pub(super) struct Agent {
     /// The pilot model's configuration (the drone's own for [`Role::Daa`]).
     pilot_cfg: PilotConfig,
     pilot: PilotModel,
-    /// `Some` for [`Role::Daa`]: the equipment and its state.
-    equipment: Option<Arc<DaaEquipment>>,
+    /// `Some` for [`Role::Daa`].
     drone: Option<Drone>,
     fmt: CommandFormatter,
     triggered: bool,
@@ -123,7 +123,7 @@ impl Agent {
             (Role::Daa, None) => return Err(SimError::NoDaaEquipment { aircraft: index }),
             _ => None,
         };
-        let drone = equipment.as_ref().map(|e| Drone { sensor: SensorTrack::new(e.sensor), first_alert_s: None });
+
         // A drone's response starts at its alert plus its delay, the visual trigger's timing.
         let pilot_cfg = match &equipment {
             None => cfg.pilot.clone(),
@@ -141,8 +141,7 @@ impl Agent {
             filter: AlertFilter::new(cfg.alert_filter),
             pilot: PilotModel::new(pilot_cfg.clone(), key),
             pilot_cfg,
-            equipment,
-            drone,
+            drone: equipment.map(|e| Drone { sensor: SensorTrack::new(e.sensor), equipment: e, first_alert_s: None }),
             fmt: CommandFormatter::new(),
             triggered: false,
             ticks: Vec::with_capacity(if responds { enc.steps() / STEPS_PER_TICK + 1 } else { 0 }),
@@ -157,7 +156,7 @@ impl Agent {
 
     /// Whether this aircraft has the DAA role.
     pub(super) fn is_drone(&self) -> bool {
-        self.equipment.is_some()
+        self.drone.is_some()
     }
 
     /// Whether this aircraft has a visual observer.
@@ -263,10 +262,12 @@ impl Agent {
         let t_s = k as f64;
         // What this aircraft's DAIDALUS sees of the other, and with which configuration: a
         // drone through its sensor (`None`: no track), a pilot perfectly.
-        let (daa_cfg, other): (&DaaConfig, Option<Surveillance>) = match (&self.equipment, self.drone.as_mut()) {
-            (Some(e), Some(d)) => (&e.daa, d.sensor.tick(k, own, truth)),
-            _ => (&cfg.daa, Some(*truth)),
+        let other: Option<Surveillance> = match self.drone.as_mut() {
+            Some(d) => d.sensor.tick(k, own, truth),
+            None => Some(*truth),
         };
+        let equipment = self.drone.as_ref().map(|d| Arc::clone(&d.equipment));
+        let daa_cfg: &DaaConfig = equipment.as_deref().map_or(&cfg.daa, |e| &e.daa);
         // Off the track, the answers for these exact inputs come from (or go to) the cache.
         let mut keyed: Option<Arc<KeyedMemo>> = None;
         let raw = match &other {
@@ -289,14 +290,14 @@ impl Agent {
         }
         // The cue the response is timed from: a drone's first alert at its level, a pilot's
         // first acquisition; and the delay after it.
-        let (cue_s, delay_s, lost) = match (&self.equipment, self.drone.as_mut()) {
-            (Some(e), Some(d)) => {
-                if f >= e.alert_level && d.first_alert_s.is_none() {
+        let (cue_s, delay_s, lost) = match self.drone.as_mut() {
+            Some(d) => {
+                if f >= d.equipment.alert_level && d.first_alert_s.is_none() {
                     d.first_alert_s = Some(t_s);
                 }
-                (d.first_alert_s, e.response_delay_s(), d.first_alert_s.is_some() && other.is_none())
+                (d.first_alert_s, d.equipment.response_delay_s(), d.first_alert_s.is_some() && other.is_none())
             }
-            _ => {
+            None => {
                 let first_acq_s = self.observer.as_ref().and_then(|o| o.first_acq_s);
                 let tracking = self.observer.as_ref().is_some_and(|o| o.process.tracking());
                 let lost = cfg.trigger == TriggerMode::Visual

@@ -115,109 +115,105 @@ fn expand_set(
     let preset_range_nmi = exp.drone_daa().sensor_model().range_nmi;
     let sensor_ranges = drone_values(&a.sensor_range_nmi, f.sensor_range_nmi, preset_range_nmi);
     let daa_delays = drone_values(&a.daa_delay_s, f.daa_delay_s, DaaEquipment::DEFAULT_DELAY_S);
-    {
-        let ranges = values(&a.visual_range_nmi, &f.visual_range_nmi);
-        let betas = values(&a.beta_per_sr_s, &f.beta_per_sr_s);
-        let delays = values(&a.delay_s, &f.delay_s);
-        let scans = values(&a.scan, &f.scan);
-        let fovs = values(&a.fov, &f.fov);
-        let sources = values(&a.area_source, &f.area_source);
-        let pilots = values(&a.pilot, &f.pilot);
-        let sees = values(&a.see, &f.see);
-        let posts = values(&a.post_acquisition, &f.post_acquisition);
-        let draws = values(&a.acquisition_draw, &Some(f.acquisition_draw.unwrap_or_default()));
-        let refs = values(&a.delay_reference, &f.delay_reference);
-        {
-            let owns = a.ownship.clone().unwrap_or_else(|| vec![f.ownship.clone().unwrap_or(airframes[0].clone())]);
-            let ints = a.intruder.clone().unwrap_or_else(|| vec![f.intruder.clone().unwrap_or(airframes[1].clone())]);
-            // Axis order = column order; the last axis varies fastest.
-            let dims = [
-                sources.len(),
-                owns.len(),
-                ints.len(),
-                ranges.len(),
-                betas.len(),
-                scans.len(),
-                fovs.len(),
-                delays.len(),
-                pilots.len(),
-                sees.len(),
-                posts.len(),
-                draws.len(),
-                refs.len(),
-                sensor_ranges.len(),
-                daa_delays.len(),
-            ];
-            let mut k = [0usize; 15];
-            loop {
-                let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
-                let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], scans[k[5]], fovs[k[6]], delays[k[7]]);
-                let (pilot, see, post, draw) = (pilots[k[8]], sees[k[9]], posts[k[10]], draws[k[11]]);
-                let delay_reference = refs[k[12]];
-                let (sensor_range_nmi, daa_delay_s) = (sensor_ranges[k[13]], daa_delays[k[14]]);
-                let opt = |v: Option<f64>| v.map_or_else(String::new, num);
-                let parts = [
-                    format!("area-{src}"),
-                    format!("own-{own}"),
-                    format!("int-{int}"),
-                    format!("r{}", num(r)),
-                    format!("b{}", num(b)),
-                    scan.to_string(),
-                    format!("fov-{}", fov.slug()),
-                    format!("d{}", num(d)),
-                    pilot.to_string(),
-                    format!("see-{see}"),
-                    post.to_string(),
-                    draw.to_string(),
-                    format!("dref-{delay_reference}"),
-                    format!("s{}", opt(sensor_range_nmi)),
-                    format!("dd{}", opt(daa_delay_s)),
-                ];
-                let mut id = exp.short(si).to_string();
-                for (p, n) in parts.iter().zip(dims) {
-                    if n > 1 {
-                        id.push('-');
-                        id.push_str(p);
-                    }
-                }
-                out.push(Configuration {
-                    id,
-                    set: si,
-                    encounter_set: set.name.clone(),
-                    area_source: src.clone(),
-                    ownship: own.clone(),
-                    intruder: int.clone(),
-                    visual_range_nmi: r,
-                    beta_per_sr_s: b,
-                    scan,
-                    fov,
-                    delay_s: d,
-                    pilot,
-                    see,
-                    post_acquisition: post,
-                    acquisition_draw: draw,
-                    delay_reference,
-                    roles,
-                    sensor_range_nmi,
-                    daa_delay_s,
-                });
-                // Odometer step.
-                let mut axis = dims.len();
-                loop {
-                    if axis == 0 {
-                        break;
-                    }
-                    axis -= 1;
-                    k[axis] += 1;
-                    if k[axis] < dims[axis] {
-                        break;
-                    }
-                    k[axis] = 0;
-                }
-                if k.iter().all(|&x| x == 0) {
-                    break;
-                }
+    let ranges = values(&a.visual_range_nmi, &f.visual_range_nmi);
+    let betas = values(&a.beta_per_sr_s, &f.beta_per_sr_s);
+    let delays = values(&a.delay_s, &f.delay_s);
+    let scans = values(&a.scan, &f.scan);
+    let fovs = values(&a.fov, &f.fov);
+    let sources = values(&a.area_source, &f.area_source);
+    let pilots = values(&a.pilot, &f.pilot);
+    let sees = values(&a.see, &f.see);
+    let posts = values(&a.post_acquisition, &f.post_acquisition);
+    let draws = values(&a.acquisition_draw, &Some(f.acquisition_draw.unwrap_or_default()));
+    let refs = values(&a.delay_reference, &f.delay_reference);
+    let owns = a.ownship.clone().unwrap_or_else(|| vec![f.ownship.clone().unwrap_or(airframes[0].clone())]);
+    let ints = a.intruder.clone().unwrap_or_else(|| vec![f.intruder.clone().unwrap_or(airframes[1].clone())]);
+    // Axis order = column order; the last axis varies fastest.
+    let dims = [
+        sources.len(),
+        owns.len(),
+        ints.len(),
+        ranges.len(),
+        betas.len(),
+        scans.len(),
+        fovs.len(),
+        delays.len(),
+        pilots.len(),
+        sees.len(),
+        posts.len(),
+        draws.len(),
+        refs.len(),
+        sensor_ranges.len(),
+        daa_delays.len(),
+    ];
+    let mut k = [0usize; 15];
+    loop {
+        let (src, own, int) = (&sources[k[0]], &owns[k[1]], &ints[k[2]]);
+        let (r, b, scan, fov, d) = (ranges[k[3]], betas[k[4]], scans[k[5]], fovs[k[6]], delays[k[7]]);
+        let (pilot, see, post, draw) = (pilots[k[8]], sees[k[9]], posts[k[10]], draws[k[11]]);
+        let delay_reference = refs[k[12]];
+        let (sensor_range_nmi, daa_delay_s) = (sensor_ranges[k[13]], daa_delays[k[14]]);
+        let opt = |v: Option<f64>| v.map_or_else(String::new, num);
+        let parts = [
+            format!("area-{src}"),
+            format!("own-{own}"),
+            format!("int-{int}"),
+            format!("r{}", num(r)),
+            format!("b{}", num(b)),
+            scan.to_string(),
+            format!("fov-{}", fov.slug()),
+            format!("d{}", num(d)),
+            pilot.to_string(),
+            format!("see-{see}"),
+            post.to_string(),
+            draw.to_string(),
+            format!("dref-{delay_reference}"),
+            format!("s{}", opt(sensor_range_nmi)),
+            format!("dd{}", opt(daa_delay_s)),
+        ];
+        let mut id = exp.short(si).to_string();
+        for (p, n) in parts.iter().zip(dims) {
+            if n > 1 {
+                id.push('-');
+                id.push_str(p);
             }
+        }
+        out.push(Configuration {
+            id,
+            set: si,
+            encounter_set: set.name.clone(),
+            area_source: src.clone(),
+            ownship: own.clone(),
+            intruder: int.clone(),
+            visual_range_nmi: r,
+            beta_per_sr_s: b,
+            scan,
+            fov,
+            delay_s: d,
+            pilot,
+            see,
+            post_acquisition: post,
+            acquisition_draw: draw,
+            delay_reference,
+            roles,
+            sensor_range_nmi,
+            daa_delay_s,
+        });
+        // Odometer step.
+        let mut axis = dims.len();
+        loop {
+            if axis == 0 {
+                break;
+            }
+            axis -= 1;
+            k[axis] += 1;
+            if k[axis] < dims[axis] {
+                break;
+            }
+            k[axis] = 0;
+        }
+        if k.iter().all(|&x| x == 0) {
+            break;
         }
     }
 }
